@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(hexray VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEXRAY_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(HEXRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEXRAY_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+# The executable lands at build/hexray, as the README promises.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+find_package(glm REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(TBB REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+find_package(ZLIB REQUIRED)
+
+add_library(hexray_warnings INTERFACE)
+target_compile_options(hexray_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(HEXRAY_WERROR)
+  target_compile_options(hexray_warnings INTERFACE -Werror)
+endif()
+if(HEXRAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Watertight ray-triangle tests rely on the shared edge's function being computed
+# bit-identically (up to sign) in both triangles: no fused multiply-adds.
+add_compile_options(-ffp-contract=off)
+
+file(GLOB_RECURSE HEXRAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER HEXRAY_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(hexray_lib STATIC ${HEXRAY_SOURCES})
+target_include_directories(hexray_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(hexray_lib PUBLIC
+  HEXRAY_VERSION="${PROJECT_VERSION}"
+  GLM_FORCE_XYZW_ONLY)
+target_link_libraries(hexray_lib
+  PUBLIC glm::glm TBB::tbb
+  PRIVATE hexray_warnings CGAL::CGAL OpenImageIO::OpenImageIO tomlplusplus::tomlplusplus
+          CLI11::CLI11 assimp::assimp PkgConfig::PUGIXML ZLIB::ZLIB)
+
+add_executable(hexray src/app/main.cpp)
+target_link_libraries(hexray PRIVATE hexray_lib hexray_warnings CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)
+if(HEXRAY_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
