@@ -18,7 +18,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 find_package(glm REQUIRED)
 find_package(CGAL REQUIRED)
-find_package(OpenImageIO REQUIRED)
 find_package(TBB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -26,10 +25,18 @@ find_package(assimp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+# Debian 12's OpenImageIOConfig.cmake insists on the command-line tools (and
+# so on Qt) being installed; its pkg-config file asks for the library alone.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(ZLIB REQUIRED)
 
 add_library(hexray_warnings INTERFACE)
 target_compile_options(hexray_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports std::string concatenation as overlapping memcpy at -O2
+# (GCC bug 105329), a false positive in the standard library's own code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(hexray_warnings INTERFACE -Wno-restrict)
+endif()
 if(HEXRAY_WERROR)
   target_compile_options(hexray_warnings INTERFACE -Werror)
 endif()
@@ -43,6 +50,11 @@ add_compile_options(-ffp-contract=off)
 
 file(GLOB_RECURSE HEXRAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER HEXRAY_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+# For working on one part while another is half-written: a regex of sources to leave out.
+set(HEXRAY_EXCLUDE_SOURCES "" CACHE STRING "Regex of src/ and tests/ files to leave out of the build")
+if(HEXRAY_EXCLUDE_SOURCES)
+  list(FILTER HEXRAY_SOURCES EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
+endif()
 add_library(hexray_lib STATIC ${HEXRAY_SOURCES})
 target_include_directories(hexray_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(hexray_lib PUBLIC
@@ -50,7 +62,7 @@ target_compile_definitions(hexray_lib PUBLIC
   GLM_FORCE_XYZW_ONLY)
 target_link_libraries(hexray_lib
   PUBLIC glm::glm TBB::tbb
-  PRIVATE hexray_warnings CGAL::CGAL OpenImageIO::OpenImageIO tomlplusplus::tomlplusplus
+  PRIVATE hexray_warnings CGAL::CGAL PkgConfig::OIIO tomlplusplus::tomlplusplus
           CLI11::CLI11 assimp::assimp PkgConfig::PUGIXML ZLIB::ZLIB)
 
 add_executable(hexray src/app/main.cpp)

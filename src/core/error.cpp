@@ -3,12 +3,13 @@
 namespace hexray {
 
 std::string SourceLocation::to_string() const {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on ":" + string.
     std::string s = file.string();
     if (line) {
-        s += ":" + std::to_string(*line);
-        if (column) s += ":" + std::to_string(*column);
+        s.append(":").append(std::to_string(*line));
+        if (column) s.append(":").append(std::to_string(*column));
     } else if (byte_offset) {
-        s += ": byte " + std::to_string(*byte_offset);
+        s.append(": byte ").append(std::to_string(*byte_offset));
     }
     return s;
 }

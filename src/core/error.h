@@ -10,11 +10,22 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace hexray {
 
 /// Where in an input a problem lies. Fill what is known; the rest stays empty.
 struct SourceLocation {
+    SourceLocation() = default;
+    explicit SourceLocation(std::filesystem::path f) : file(std::move(f)) {}
+    SourceLocation(std::filesystem::path f, std::optional<std::uint32_t> line_number,
+                   std::optional<std::uint32_t> column_number = {},
+                   std::optional<std::uint64_t> offset = {})
+        : file(std::move(f)), line(line_number), column(column_number), byte_offset(offset) {}
+    static SourceLocation at_byte(std::filesystem::path f, std::uint64_t offset) {
+        return SourceLocation(std::move(f), {}, {}, offset);
+    }
+
     std::filesystem::path file;
     std::optional<std::uint32_t> line;     // 1-based, text files
     std::optional<std::uint32_t> column;   // 1-based, text files

@@ -1,0 +1,84 @@
+#include "app/render_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "app/progress_bar.h"
+#include "app/stats_json.h"
+#include "core/error.h"
+#include "io/image_file.h"
+#include "io/scene_file.h"
+#include "scanline/frame.h"
+
+namespace hexray {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::filesystem::path output_path(const RenderOptions& options) {
+    if (options.output) return *options.output;
+    const std::filesystem::path folder = "out";
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) throw InputError(SourceLocation(folder), "cannot create the output folder: " + ec.message());
+    return folder / (options.scene.stem().string() + ".png");
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& options) {
+    const auto start = Clock::now();
+    std::unique_ptr<tbb::global_control> thread_limit;
+    if (options.threads)
+        thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                             static_cast<std::size_t>(*options.threads));
+    if (options.output && !is_supported_image_extension(*options.output))
+        throw InputError(SourceLocation(*options.output),
+                         "unsupported image format '" + options.output->extension().string() + "'",
+                         ".png, .tif, .tiff or .exr");
+
+    Scene scene = read_scene(options.scene);
+    if (options.width) scene.image.width = *options.width;
+    if (options.height) scene.image.height = *options.height;
+    const auto loaded = Clock::now();
+
+    FrameStats frame;
+    ProgressBar bar("rendering", !options.quiet && ProgressBar::stderr_is_terminal());
+    const Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
+    bar.finish();
+
+    const std::filesystem::path out = output_path(options);
+    const auto write_start = Clock::now();
+    write_image(out, image);
+    const auto end = Clock::now();
+
+    if (!options.quiet && !options.stats) std::printf("wrote %s\n", out.string().c_str());
+    if (options.stats) {
+        StatsJson json;
+        json.add("scene", options.scene.string());
+        json.add("output", out.string());
+        json.add("width", scene.image.width);
+        json.add("height", scene.image.height);
+        json.add("samples_per_pixel", scene.image.samples_per_pixel);
+        json.add("threads", static_cast<long long>(options.threads.value_or(tbb::info::default_concurrency())));
+        json.add("objects", static_cast<long long>(scene.objects.size()));
+        json.add("rays", static_cast<long long>(frame.rays));
+        json.add("element_tests", static_cast<long long>(frame.element_tests));
+        json.add("load_ms", ms_between(start, loaded));
+        json.add("prepare_ms", frame.prepare_ms);
+        json.add("render_ms", frame.render_ms);
+        json.add("write_ms", ms_between(write_start, end));
+        json.add("total_ms", ms_between(start, end));
+        std::printf("%s\n", json.str().c_str());
+    }
+    return 0;
+}
+
+}  // namespace hexray

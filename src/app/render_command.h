@@ -1,0 +1,20 @@
+#pragma once
+#include <filesystem>
+#include <optional>
+
+namespace hexray {
+
+struct RenderOptions {
+    std::filesystem::path scene;
+    std::optional<std::filesystem::path> output;  // default out/<scene name>.png
+    std::optional<int> width, height;
+    std::optional<int> threads;
+    bool stats = false;
+    bool quiet = false;
+};
+
+/// `hexray render`: loads the scene, renders it and writes the image. User
+/// mistakes throw InputError; returns the exit status otherwise.
+int run_render(const RenderOptions& options);
+
+}  // namespace hexray

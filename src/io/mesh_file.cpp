@@ -1,0 +1,65 @@
+#include "io/mesh_file.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "core/error.h"
+
+namespace hexray {
+namespace {
+
+glm::dvec3 to_glm(const aiVector3D& v) { return {v.x, v.y, v.z}; }
+
+glm::dmat4 to_glm(const aiMatrix4x4& m) {
+    // assimp is row-major, GLM column-major.
+    glm::dmat4 r;
+    for (int row = 0; row < 4; ++row)
+        for (int col = 0; col < 4; ++col) r[col][row] = m[static_cast<unsigned>(row)][static_cast<unsigned>(col)];
+    return r;
+}
+
+void append_mesh(const aiMesh& mesh, const glm::dmat4& to_world, MeshData& out, bool& all_have_normals) {
+    const auto first = static_cast<std::uint32_t>(out.positions.size());
+    const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(to_world)));
+    all_have_normals = all_have_normals && mesh.HasNormals();
+    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+        out.positions.push_back(glm::dvec3(to_world * glm::dvec4(to_glm(mesh.mVertices[i]), 1.0)));
+        out.normals.push_back(mesh.HasNormals() ? normal_matrix * to_glm(mesh.mNormals[i]) : glm::dvec3(0.0));
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines are not surfaces
+        out.triangles.push_back({first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
+    }
+}
+
+void append_node(const aiScene& scene, const aiNode& node, const glm::dmat4& parent, MeshData& out,
+                 bool& all_have_normals) {
+    const glm::dmat4 to_world = parent * to_glm(node.mTransformation);
+    for (unsigned i = 0; i < node.mNumMeshes; ++i)
+        append_mesh(*scene.mMeshes[node.mMeshes[i]], to_world, out, all_have_normals);
+    for (unsigned i = 0; i < node.mNumChildren; ++i)
+        append_node(scene, *node.mChildren[i], to_world, out, all_have_normals);
+}
+
+}  // namespace
+
+MeshData read_mesh(const std::filesystem::path& path) {
+    const SourceLocation where{path};
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where, "no such file", "an OBJ or PLY file");
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(
+        path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+        throw InputError(where, std::string("cannot read mesh: ") + importer.GetErrorString(), "an OBJ or PLY file");
+    MeshData mesh;
+    bool all_have_normals = true;
+    append_node(*scene, *scene->mRootNode, glm::dmat4(1.0), mesh, all_have_normals);
+    if (!all_have_normals) mesh.normals.clear();  // derive them all, consistently
+    if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangles", "at least one triangle");
+    return mesh;
+}
+
+}  // namespace hexray

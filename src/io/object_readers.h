@@ -1,0 +1,27 @@
+#pragma once
+// Builders for the [[object]] tables of a scene file, one per object type,
+// and the pieces they share.
+
+#include <filesystem>
+#include <memory>
+
+#include "core/transform.h"
+#include "io/toml_table.h"
+#include "primitives/renderable.h"
+
+namespace hexray {
+
+/// `type = "mesh"`: a file, a built-in shape or inline arrays.
+std::unique_ptr<Renderable> read_mesh_object(const TomlTable& object, const std::filesystem::path& scene_folder);
+
+/// The object's `transform` key (identity when absent): a table
+/// { scale, rotate = { axis, angle }, translate } applied in that order, or an
+/// array of one-key tables applied in the order written.
+Transform read_transform(const TomlTable& object);
+
+/// The file named by `key`, resolved against the scene's folder; an error at
+/// the key when it does not exist.
+std::filesystem::path resolve_existing_file(const TomlTable& object, std::string_view key,
+                                            const std::filesystem::path& scene_folder);
+
+}  // namespace hexray

@@ -1,0 +1,133 @@
+#include "io/scene_file.h"
+
+#include <stdexcept>
+
+#include "io/object_readers.h"
+#include "io/toml_table.h"
+
+namespace hexray {
+namespace {
+
+constexpr int kMaxImageSide = 32768;
+
+int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
+    const std::int64_t v = t.integer(key, fallback);
+    if (v < lo || v > hi)
+        t.fail(key, "is " + std::to_string(v), "an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(v);
+}
+
+ImageSettings read_image_settings(const TomlTable& t) {
+    t.allow_only({"width", "height", "samples_per_pixel", "background"});
+    ImageSettings s;
+    s.width = bounded_integer(t, "width", s.width, 1, kMaxImageSide);
+    s.height = bounded_integer(t, "height", s.height, 1, kMaxImageSide);
+    s.samples_per_pixel = bounded_integer(t, "samples_per_pixel", s.samples_per_pixel, 1, 4096);
+    s.background = t.vec3("background", s.background);
+    return s;
+}
+
+CameraSettings read_camera(const TomlTable& t) {
+    t.allow_only({"projection", "eye", "look_at", "up", "fov", "view_height"});
+    CameraSettings c;
+    const std::string projection = t.string("projection", "perspective");
+    if (projection == "perspective") c.projection = Projection::perspective;
+    else if (projection == "orthographic") c.projection = Projection::orthographic;
+    else t.fail("projection", "is '" + projection + "'", "\"perspective\" or \"orthographic\"");
+    c.eye = t.vec3("eye", c.eye);
+    c.look_at = t.vec3("look_at", c.look_at);
+    c.up = t.vec3("up", c.up);
+    c.fov_degrees = t.number("fov", c.fov_degrees);
+    c.view_height = t.number("view_height", c.view_height);
+    try {
+        Camera(c, 1, 1);  // checks the settings describe a camera
+    } catch (const std::invalid_argument& e) {
+        throw InputError(t.location(), "[camera] describes no camera: " + std::string(e.what()));
+    }
+    return c;
+}
+
+RenderSettings read_render_settings(const TomlTable& t) {
+    t.allow_only({"opacity_threshold"});
+    RenderSettings r;
+    r.opacity_threshold = t.number("opacity_threshold", r.opacity_threshold);
+    if (!(r.opacity_threshold > 0.0 && r.opacity_threshold <= 1.0))
+        t.fail("opacity_threshold", "is " + std::to_string(r.opacity_threshold), "a number in (0, 1]");
+    return r;
+}
+
+Light read_light(const TomlTable& t) {
+    Light light;
+    const std::string type = t.string("type");
+    if (type == "directional") {
+        t.allow_only({"type", "direction", "intensity", "color"});
+        light.type = Light::Type::directional;
+        light.direction = t.vec3("direction", light.direction);
+        if (glm::length(light.direction) == 0.0) t.fail("direction", "is zero", "a non-zero vector");
+    } else if (type == "point") {
+        t.allow_only({"type", "position", "intensity", "color"});
+        light.type = Light::Type::point;
+        light.position = t.vec3("position");
+    } else if (type == "ambient") {
+        t.allow_only({"type", "intensity", "color"});
+        light.type = Light::Type::ambient;
+    } else {
+        t.fail("type", "is '" + type + "'", "\"directional\", \"point\" or \"ambient\"");
+    }
+    light.intensity = t.number("intensity", light.intensity);
+    light.color = t.vec3("color", light.color);
+    return light;
+}
+
+// No [[light]]: a headlight along the view and a little ambient light, so a
+// scene without lights still shows its shapes.
+std::vector<Light> default_lights(const CameraSettings& camera) {
+    Light head;
+    head.type = Light::Type::directional;
+    head.direction = camera.look_at - camera.eye;
+    head.intensity = 0.85;
+    Light ambient;
+    ambient.type = Light::Type::ambient;
+    ambient.intensity = 0.15;
+    return {head, ambient};
+}
+
+std::unique_ptr<Renderable> read_object(const TomlTable& t, const std::filesystem::path& folder) {
+    const std::string type = t.string("type");
+    if (type == "mesh") return read_mesh_object(t, folder);
+    t.fail("type", "object type '" + type + "' is not supported", "\"mesh\"");
+}
+
+// Calls `read` on each table of the array of tables `key` ([[key]]).
+template <typename Read>
+void for_each_table(const TomlTable& root, std::string_view key, Read&& read) {
+    const toml::node* node = root.node(key);
+    if (!node) return;
+    const toml::array* array = node->as_array();
+    if (!array || !array->is_array_of_tables())
+        root.fail_at(*node, key, "is " + describe_type(*node), "[[" + std::string(key) + "]] tables");
+    int index = 0;
+    for (const toml::node& element : *array)
+        read(TomlTable(*element.as_table(), root.file(), "[[" + std::string(key) + "]] #" + std::to_string(++index)));
+}
+
+}  // namespace
+
+Scene read_scene(const std::filesystem::path& path) {
+    const toml::table document = parse_toml_file(path);
+    const TomlTable root(document, path, "the scene");
+    root.allow_only({"image", "camera", "render", "light", "object"});
+
+    Scene scene;
+    scene.source = path;
+    if (auto t = root.table("image")) scene.image = read_image_settings(*t);
+    if (auto t = root.table("camera")) scene.camera = read_camera(*t);
+    if (auto t = root.table("render")) scene.render = read_render_settings(*t);
+    for_each_table(root, "light", [&](const TomlTable& t) { scene.lights.push_back(read_light(t)); });
+    if (!root.has("light")) scene.lights = default_lights(scene.camera);
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+    for_each_table(root, "object", [&](const TomlTable& t) { scene.objects.push_back(read_object(t, folder)); });
+    return scene;
+}
+
+}  // namespace hexray

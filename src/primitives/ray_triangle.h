@@ -1,0 +1,42 @@
+#pragma once
+// Watertight ray–triangle intersection (Woop, Benthin and Wald 2013; R §3.2):
+// the triangle is moved into the ray's frame, where the ray is the +z axis,
+// and the three 2-D edge functions are evaluated at the origin.
+//
+// Woop's test alone counts a ray through a shared edge or vertex in every
+// triangle that touches it. Here an edge function that is exactly zero takes
+// the sign it would have if the ray were moved by an infinitesimal (ε, ε²) in
+// the projected plane (symbolic perturbation, the "top-left rule" of
+// rasterisers), so such a ray hits exactly one of the triangles that share the
+// edge or vertex — never none, never two. The shared edge's function is
+// computed from the same two projected vertices in both triangles, so its
+// value (and its tie-break) agree up to sign; that needs -ffp-contract=off.
+
+#include <optional>
+
+#include "core/ray.h"
+
+namespace hexray {
+
+/// The per-ray part of the test, computed once and shared by all triangles.
+struct RayTriangleFrame {
+    glm::dvec3 origin{0.0};
+    int kx = 0, ky = 1, kz = 2;   // axes permuted so the ray's largest component is z
+    double shear_x = 0.0, shear_y = 0.0, shear_z = 1.0;
+    double t_min = 0.0, t_max = 0.0;
+
+    explicit RayTriangleFrame(const Ray& ray);
+};
+
+struct TriangleHit {
+    double t = 0.0;
+    double b0 = 0.0, b1 = 0.0, b2 = 0.0;  // barycentric weights of a, b, c
+};
+
+/// The hit of the frame's ray with triangle (a, b, c), if t lies in (t_min, t_max).
+/// A triangle seen edge-on, or one that is degenerate in the ray's projection,
+/// is never hit.
+std::optional<TriangleHit> intersect_triangle(const RayTriangleFrame& frame, const glm::dvec3& a,
+                                              const glm::dvec3& b, const glm::dvec3& c);
+
+}  // namespace hexray

@@ -1,0 +1,29 @@
+#pragma once
+// One frame: prepare every renderable for the camera, then run the scanlines
+// in bands on oneTBB's threads. Bands have a fixed height and every pixel is
+// computed on its own, so the image is bit-identical for any thread count.
+
+#include <cstdint>
+#include <functional>
+
+#include "core/image.h"
+#include "scanline/scene.h"
+
+namespace hexray {
+
+struct FrameStats {
+    double prepare_ms = 0.0;     // projecting and filing the elements
+    double render_ms = 0.0;      // the scanline loop
+    std::uint64_t rays = 0;
+    std::uint64_t element_tests = 0;  // ray–element intersection tests
+};
+
+/// Called after each band with the rows finished so far; from any thread, one
+/// call at a time.
+using ProgressCallback = std::function<void(int rows_done, int rows_total)>;
+
+/// Renders `scene` at its image size. RGB is the objects composited over the
+/// background; alpha is the opacity the rays gathered from the objects alone.
+Image render_frame(Scene& scene, FrameStats* stats = nullptr, const ProgressCallback& progress = {});
+
+}  // namespace hexray

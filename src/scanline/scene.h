@@ -1,0 +1,33 @@
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/light.h"
+#include "primitives/renderable.h"
+
+namespace hexray {
+
+struct ImageSettings {
+    int width = 512;
+    int height = 512;
+    int samples_per_pixel = 1;
+    glm::dvec3 background{0.0};
+};
+
+struct RenderSettings {
+    double opacity_threshold = 0.99;  // a ray stops once its pixel is this opaque
+};
+
+/// Everything a frame needs, as a scene file describes it.
+struct Scene {
+    std::filesystem::path source;  // the scene file, for messages
+    ImageSettings image;
+    CameraSettings camera;
+    RenderSettings render;
+    std::vector<Light> lights;
+    std::vector<std::unique_ptr<Renderable>> objects;
+};
+
+}  // namespace hexray
