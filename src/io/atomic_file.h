@@ -1,0 +1,18 @@
+#pragma once
+// Outputs are written to a temporary file beside the target and renamed over
+// it, so a failed or interrupted write never leaves a truncated file behind
+// (and never destroys the previous version of the target).
+
+#include <filesystem>
+#include <functional>
+
+namespace hexray {
+
+/// Calls `write(tmp)` with a fresh path in the target's folder, then renames
+/// `tmp` to `path`. If `write` throws, the temporary file is removed and the
+/// exception propagates; `path` is left untouched. Throws InputError when the
+/// folder does not exist or the rename fails.
+void write_file_atomically(const std::filesystem::path& path,
+                           std::function<void(const std::filesystem::path& tmp)> write);
+
+}  // namespace hexray
