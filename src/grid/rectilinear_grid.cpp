@@ -130,8 +130,7 @@ NamedField& RectilinearGrid::add_field(std::string name) {
 }
 
 bool RectilinearGrid::has_field(std::string_view name) const {
-    return std::any_of(fields_.begin(), fields_.end(),
-                       [&](const NamedField& f) { return f.name == name; });
+    return std::any_of(fields_.begin(), fields_.end(), [&](const NamedField& f) { return f.name == name; });
 }
 
 const NamedField& RectilinearGrid::field(std::string_view name) const {
@@ -140,9 +139,9 @@ const NamedField& RectilinearGrid::field(std::string_view name) const {
     }
     std::string known;
     for (const auto& f : fields_) known += (known.empty() ? "'" : ", '") + f.name + "'";
-    throw InputError("no field '" + std::string(name) + "' in the rectilinear grid" +
-                     (known.empty() ? std::string(" (it has no fields)")
-                                    : " (expected one of " + known + ")"));
+    throw InputError(
+        "no field '" + std::string(name) + "' in the rectilinear grid" +
+        (known.empty() ? std::string(" (it has no fields)") : " (expected one of " + known + ")"));
 }
 
 NamedField& RectilinearGrid::field(std::string_view name) {
@@ -157,9 +156,8 @@ std::vector<std::string> RectilinearGrid::field_names() const {
 
 void RectilinearGrid::set_validity(std::vector<std::uint8_t> mask) {
     if (mask.size() != node_count()) {
-        throw std::invalid_argument("rectilinear grid: validity mask has " +
-                                    std::to_string(mask.size()) + " entries for " +
-                                    std::to_string(node_count()) + " nodes");
+        throw std::invalid_argument("rectilinear grid: validity mask has " + std::to_string(mask.size()) +
+                                    " entries for " + std::to_string(node_count()) + " nodes");
     }
     valid_ = std::move(mask);
 }

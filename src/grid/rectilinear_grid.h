@@ -7,12 +7,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace hexray {
 
@@ -35,8 +34,7 @@ class RectilinearGrid {
 public:
     /// Planes along x, y and z. Throws std::invalid_argument unless every list
     /// is non-empty, finite and strictly increasing, and the node count fits.
-    RectilinearGrid(std::vector<double> x_planes, std::vector<double> y_planes,
-                    std::vector<double> z_planes);
+    RectilinearGrid(std::vector<double> x_planes, std::vector<double> y_planes, std::vector<double> z_planes);
 
     /// Evenly spaced planes: node (i,j,k) sits at origin + (i,j,k) * spacing.
     /// Throws std::invalid_argument for a zero dimension or a spacing <= 0.

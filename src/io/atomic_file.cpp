@@ -1,9 +1,9 @@
 #include "io/atomic_file.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "core/error.h"
 
@@ -16,8 +16,8 @@ namespace {
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
     static std::atomic<unsigned> counter{0};
     std::filesystem::path tmp = path;
-    tmp.replace_filename("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                         "-" + std::to_string(counter.fetch_add(1)));
+    tmp.replace_filename("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                         std::to_string(counter.fetch_add(1)));
     return tmp;
 }
 
@@ -34,8 +34,8 @@ void write_file_atomically(const std::filesystem::path& path,
         path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
-        throw InputError(SourceLocation{path, {}, {}, {}}, "cannot write: folder '" +
-                                                              folder.string() + "' does not exist",
+        throw InputError(SourceLocation{path, {}, {}, {}},
+                         "cannot write: folder '" + folder.string() + "' does not exist",
                          "an existing folder");
     }
     const std::filesystem::path tmp = temporary_beside(path);
@@ -48,8 +48,7 @@ void write_file_atomically(const std::filesystem::path& path,
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
         remove_quietly(tmp);
-        throw InputError(SourceLocation{path, {}, {}, {}},
-                         "cannot replace the file: " + ec.message());
+        throw InputError(SourceLocation{path, {}, {}, {}}, "cannot replace the file: " + ec.message());
     }
 }
 

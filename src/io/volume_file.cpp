@@ -11,9 +11,7 @@ namespace hexray {
 
 namespace {
 
-std::string extension_of(const std::filesystem::path& path) {
-    return to_lower(path.extension().string());
-}
+std::string extension_of(const std::filesystem::path& path) { return to_lower(path.extension().string()); }
 
 std::string joined(const std::vector<std::string>& items) {
     std::string out;
@@ -27,9 +25,7 @@ std::vector<std::string> readable_volume_extensions() {
     return {".vti", ".vtr", ".vtk", ".nrrd", ".nhdr", ".mhd", ".mha"};
 }
 
-std::vector<std::string> writable_volume_extensions() {
-    return {".vti", ".vtr", ".vtk", ".nrrd", ".nhdr"};
-}
+std::vector<std::string> writable_volume_extensions() { return {".vti", ".vtr", ".vtk", ".nrrd", ".nhdr"}; }
 
 RectilinearGrid read_volume(const std::filesystem::path& path) {
     const std::string ext = extension_of(path);

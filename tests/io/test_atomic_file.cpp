@@ -15,8 +15,8 @@ std::string contents(const std::filesystem::path& path) {
 }
 
 std::size_t files_in(const std::filesystem::path& folder) {
-    return std::size_t(std::distance(std::filesystem::directory_iterator(folder),
-                                     std::filesystem::directory_iterator()));
+    return std::size_t(
+        std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()));
 }
 
 TEST(AtomicFile, WritesThroughATemporaryBesideTheTarget) {
@@ -39,16 +39,16 @@ TEST(AtomicFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
     std::filesystem::remove_all(folder);
     std::filesystem::create_directories(folder);
     const auto target = folder / "out.txt";
-    EXPECT_THROW(write_file_atomically(target, [](const std::filesystem::path& tmp) {
-                     std::ofstream(tmp) << "partial";
-                     throw std::runtime_error("disk full");
-                 }),
+    EXPECT_THROW(write_file_atomically(target,
+                                       [](const std::filesystem::path& tmp) {
+                                           std::ofstream(tmp) << "partial";
+                                           throw std::runtime_error("disk full");
+                                       }),
                  std::runtime_error);
     EXPECT_EQ(files_in(folder), 0u);
     std::ofstream(target) << "old";
-    EXPECT_THROW(write_file_atomically(target, [](const std::filesystem::path&) {
-                     throw std::runtime_error("disk full");
-                 }),
+    EXPECT_THROW(write_file_atomically(
+                     target, [](const std::filesystem::path&) { throw std::runtime_error("disk full"); }),
                  std::runtime_error);
     EXPECT_EQ(contents(target), "old");
     EXPECT_EQ(files_in(folder), 1u);
@@ -56,9 +56,8 @@ TEST(AtomicFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
 
 TEST(AtomicFile, AMissingFolderIsAnInputErrorNamingIt) {
     const auto target = testing::temp_path("no_such_folder") / "deeper" / "out.txt";
-    testing::expect_input_error(
-        [&] { write_file_atomically(target, [](const std::filesystem::path&) {}); },
-        {"out.txt", "does not exist"});
+    testing::expect_input_error([&] { write_file_atomically(target, [](const std::filesystem::path&) {}); },
+                                {"out.txt", "does not exist"});
 }
 
 }  // namespace

@@ -60,30 +60,34 @@ TEST(VolumeCodec, EveryTypeRoundTripsInBothByteOrders) {
 }
 
 TEST(VolumeCodec, BigEndianBytesAreMostSignificantFirst) {
-    const auto bytes = encode_values(std::vector<float>{258.0f}, ValueType::UInt16, ByteOrder::Big,
-                                     in_file("x"));
+    const auto bytes =
+        encode_values(std::vector<float>{258.0f}, ValueType::UInt16, ByteOrder::Big, in_file("x"));
     EXPECT_EQ(bytes, (std::vector<std::byte>{std::byte(1), std::byte(2)}));
-    const auto little = encode_values(std::vector<float>{1.0f}, ValueType::Float32,
-                                      ByteOrder::Little, in_file("x"));
-    EXPECT_EQ(little, (std::vector<std::byte>{std::byte(0), std::byte(0), std::byte(0x80),
-                                              std::byte(0x3f)}));
+    const auto little =
+        encode_values(std::vector<float>{1.0f}, ValueType::Float32, ByteOrder::Little, in_file("x"));
+    EXPECT_EQ(little, (std::vector<std::byte>{std::byte(0), std::byte(0), std::byte(0x80), std::byte(0x3f)}));
 }
 
 TEST(VolumeCodec, IntegerTypesRefuseValuesTheyCannotHold) {
     testing::expect_input_error(
-        [] { encode_values(std::vector<float>{1.0f, 256.0f}, ValueType::UInt8, ByteOrder::Little,
-                           in_file("out.vti")); },
+        [] {
+            encode_values(std::vector<float>{1.0f, 256.0f}, ValueType::UInt8, ByteOrder::Little,
+                          in_file("out.vti"));
+        },
         {"out.vti", "256", "index 1", "u8", "[0, 255]"});
     testing::expect_input_error(
-        [] { encode_values(std::vector<float>{0.5f}, ValueType::Int16, ByteOrder::Little,
-                           in_file("out.vti")); },
+        [] {
+            encode_values(std::vector<float>{0.5f}, ValueType::Int16, ByteOrder::Little, in_file("out.vti"));
+        },
         {"0.5", "i16"});
     testing::expect_input_error(
-        [] { encode_values(std::vector<float>{std::nanf("")}, ValueType::Int32, ByteOrder::Little,
-                           in_file("out.vti")); },
+        [] {
+            encode_values(std::vector<float>{std::nanf("")}, ValueType::Int32, ByteOrder::Little,
+                          in_file("out.vti"));
+        },
         {"nan", "i32"});
-    const auto nan = encode_values(std::vector<float>{std::nanf("")}, ValueType::Float64,
-                                   ByteOrder::Big, in_file("x"));
+    const auto nan =
+        encode_values(std::vector<float>{std::nanf("")}, ValueType::Float64, ByteOrder::Big, in_file("x"));
     EXPECT_TRUE(std::isnan(decode_as_float(nan, ValueType::Float64, ByteOrder::Big)[0]));
 }
 

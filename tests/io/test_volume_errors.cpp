@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "io/volume_file.h"
 #include "io/volume/volume_test_support.h"
+#include "io/volume_file.h"
 
 namespace hexray {
 namespace {
@@ -31,32 +31,43 @@ TEST(VtkLegacyErrors, HeaderProblemsNameTheLine) {
                         {":5", "-3", "a whole number >= 1"});
     expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 x 1\n",
                         {":5", "'x'", "an integer"});
-    expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
-                                      "SPACING 1 0 1\n", {":6", "positive"});
-    expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
-                                      "POINT_DATA 7\n", {":6", "POINT_DATA 7", "8 points"});
-    expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
-                                      "POINT_DATA 2\nSCALARS s long_double\n", {":7", "long_double"});
-    expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
-                                      "POINT_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n1\n",
+    expect_legacy_error(kLegacyHead +
+                            "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
+                            "SPACING 1 0 1\n",
+                        {":6", "positive"});
+    expect_legacy_error(kLegacyHead +
+                            "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
+                            "POINT_DATA 7\n",
+                        {":6", "POINT_DATA 7", "8 points"});
+    expect_legacy_error(kLegacyHead +
+                            "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
+                            "POINT_DATA 2\nSCALARS s long_double\n",
+                        {":7", "long_double"});
+    expect_legacy_error(kLegacyHead +
+                            "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
+                            "POINT_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n1\n",
                         {"1 of 2", "more numbers"});
-    expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
-                                      "POINT_DATA 2\nSCALARS s float\n1 oops\n",
+    expect_legacy_error(kLegacyHead +
+                            "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
+                            "POINT_DATA 2\nSCALARS s float\n1 oops\n",
                         {":8", "'oops'", "a decimal number"});
-    expect_legacy_error(kLegacyHead + "DATASET RECTILINEAR_GRID\nDIMENSIONS 2 1 1\n"
-                                      "X_COORDINATES 2 float\n1 0\nY_COORDINATES 1 float\n0\n"
-                                      "Z_COORDINATES 1 float\n0\nPOINT_DATA 2\nSCALARS s float\n1 2\n",
+    expect_legacy_error(kLegacyHead +
+                            "DATASET RECTILINEAR_GRID\nDIMENSIONS 2 1 1\n"
+                            "X_COORDINATES 2 float\n1 0\nY_COORDINATES 1 float\n0\n"
+                            "Z_COORDINATES 1 float\n0\nPOINT_DATA 2\nSCALARS s float\n1 2\n",
                         {"x coordinates", "strictly increase"});
 }
 
 TEST(VtkLegacyErrors, AbsurdBinarySizesAreRefusedBeforeAllocating) {
     // 2^19 cubed nodes: the header promises far more than the file holds.
-    expect_legacy_error("# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\n"
-                        "DIMENSIONS 524288 524288 524288\nPOINT_DATA 144115188075855872\n"
-                        "SCALARS s float\nLOOKUP_TABLE default\n\x01\x02",
-                        {"byte 161", "needs", "bytes but only 2 remain"});
-    expect_legacy_error(kLegacyHead + "DATASET STRUCTURED_POINTS\n"
-                                      "DIMENSIONS 4294967296 4294967296 4294967296\n",
+    expect_legacy_error(
+        "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\n"
+        "DIMENSIONS 524288 524288 524288\nPOINT_DATA 144115188075855872\n"
+        "SCALARS s float\nLOOKUP_TABLE default\n\x01\x02",
+        {"byte 161", "needs", "bytes but only 2 remain"});
+    expect_legacy_error(kLegacyHead +
+                            "DATASET STRUCTURED_POINTS\n"
+                            "DIMENSIONS 4294967296 4294967296 4294967296\n",
                         {":5", "absurd"});
 }
 
@@ -82,21 +93,26 @@ TEST(VtkXmlErrors, StructureProblemsNameTheLineAndTheExpectation) {
                      {":3", "-1", "a whole number >= 1"});
     expect_xml_error(kVtiHead + "<ImageData WholeExtent=\"0 1 0 0 0 0\">\n</ImageData></VTKFile>",
                      {":3", "0 pieces", "exactly one Piece"});
-    const std::string piece = "<ImageData WholeExtent=\"0 1 0 0 0 0\">\n<Piece Extent=\"0 1 0 0 0 0\">\n"
-                              "<PointData>\n";
-    expect_xml_error(kVtiHead + piece + "<DataArray type=\"Int64\" Name=\"a\" format=\"ascii\">1 2"
-                                        "</DataArray>\n</PointData></Piece></ImageData></VTKFile>",
+    const std::string piece =
+        "<ImageData WholeExtent=\"0 1 0 0 0 0\">\n<Piece Extent=\"0 1 0 0 0 0\">\n"
+        "<PointData>\n";
+    expect_xml_error(kVtiHead + piece +
+                         "<DataArray type=\"Int64\" Name=\"a\" format=\"ascii\">1 2"
+                         "</DataArray>\n</PointData></Piece></ImageData></VTKFile>",
                      {":6", "Int64", "Float32"});
-    expect_xml_error(kVtiHead + piece + "<DataArray type=\"Float32\" Name=\"a\" format=\"ascii\">1"
-                                        "</DataArray>\n</PointData></Piece></ImageData></VTKFile>",
+    expect_xml_error(kVtiHead + piece +
+                         "<DataArray type=\"Float32\" Name=\"a\" format=\"ascii\">1"
+                         "</DataArray>\n</PointData></Piece></ImageData></VTKFile>",
                      {":6", "1 values", "2"});
     // Base64 of a UInt32 header claiming 12 bytes, for 2 floats (8 bytes).
-    expect_xml_error(kVtiHead + piece + "<DataArray type=\"Float32\" Name=\"a\" format=\"binary\">"
-                                        "DAAAAA==AAAAAAAAAAA=</DataArray>\n</PointData></Piece>"
-                                        "</ImageData></VTKFile>",
+    expect_xml_error(kVtiHead + piece +
+                         "<DataArray type=\"Float32\" Name=\"a\" format=\"binary\">"
+                         "DAAAAA==AAAAAAAAAAA=</DataArray>\n</PointData></Piece>"
+                         "</ImageData></VTKFile>",
                      {":6", "12 bytes", "8 bytes"});
-    expect_xml_error(kVtiHead + piece + "<DataArray type=\"Float32\" Name=\"a\" format=\"binary\">"
-                                        "@@@@</DataArray>\n</PointData></Piece></ImageData></VTKFile>",
+    expect_xml_error(kVtiHead + piece +
+                         "<DataArray type=\"Float32\" Name=\"a\" format=\"binary\">"
+                         "@@@@</DataArray>\n</PointData></Piece></ImageData></VTKFile>",
                      {":6", "base64"});
 }
 
@@ -104,9 +120,10 @@ TEST(VtkXmlErrors, AppendedOffsetsAndBlockSizesAreChecked) {
     const std::string head = kVtiHead +
                              "<ImageData WholeExtent=\"0 1 0 0 0 0\">\n<Piece Extent=\"0 1 0 0 0 0\">\n"
                              "<PointData>\n";
-    expect_xml_error(head + "<DataArray type=\"Float32\" Name=\"a\" format=\"appended\" offset=\"99\"/>\n"
-                            "</PointData></Piece></ImageData>\n<AppendedData encoding=\"raw\">_"
-                            "\x08\0\0\0abcdefgh</AppendedData></VTKFile>",
+    expect_xml_error(head +
+                         "<DataArray type=\"Float32\" Name=\"a\" format=\"appended\" offset=\"99\"/>\n"
+                         "</PointData></Piece></ImageData>\n<AppendedData encoding=\"raw\">_"
+                         "\x08\0\0\0abcdefgh</AppendedData></VTKFile>",
                      {":6", "offset 99", "outside"});
     std::string appended = head +
                            "<DataArray type=\"Float32\" Name=\"a\" format=\"appended\" offset=\"0\"/>\n"
@@ -136,15 +153,18 @@ TEST(NrrdErrors, HeaderProblemsNameTheLine) {
                       {"no 'endian'", "little or big"});
     expect_nrrd_error("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\n\n",
                       {":5", "bzip2", "raw, gzip or text"});
-    expect_nrrd_error("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
-                      "space directions: (0,1,0) (1,0,0) (0,0,1)\n\n",
-                      {":6", "rotated", "diagonal"});
+    expect_nrrd_error(
+        "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+        "space directions: (0,1,0) (1,0,0) (0,0,1)\n\n",
+        {":6", "rotated", "diagonal"});
     expect_nrrd_error("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\nabc",
                       {"byte 62", "needs 8 bytes", "3 remain"});
     expect_nrrd_error("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: gzip\n\nabc",
                       {"byte 63", "compressed data is corrupt"});
-    expect_nrrd_error("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
-                      "data file: missing.raw\n", {":6", "missing.raw", "does not exist"});
+    expect_nrrd_error(
+        "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+        "data file: missing.raw\n",
+        {":6", "missing.raw", "does not exist"});
     expect_nrrd_error("NRRD0004\ntype uint8\n", {":2", "field: value"});
 }
 
@@ -176,12 +196,15 @@ TEST(VolumeFileErrors, WritersRefuseWhatTheFormatCannotHoldAndLeaveNoFile) {
     grid.set_valid(0, false);
     VolumeWriteOptions shorts;
     shorts.value_type = ValueType::Int16;
-    expect_input_error([&] { write_volume(temp_path("refused.nrrd"), testing::sample_uniform_grid(ValueType::Int16), [] {
-                           VolumeWriteOptions o;
-                           o.fields = {"nope"};
-                           return o;
-                       }()); },
-                       {"refused.nrrd", "'nope'", "'density'"});
+    expect_input_error(
+        [&] {
+            write_volume(temp_path("refused.nrrd"), testing::sample_uniform_grid(ValueType::Int16), [] {
+                VolumeWriteOptions o;
+                o.fields = {"nope"};
+                return o;
+            }());
+        },
+        {"refused.nrrd", "'nope'", "'density'"});
     auto with_empty = testing::sample_uniform_grid(ValueType::Int16);
     with_empty.set_valid(0, false);
     expect_input_error([&] { write_volume(temp_path("refused.nrrd"), with_empty, shorts); },

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "io/volume_file.h"
 #include "io/volume/volume_test_support.h"
+#include "io/volume_file.h"
 
 namespace hexray {
 namespace {
@@ -27,9 +27,9 @@ struct WriteCase {
 };
 
 std::string describe(const WriteCase& c, ValueType type, ByteOrder order) {
-    return c.extension + " encoding " + std::to_string(int(c.encoding)) + " " +
-           value_type_name(type) + (order == ByteOrder::Big ? " big" : " little") +
-           (c.compress ? " zlib" : "") + (c.header == VtkHeaderType::UInt32 ? " u32hdr" : "");
+    return c.extension + " encoding " + std::to_string(int(c.encoding)) + " " + value_type_name(type) +
+           (order == ByteOrder::Big ? " big" : " little") + (c.compress ? " zlib" : "") +
+           (c.header == VtkHeaderType::UInt32 ? " u32hdr" : "");
 }
 
 const std::vector<ByteOrder> kBothOrders = {ByteOrder::Little, ByteOrder::Big};

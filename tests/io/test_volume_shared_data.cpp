@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <numeric>
 
-#include "io/volume_file.h"
 #include "io/volume/volume_test_support.h"
+#include "io/volume_file.h"
 
 namespace hexray {
 namespace {

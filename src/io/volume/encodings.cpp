@@ -1,13 +1,13 @@
 #include "io/volume/encodings.h"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cctype>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
-
-#include <zlib.h>
 
 namespace hexray {
 
@@ -93,8 +93,8 @@ std::optional<std::vector<std::byte>> base64_decode(std::string_view text) {
 std::vector<std::byte> compress_bytes(std::span<const std::byte> bytes, ZlibWrapper wrapper) {
     z_stream stream{};
     const int window_bits = wrapper == ZlibWrapper::Gzip ? 15 + 16 : 15;
-    if (deflateInit2(&stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, window_bits, 8,
-                     Z_DEFAULT_STRATEGY) != Z_OK) {
+    if (deflateInit2(&stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY) !=
+        Z_OK) {
         throw std::runtime_error("zlib: deflateInit2 failed");
     }
     std::vector<std::byte> out(deflateBound(&stream, uLong(bytes.size())) + 64);

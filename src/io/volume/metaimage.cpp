@@ -15,9 +15,8 @@ struct MetaTypeName {
     ValueType type;
 };
 constexpr MetaTypeName kMetaTypeNames[] = {
-    {"MET_UCHAR", ValueType::UInt8},   {"MET_CHAR", ValueType::Int8},
-    {"MET_USHORT", ValueType::UInt16}, {"MET_SHORT", ValueType::Int16},
-    {"MET_INT", ValueType::Int32},     {"MET_UINT", ValueType::UInt32},
+    {"MET_UCHAR", ValueType::UInt8},   {"MET_CHAR", ValueType::Int8},      {"MET_USHORT", ValueType::UInt16},
+    {"MET_SHORT", ValueType::Int16},   {"MET_INT", ValueType::Int32},      {"MET_UINT", ValueType::UInt32},
     {"MET_FLOAT", ValueType::Float32}, {"MET_DOUBLE", ValueType::Float64},
 };
 
@@ -38,8 +37,7 @@ struct MetaHeader {
     }
     const MetaValue& require(const std::string& key, std::string_view expected) const {
         if (const auto* v = find(key)) return *v;
-        throw InputError(at_line(file, end_line), "the header has no " + key + " key",
-                         std::string(expected));
+        throw InputError(at_line(file, end_line), "the header has no " + key + " key", std::string(expected));
     }
     SourceLocation at(const MetaValue& v) const { return at_line(file, v.line); }
     bool flag(const std::string& key) const {
@@ -86,8 +84,7 @@ ValueType meta_type(const MetaHeader& header) {
 }
 
 // Values for the first `dims` axes, the rest padded with `fill`.
-std::vector<double> axis_values(const MetaHeader& header, const MetaValue& v, int dims,
-                                double fill) {
+std::vector<double> axis_values(const MetaHeader& header, const MetaValue& v, int dims, double fill) {
     const auto words = split_words(v.value);
     if (words.size() < std::size_t(dims)) {
         throw InputError(header.at(v), "too few numbers", std::to_string(dims) + ", one per axis");
@@ -126,8 +123,7 @@ void check_no_rotation(const MetaHeader& header) {
     }
 }
 
-std::array<std::vector<double>, 3> meta_planes(const MetaHeader& header, const NodeCounts& n,
-                                               int dims) {
+std::array<std::vector<double>, 3> meta_planes(const MetaHeader& header, const NodeCounts& n, int dims) {
     check_no_rotation(header);
     std::vector<double> origin(3, 0.0), spacing(3, 1.0);
     for (const char* key : {"offset", "origin", "position"}) {
@@ -140,16 +136,16 @@ std::array<std::vector<double>, 3> meta_planes(const MetaHeader& header, const N
     std::array<std::vector<double>, 3> planes;
     for (int axis = 0; axis < 3; ++axis) {
         if (!(spacing[axis] > 0.0)) {
-            throw InputError(at_line(header.file, header.end_line),
-                             "ElementSpacing must be positive", "steps > 0");
+            throw InputError(at_line(header.file, header.end_line), "ElementSpacing must be positive",
+                             "steps > 0");
         }
         planes[axis] = uniform_planes(n.n[axis], origin[axis], spacing[axis]);
     }
     return planes;
 }
 
-std::string meta_stored_data(const MetaHeader& header, std::string_view text,
-                             std::uint64_t raw_size, bool compressed) {
+std::string meta_stored_data(const MetaHeader& header, std::string_view text, std::uint64_t raw_size,
+                             bool compressed) {
     const auto& file = header.require("elementdatafile", "ElementDataFile = LOCAL or a file name");
     std::int64_t skip = 0;
     if (const auto* v = header.find("headersize")) {
@@ -198,9 +194,8 @@ RectilinearGrid read_metaimage(const std::filesystem::path& path) {
                                               : BlockEncoding::Text;
     std::vector<VolumeArray> arrays;
     arrays.push_back({std::string(kDefaultFieldName),
-                      decode_block(stored, counts.node_count, type,
-                                   msb ? ByteOrder::Big : ByteOrder::Little, encoding,
-                                   header.at(header.require("elementdatafile", "")))});
+                      decode_block(stored, counts.node_count, type, msb ? ByteOrder::Big : ByteOrder::Little,
+                                   encoding, header.at(header.require("elementdatafile", "")))});
     return assemble_grid(std::move(planes), std::move(arrays), in_file(path));
 }
 

@@ -19,20 +19,34 @@ struct NrrdTypeName {
 };
 // The first name of each type is the one we write.
 constexpr NrrdTypeName kNrrdTypeNames[] = {
-    {"uint8", ValueType::UInt8},       {"uchar", ValueType::UInt8},
-    {"unsigned char", ValueType::UInt8}, {"uint8_t", ValueType::UInt8},
-    {"int8", ValueType::Int8},         {"signed char", ValueType::Int8},
-    {"int8_t", ValueType::Int8},       {"uint16", ValueType::UInt16},
-    {"ushort", ValueType::UInt16},     {"unsigned short", ValueType::UInt16},
-    {"unsigned short int", ValueType::UInt16}, {"uint16_t", ValueType::UInt16},
-    {"int16", ValueType::Int16},       {"short", ValueType::Int16},
-    {"short int", ValueType::Int16},   {"signed short", ValueType::Int16},
-    {"signed short int", ValueType::Int16}, {"int16_t", ValueType::Int16},
-    {"int32", ValueType::Int32},       {"int", ValueType::Int32},
-    {"signed int", ValueType::Int32},  {"int32_t", ValueType::Int32},
-    {"uint32", ValueType::UInt32},     {"uint", ValueType::UInt32},
-    {"unsigned int", ValueType::UInt32}, {"uint32_t", ValueType::UInt32},
-    {"float", ValueType::Float32},     {"double", ValueType::Float64},
+    {"uint8", ValueType::UInt8},
+    {"uchar", ValueType::UInt8},
+    {"unsigned char", ValueType::UInt8},
+    {"uint8_t", ValueType::UInt8},
+    {"int8", ValueType::Int8},
+    {"signed char", ValueType::Int8},
+    {"int8_t", ValueType::Int8},
+    {"uint16", ValueType::UInt16},
+    {"ushort", ValueType::UInt16},
+    {"unsigned short", ValueType::UInt16},
+    {"unsigned short int", ValueType::UInt16},
+    {"uint16_t", ValueType::UInt16},
+    {"int16", ValueType::Int16},
+    {"short", ValueType::Int16},
+    {"short int", ValueType::Int16},
+    {"signed short", ValueType::Int16},
+    {"signed short int", ValueType::Int16},
+    {"int16_t", ValueType::Int16},
+    {"int32", ValueType::Int32},
+    {"int", ValueType::Int32},
+    {"signed int", ValueType::Int32},
+    {"int32_t", ValueType::Int32},
+    {"uint32", ValueType::UInt32},
+    {"uint", ValueType::UInt32},
+    {"unsigned int", ValueType::UInt32},
+    {"uint32_t", ValueType::UInt32},
+    {"float", ValueType::Float32},
+    {"double", ValueType::Float64},
 };
 
 // A header field's value and the line it was on.
@@ -104,8 +118,8 @@ NodeCounts nrrd_sizes(const NrrdHeader& header, int& dims) {
     const auto& sizes = header.require("sizes", "sizes: nx ny nz");
     auto words = split_words(sizes.value);
     if (words.size() != std::size_t(d)) {
-        throw InputError(header.at(sizes), "sizes has " + std::to_string(words.size()) +
-                                               " numbers", std::to_string(d) + ", one per axis");
+        throw InputError(header.at(sizes), "sizes has " + std::to_string(words.size()) + " numbers",
+                         std::to_string(d) + ", one per axis");
     }
     while (words.size() < 3) words.push_back("1");
     dims = int(d);
@@ -119,7 +133,8 @@ std::vector<double> parse_vector(std::string_view text, const SourceLocation& wh
         throw InputError(where, "'" + std::string(text) + "' is not a vector", "(x,y,z)");
     }
     std::string inner(text.substr(1, text.size() - 2));
-    for (char& c : inner) if (c == ',') c = ' ';
+    for (char& c : inner)
+        if (c == ',') c = ' ';
     return parse_reals(split_words(inner), where, "vector component");
 }
 
@@ -144,8 +159,8 @@ NrrdGeometry space_geometry(const NrrdHeader& header, const HeaderField& directi
     NrrdGeometry geometry;
     const auto vectors = split_vectors(directions.value);
     if (vectors.size() != std::size_t(dims)) {
-        throw InputError(header.at(directions), "space directions has " +
-                                                    std::to_string(vectors.size()) + " entries",
+        throw InputError(header.at(directions),
+                         "space directions has " + std::to_string(vectors.size()) + " entries",
                          "one (x,y,z) vector per axis");
     }
     for (int axis = 0; axis < dims; ++axis) {
@@ -191,11 +206,10 @@ NrrdGeometry per_axis_geometry(const NrrdHeader& header, int dims) {
     return geometry;
 }
 
-std::array<std::vector<double>, 3> nrrd_planes(const NrrdHeader& header, const NodeCounts& n,
-                                               int dims) {
+std::array<std::vector<double>, 3> nrrd_planes(const NrrdHeader& header, const NodeCounts& n, int dims) {
     const auto* directions = header.find("space directions");
-    const NrrdGeometry g = directions ? space_geometry(header, *directions, dims)
-                                      : per_axis_geometry(header, dims);
+    const NrrdGeometry g =
+        directions ? space_geometry(header, *directions, dims) : per_axis_geometry(header, dims);
     std::array<std::vector<double>, 3> planes;
     for (int axis = 0; axis < 3; ++axis) {
         if (!(g.spacing[axis] > 0.0)) {
@@ -213,8 +227,7 @@ BlockEncoding nrrd_encoding(const NrrdHeader& header) {
     if (e == "raw") return BlockEncoding::Raw;
     if (e == "gzip" || e == "gz") return BlockEncoding::Compressed;
     if (e == "text" || e == "txt" || e == "ascii") return BlockEncoding::Text;
-    throw InputError(header.at(f), "unsupported encoding '" + f.value + "'",
-                     "raw, gzip or text");
+    throw InputError(header.at(f), "unsupported encoding '" + f.value + "'", "raw, gzip or text");
 }
 
 ByteOrder nrrd_byte_order(const NrrdHeader& header, ValueType type, BlockEncoding encoding) {
@@ -227,8 +240,8 @@ ByteOrder nrrd_byte_order(const NrrdHeader& header, ValueType type, BlockEncodin
         return native_byte_order();
     }
     const std::string e = to_lower(f->value);
-    if (e != "little" && e != "big") throw InputError(header.at(*f), "endian '" + f->value + "'",
-                                                      "little or big");
+    if (e != "little" && e != "big")
+        throw InputError(header.at(*f), "endian '" + f->value + "'", "little or big");
     return e == "big" ? ByteOrder::Big : ByteOrder::Little;
 }
 
@@ -245,23 +258,20 @@ std::int64_t skip_field(const NrrdHeader& header, const char* key, std::int64_t 
 
 // The stored data, after the header or in the detached file, less the lines
 // and bytes the header says to skip ("byte skip: -1": the data ends the file).
-std::string nrrd_stored_data(const NrrdHeader& header, std::string_view text,
-                             std::uint64_t raw_size, BlockEncoding encoding) {
+std::string nrrd_stored_data(const NrrdHeader& header, std::string_view text, std::uint64_t raw_size,
+                             BlockEncoding encoding) {
     const std::int64_t line_skip = skip_field(header, "line skip", 0);
-    const std::int64_t byte_skip =
-        skip_field(header, "byte skip", encoding == BlockEncoding::Raw ? -1 : 0);
+    const std::int64_t byte_skip = skip_field(header, "byte skip", encoding == BlockEncoding::Raw ? -1 : 0);
     if (byte_skip != 0 && encoding == BlockEncoding::Compressed) {
-        throw InputError(header.at(*header.find("byte skip")),
-                         "byte skip with gzip data is not supported", "byte skip: 0");
+        throw InputError(header.at(*header.find("byte skip")), "byte skip with gzip data is not supported",
+                         "byte skip: 0");
     }
-    const auto* data_file = header.find("data file") ? header.find("data file")
-                                                     : header.find("datafile");
+    const auto* data_file = header.find("data file") ? header.find("data file") : header.find("datafile");
     std::string stored;
     SourceLocation where = at_byte(header.file, header.data_offset);
     if (data_file) {
         if (data_file->value.find(' ') != std::string::npos || data_file->value.rfind("LIST", 0) == 0) {
-            throw InputError(header.at(*data_file), "multi-file data is not supported",
-                             "one data file name");
+            throw InputError(header.at(*data_file), "multi-file data is not supported", "one data file name");
         }
         where = header.at(*data_file);
         stored = read_data_file(header.file.parent_path() / data_file->value, 0, 0, where);
@@ -296,8 +306,7 @@ RectilinearGrid read_nrrd(const std::filesystem::path& path) {
     const bool detached = header.find("data file") || header.find("datafile");
     const SourceLocation data_where = detached ? in_file(path) : at_byte(path, header.data_offset);
     std::vector<VolumeArray> arrays;
-    arrays.push_back({content && !content->value.empty() ? content->value
-                                                         : std::string(kDefaultFieldName),
+    arrays.push_back({content && !content->value.empty() ? content->value : std::string(kDefaultFieldName),
                       decode_block(stored, counts.node_count, type, order, encoding, data_where)});
     return assemble_grid(std::move(planes), std::move(arrays), in_file(path));
 }
@@ -315,16 +324,15 @@ std::string_view nrrd_type_name(ValueType type) {
     return "float";
 }
 
-VolumeWriteOptions single_field_options(const RectilinearGrid& grid,
-                                        const VolumeWriteOptions& options,
+VolumeWriteOptions single_field_options(const RectilinearGrid& grid, const VolumeWriteOptions& options,
                                         const SourceLocation& target) {
     if (options.encoding == VolumeEncoding::Appended || options.compress) {
-        throw InputError(target, "NRRD has no appended data or zlib blocks",
-                         "encoding raw, gzip or ascii");
+        throw InputError(target, "NRRD has no appended data or zlib blocks", "encoding raw, gzip or ascii");
     }
     if (options.fields.size() > 1) {
-        throw InputError(target, "NRRD holds one field, " + std::to_string(options.fields.size()) +
-                                     " were asked for", "a single field");
+        throw InputError(target,
+                         "NRRD holds one field, " + std::to_string(options.fields.size()) + " were asked for",
+                         "a single field");
     }
     VolumeWriteOptions single = options;
     if (single.fields.empty() && !grid.fields().empty()) single.fields = {grid.fields()[0].name};
@@ -343,10 +351,9 @@ std::string nrrd_header_text(const RectilinearGrid& grid, const OutputArray& arr
     std::string h = "NRRD0004\n# written by hexray\n";
     h += "type: " + std::string(nrrd_type_name(array.type)) + "\ndimension: 3\n";
     h += "space dimension: 3\n";
-    h += "sizes: " + std::to_string(d.nx) + " " + std::to_string(d.ny) + " " +
-         std::to_string(d.nz) + "\n";
-    h += "space directions: (" + r(spacing.x) + ",0,0) (0," + r(spacing.y) + ",0) (0,0," +
-         r(spacing.z) + ")\n";
+    h += "sizes: " + std::to_string(d.nx) + " " + std::to_string(d.ny) + " " + std::to_string(d.nz) + "\n";
+    h += "space directions: (" + r(spacing.x) + ",0,0) (0," + r(spacing.y) + ",0) (0,0," + r(spacing.z) +
+         ")\n";
     h += "kinds: domain domain domain\n";
     if (value_size(array.type) > 1) {
         const ByteOrder order = options.byte_order.value_or(native_byte_order());
@@ -390,8 +397,7 @@ void write_nrrd(const std::filesystem::path& path, const RectilinearGrid& grid,
     const std::string suffix = single.encoding == VolumeEncoding::Gzip    ? ".raw.gz"
                                : single.encoding == VolumeEncoding::Ascii ? ".txt"
                                                                           : ".raw";
-    const std::filesystem::path data_path =
-        path.parent_path() / (path.stem().string() + suffix);
+    const std::filesystem::path data_path = path.parent_path() / (path.stem().string() + suffix);
     header += "data file: " + data_path.filename().string() + "\n";
     save_file(data_path, {data});
     save_file(path, {header});

@@ -93,8 +93,8 @@ void TextCursor::advance(std::size_t bytes) {
     // Binary data may hold '\n' bytes; counting them keeps later line numbers
     // the ones a pager or `sed -n` shows.
     const std::size_t end = std::min(text_.size(), pos_ + bytes);
-    current_line_ += std::size_t(std::count(text_.begin() + std::ptrdiff_t(pos_),
-                                            text_.begin() + std::ptrdiff_t(end), '\n'));
+    current_line_ += std::size_t(
+        std::count(text_.begin() + std::ptrdiff_t(pos_), text_.begin() + std::ptrdiff_t(end), '\n'));
     pos_ = end;
 }
 
@@ -123,8 +123,7 @@ std::string to_lower(std::string_view s) {
     return out;
 }
 
-std::int64_t parse_integer(std::string_view token, const SourceLocation& where,
-                           std::string_view what) {
+std::int64_t parse_integer(std::string_view token, const SourceLocation& where, std::string_view what) {
     std::int64_t value = 0;
     if (!token.empty() && token.front() == '+') token.remove_prefix(1);
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
@@ -141,30 +140,30 @@ double parse_real(std::string_view token, const SourceLocation& where, std::stri
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     // Out-of-range numbers (denormals, 1e999) are reported as errc::result_out_of_range:
     // those are numbers, not garbage, so only a token that is not wholly a number fails.
-    if ((ec != std::errc() && ec != std::errc::result_out_of_range) ||
-        end != token.data() + token.size() || token.empty()) {
+    if ((ec != std::errc() && ec != std::errc::result_out_of_range) || end != token.data() + token.size() ||
+        token.empty()) {
         throw InputError(where, std::string(what) + " " + quoted(token) + " is not a number",
                          "a decimal number");
     }
     return value;
 }
 
-std::vector<double> parse_reals(const std::vector<std::string_view>& tokens,
-                                const SourceLocation& where, std::string_view what) {
+std::vector<double> parse_reals(const std::vector<std::string_view>& tokens, const SourceLocation& where,
+                                std::string_view what) {
     std::vector<double> values;
     values.reserve(tokens.size());
     for (auto token : tokens) values.push_back(parse_real(token, where, what));
     return values;
 }
 
-NodeCounts check_node_counts(const std::int64_t (&n)[3], const SourceLocation& where,
-                             std::string_view what) {
+NodeCounts check_node_counts(const std::int64_t (&n)[3], const SourceLocation& where, std::string_view what) {
     NodeCounts counts{};
     counts.node_count = 1;
     for (int axis = 0; axis < 3; ++axis) {
         if (n[axis] < 1) {
-            throw InputError(where, std::string(what) + " " + std::to_string(n[axis]) +
-                                        " is not a node count", "a whole number >= 1");
+            throw InputError(where,
+                             std::string(what) + " " + std::to_string(n[axis]) + " is not a node count",
+                             "a whole number >= 1");
         }
         if (std::uint64_t(n[axis]) > (std::uint64_t(1) << 60) / counts.node_count) {
             throw InputError(where, std::string(what) + " multiply to an absurd node count",
@@ -176,11 +175,11 @@ NodeCounts check_node_counts(const std::int64_t (&n)[3], const SourceLocation& w
     return counts;
 }
 
-NodeCounts parse_node_counts(const std::vector<std::string_view>& tokens,
-                             const SourceLocation& where, std::string_view what) {
+NodeCounts parse_node_counts(const std::vector<std::string_view>& tokens, const SourceLocation& where,
+                             std::string_view what) {
     if (tokens.size() != 3) {
-        throw InputError(where, std::string(what) + " has " + std::to_string(tokens.size()) +
-                                    " numbers", "3 node counts");
+        throw InputError(where, std::string(what) + " has " + std::to_string(tokens.size()) + " numbers",
+                         "3 node counts");
     }
     std::int64_t n[3];
     for (int axis = 0; axis < 3; ++axis) n[axis] = parse_integer(tokens[axis], where, what);
@@ -198,9 +197,9 @@ std::string format_values(const std::vector<float>& values, bool as_integers, st
     out.reserve(values.size() * 8);
     char buffer[64];
     for (std::size_t i = 0; i < values.size(); ++i) {
-        const auto result =
-            as_integers ? std::to_chars(buffer, buffer + sizeof buffer, std::int64_t(values[i]))
-                        : std::to_chars(buffer, buffer + sizeof buffer, values[i]);
+        const auto result = as_integers
+                                ? std::to_chars(buffer, buffer + sizeof buffer, std::int64_t(values[i]))
+                                : std::to_chars(buffer, buffer + sizeof buffer, values[i]);
         out.append(buffer, result.ptr);
         out += (i + 1) % per_line == 0 || i + 1 == values.size() ? '\n' : ' ';
     }
@@ -210,8 +209,9 @@ std::string format_values(const std::vector<float>& values, bool as_integers, st
 void require_bytes(std::uint64_t needed, std::uint64_t available, const SourceLocation& where,
                    std::string_view what) {
     if (needed > available) {
-        throw InputError(where, std::string(what) + " needs " + std::to_string(needed) +
-                                    " bytes but only " + std::to_string(available) + " remain",
+        throw InputError(where,
+                         std::string(what) + " needs " + std::to_string(needed) + " bytes but only " +
+                             std::to_string(available) + " remain",
                          "a file as long as its header promises");
     }
 }

@@ -27,8 +27,7 @@ SourceLocation in_file(const std::filesystem::path& file);
 /// follow the header, so it never looks past what it is asked for.
 class TextCursor {
 public:
-    TextCursor(std::string_view text, std::filesystem::path file)
-        : text_(text), file_(std::move(file)) {}
+    TextCursor(std::string_view text, std::filesystem::path file) : text_(text), file_(std::move(file)) {}
 
     bool at_end() const { return pos_ >= text_.size(); }
     /// The next line without its "\n" or "\r\n"; nullopt at the end.
@@ -67,11 +66,10 @@ std::vector<std::string_view> split_words(std::string_view s);
 std::string to_lower(std::string_view s);
 
 /// Parse a whole token as a number or throw InputError at `where` naming `what`.
-std::int64_t parse_integer(std::string_view token, const SourceLocation& where,
-                           std::string_view what);
+std::int64_t parse_integer(std::string_view token, const SourceLocation& where, std::string_view what);
 double parse_real(std::string_view token, const SourceLocation& where, std::string_view what);
-std::vector<double> parse_reals(const std::vector<std::string_view>& tokens,
-                                const SourceLocation& where, std::string_view what);
+std::vector<double> parse_reals(const std::vector<std::string_view>& tokens, const SourceLocation& where,
+                                std::string_view what);
 
 /// Three node counts read from a header: each must be a whole number >= 1 and
 /// their product must stay below 2^60, so that times 8 bytes it fits in 64 bits.
@@ -80,10 +78,9 @@ struct NodeCounts {
     std::uint64_t node_count;
 };
 /// The same checks for counts already parsed.
-NodeCounts check_node_counts(const std::int64_t (&n)[3], const SourceLocation& where,
+NodeCounts check_node_counts(const std::int64_t (&n)[3], const SourceLocation& where, std::string_view what);
+NodeCounts parse_node_counts(const std::vector<std::string_view>& tokens, const SourceLocation& where,
                              std::string_view what);
-NodeCounts parse_node_counts(const std::vector<std::string_view>& tokens,
-                             const SourceLocation& where, std::string_view what);
 
 /// Shortest text that reads back as the same double ("0.1", "1e+300", "nan").
 std::string format_real(double value);

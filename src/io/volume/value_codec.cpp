@@ -16,14 +16,22 @@ namespace {
 template <typename F>
 decltype(auto) with_cpp_type(ValueType type, F&& f) {
     switch (type) {
-        case ValueType::UInt8: return f(std::uint8_t{});
-        case ValueType::Int8: return f(std::int8_t{});
-        case ValueType::UInt16: return f(std::uint16_t{});
-        case ValueType::Int16: return f(std::int16_t{});
-        case ValueType::Int32: return f(std::int32_t{});
-        case ValueType::UInt32: return f(std::uint32_t{});
-        case ValueType::Float32: return f(float{});
-        case ValueType::Float64: return f(double{});
+        case ValueType::UInt8:
+            return f(std::uint8_t{});
+        case ValueType::Int8:
+            return f(std::int8_t{});
+        case ValueType::UInt16:
+            return f(std::uint16_t{});
+        case ValueType::Int16:
+            return f(std::int16_t{});
+        case ValueType::Int32:
+            return f(std::int32_t{});
+        case ValueType::UInt32:
+            return f(std::uint32_t{});
+        case ValueType::Float32:
+            return f(float{});
+        case ValueType::Float64:
+            return f(double{});
     }
     throw std::logic_error("value_codec: unknown value type");
 }
@@ -89,10 +97,8 @@ std::vector<std::byte> encode(std::span<const In> values, ValueType type, ByteOr
                 what << "value " << values[i] << " at index " << i << " does not fit type "
                      << value_type_name(type);
                 throw InputError(target, what.str(),
-                                 "whole numbers in [" +
-                                     std::to_string(std::numeric_limits<T>::min()) + ", " +
-                                     std::to_string(std::numeric_limits<T>::max()) +
-                                     "], or a float type");
+                                 "whole numbers in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
+                                     std::to_string(std::numeric_limits<T>::max()) + "], or a float type");
             }
             store<T>(out.data() + i * size, static_cast<T>(values[i]), swap);
         }
@@ -116,25 +122,31 @@ bool is_integer(ValueType type) {
 
 std::string value_type_name(ValueType type) {
     switch (type) {
-        case ValueType::UInt8: return "u8";
-        case ValueType::Int8: return "i8";
-        case ValueType::UInt16: return "u16";
-        case ValueType::Int16: return "i16";
-        case ValueType::Int32: return "i32";
-        case ValueType::UInt32: return "u32";
-        case ValueType::Float32: return "f32";
-        case ValueType::Float64: return "f64";
+        case ValueType::UInt8:
+            return "u8";
+        case ValueType::Int8:
+            return "i8";
+        case ValueType::UInt16:
+            return "u16";
+        case ValueType::Int16:
+            return "i16";
+        case ValueType::Int32:
+            return "i32";
+        case ValueType::UInt32:
+            return "u32";
+        case ValueType::Float32:
+            return "f32";
+        case ValueType::Float64:
+            return "f64";
     }
     return "?";
 }
 
-std::vector<float> decode_as_float(std::span<const std::byte> bytes, ValueType type,
-                                   ByteOrder order) {
+std::vector<float> decode_as_float(std::span<const std::byte> bytes, ValueType type, ByteOrder order) {
     return decode<float>(bytes, type, order);
 }
 
-std::vector<double> decode_as_double(std::span<const std::byte> bytes, ValueType type,
-                                     ByteOrder order) {
+std::vector<double> decode_as_double(std::span<const std::byte> bytes, ValueType type, ByteOrder order) {
     return decode<double>(bytes, type, order);
 }
 
@@ -145,18 +157,17 @@ std::uint64_t decode_unsigned(std::span<const std::byte> bytes, ByteOrder order)
     throw std::invalid_argument("value_codec: an unsigned header is 4 or 8 bytes");
 }
 
-std::vector<std::byte> encode_values(std::span<const float> values, ValueType type,
-                                     ByteOrder order, const SourceLocation& target) {
+std::vector<std::byte> encode_values(std::span<const float> values, ValueType type, ByteOrder order,
+                                     const SourceLocation& target) {
     return encode<float>(values, type, order, target);
 }
 
-std::vector<std::byte> encode_doubles(std::span<const double> values, ValueType type,
-                                      ByteOrder order, const SourceLocation& target) {
+std::vector<std::byte> encode_doubles(std::span<const double> values, ValueType type, ByteOrder order,
+                                      const SourceLocation& target) {
     return encode<double>(values, type, order, target);
 }
 
-void append_unsigned(std::vector<std::byte>& out, std::uint64_t value, std::size_t size,
-                     ByteOrder order) {
+void append_unsigned(std::vector<std::byte>& out, std::uint64_t value, std::size_t size, ByteOrder order) {
     const bool swap = order != native_byte_order();
     const std::size_t at = out.size();
     out.resize(at + size);

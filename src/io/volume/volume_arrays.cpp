@@ -23,8 +23,7 @@ void check_planes(const std::array<std::vector<double>, 3>& planes, const Source
     }
 }
 
-std::vector<const NamedField*> chosen_fields(const RectilinearGrid& grid,
-                                             const VolumeWriteOptions& options,
+std::vector<const NamedField*> chosen_fields(const RectilinearGrid& grid, const VolumeWriteOptions& options,
                                              const SourceLocation& target) {
     std::vector<const NamedField*> chosen;
     if (options.fields.empty()) {
@@ -55,24 +54,23 @@ std::vector<double> uniform_planes(std::size_t count, double origin, double spac
     return planes;
 }
 
-RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes,
-                              std::vector<VolumeArray> arrays, const SourceLocation& where) {
+RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes, std::vector<VolumeArray> arrays,
+                              const SourceLocation& where) {
     check_planes(planes, where);
     RectilinearGrid grid(std::move(planes[0]), std::move(planes[1]), std::move(planes[2]));
     std::vector<std::uint8_t> mask(grid.node_count(), 1);
     for (auto& array : arrays) {
         if (array.values.size() != grid.node_count()) {
-            throw InputError(where, "array '" + array.name + "' has " +
-                                        std::to_string(array.values.size()) + " values",
-                             std::to_string(grid.node_count()) + ", one per node");
+            throw InputError(
+                where, "array '" + array.name + "' has " + std::to_string(array.values.size()) + " values",
+                std::to_string(grid.node_count()) + ", one per node");
         }
         if (array.name == kValidityArrayName) {
             mask = mask_from(array);
             continue;
         }
         if (grid.has_field(array.name)) {
-            throw InputError(where, "two arrays are named '" + array.name + "'",
-                             "one array per name");
+            throw InputError(where, "two arrays are named '" + array.name + "'", "one array per name");
         }
         grid.add_field(array.name, std::move(array.values));
     }
@@ -86,15 +84,13 @@ RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes,
     return grid;
 }
 
-std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid,
-                                            const VolumeWriteOptions& options, bool with_mask,
-                                            const SourceLocation& target) {
+std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid, const VolumeWriteOptions& options,
+                                            bool with_mask, const SourceLocation& target) {
     if (!with_mask && !grid.all_valid() && is_integer(options.value_type)) {
         throw InputError(target, "the grid has empty nodes, which this format can mark only as NaN",
                          "a float value type (f32 or f64)");
     }
-    const float empty_value =
-        is_integer(options.value_type) ? 0.0f : std::numeric_limits<float>::quiet_NaN();
+    const float empty_value = is_integer(options.value_type) ? 0.0f : std::numeric_limits<float>::quiet_NaN();
     std::vector<OutputArray> out;
     for (const NamedField* f : chosen_fields(grid, options, target)) {
         OutputArray array{f->name, options.value_type, f->values};

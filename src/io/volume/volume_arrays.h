@@ -32,8 +32,8 @@ std::vector<double> uniform_planes(std::size_t count, double origin, double spac
 /// Builds the grid from its planes and arrays. An array named `valid` becomes
 /// the mask (non-zero = valid); a NaN in any field marks its node empty. Bad
 /// planes or arrays of the wrong length throw InputError at `where`.
-RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes,
-                              std::vector<VolumeArray> arrays, const SourceLocation& where);
+RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes, std::vector<VolumeArray> arrays,
+                              const SourceLocation& where);
 
 struct OutputArray {
     std::string name;
@@ -45,9 +45,8 @@ struct OutputArray {
 /// (float types) or 0 (integer types), then a u8 `valid` array when any node
 /// is empty and `with_mask`. Throws InputError at `target` for an unknown
 /// field, a field named `valid`, or a grid without fields.
-std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid,
-                                            const VolumeWriteOptions& options, bool with_mask,
-                                            const SourceLocation& target);
+std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid, const VolumeWriteOptions& options,
+                                            bool with_mask, const SourceLocation& target);
 
 /// The grid's spacing, or InputError at `target` saying which format needs it.
 glm::dvec3 require_uniform_spacing(const RectilinearGrid& grid, const SourceLocation& target,

@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cctype>
-#include <string>
 #include <optional>
+#include <string>
 
 #include "io/volume/file_output.h"
 #include "io/volume/text_header.h"
@@ -23,10 +23,10 @@ struct LegacyTypeName {
 };
 // The first name of a type is the one we write.
 constexpr LegacyTypeName kLegacyTypeNames[] = {
-    {"unsigned_char", ValueType::UInt8},   {"char", ValueType::Int8},
-    {"signed_char", ValueType::Int8},      {"unsigned_short", ValueType::UInt16},
-    {"short", ValueType::Int16},           {"unsigned_int", ValueType::UInt32},
-    {"int", ValueType::Int32},             {"float", ValueType::Float32},
+    {"unsigned_char", ValueType::UInt8}, {"char", ValueType::Int8},
+    {"signed_char", ValueType::Int8},    {"unsigned_short", ValueType::UInt16},
+    {"short", ValueType::Int16},         {"unsigned_int", ValueType::UInt32},
+    {"int", ValueType::Int32},           {"float", ValueType::Float32},
     {"double", ValueType::Float64},
 };
 
@@ -80,8 +80,7 @@ enum class Section { Geometry, PointData, CellData };
 
 class LegacyVtkReader {
 public:
-    LegacyVtkReader(std::string_view text, const std::filesystem::path& file)
-        : cursor_(text, file) {}
+    LegacyVtkReader(std::string_view text, const std::filesystem::path& file) : cursor_(text, file) {}
     RectilinearGrid read();
 
 private:
@@ -168,8 +167,9 @@ void LegacyVtkReader::read_preamble() {
 
 std::string LegacyVtkReader::read_geometry() {
     if (to_lower(cursor_.next_token()) != "dataset") {
-        throw InputError(cursor_.here(), "no DATASET keyword", "DATASET STRUCTURED_POINTS or "
-                                                               "DATASET RECTILINEAR_GRID");
+        throw InputError(cursor_.here(), "no DATASET keyword",
+                         "DATASET STRUCTURED_POINTS or "
+                         "DATASET RECTILINEAR_GRID");
     }
     const std::string kind = to_lower(trim(cursor_.rest_of_line()));
     if (kind != "structured_points" && kind != "rectilinear_grid") {
@@ -189,10 +189,8 @@ std::string LegacyVtkReader::read_geometry() {
 
 void LegacyVtkReader::read_geometry_keyword(const std::string& keyword) {
     if (keyword == "dimensions") {
-        dims_ = parse_node_counts(keyword_arguments(3, "DIMENSIONS nx ny nz"), cursor_.here(),
-                                  "DIMENSIONS");
-    } else if (!rectilinear_ && (keyword == "origin" || keyword == "spacing" ||
-                                 keyword == "aspect_ratio")) {
+        dims_ = parse_node_counts(keyword_arguments(3, "DIMENSIONS nx ny nz"), cursor_.here(), "DIMENSIONS");
+    } else if (!rectilinear_ && (keyword == "origin" || keyword == "spacing" || keyword == "aspect_ratio")) {
         const auto v = parse_reals(keyword_arguments(3, "three numbers"), cursor_.here(), keyword);
         if (keyword != "origin" && !(v[0] > 0.0 && v[1] > 0.0 && v[2] > 0.0)) {
             throw InputError(cursor_.here(), "SPACING must be positive", "three numbers > 0");
@@ -209,9 +207,9 @@ void LegacyVtkReader::read_geometry_keyword(const std::string& keyword) {
     } else if (keyword == "metadata") {
         skip_metadata();
     } else {
-        throw InputError(cursor_.here(), "unexpected keyword '" + keyword + "' in the " +
-                                             (rectilinear_ ? "RECTILINEAR_GRID" : "STRUCTURED_POINTS") +
-                                             " geometry",
+        throw InputError(cursor_.here(),
+                         "unexpected keyword '" + keyword + "' in the " +
+                             (rectilinear_ ? "RECTILINEAR_GRID" : "STRUCTURED_POINTS") + " geometry",
                          rectilinear_ ? "DIMENSIONS, X_COORDINATES, Y_COORDINATES, Z_COORDINATES"
                                       : "DIMENSIONS, ORIGIN, SPACING");
     }
@@ -223,11 +221,10 @@ void LegacyVtkReader::read_coordinates(int axis) {
     if (!dims_) throw InputError(where, "coordinates before DIMENSIONS", "DIMENSIONS first");
     const std::int64_t n = parse_integer(args[0], where, "coordinate count");
     if (n < 0 || std::uint64_t(n) != dims_->n[axis]) {
-        throw InputError(where, "coordinate count " + std::to_string(n) +
-                                    " does not match DIMENSIONS", std::to_string(dims_->n[axis]));
+        throw InputError(where, "coordinate count " + std::to_string(n) + " does not match DIMENSIONS",
+                         std::to_string(dims_->n[axis]));
     }
-    coordinates_[axis] =
-        read_values<double>(std::uint64_t(n), legacy_type(args[1], where), "coordinates");
+    coordinates_[axis] = read_values<double>(std::uint64_t(n), legacy_type(args[1], where), "coordinates");
 }
 
 std::uint64_t LegacyVtkReader::read_section_count(std::string_view keyword) {
@@ -284,13 +281,11 @@ void LegacyVtkReader::read_field() {
         const std::int64_t tuples = parse_integer(spec[1], array_where, "numTuples");
         if (components < 1 || tuples < 0 || std::uint64_t(tuples) > (std::uint64_t(1) << 50) ||
             components > 1024) {
-            throw InputError(array_where, "absurd FIELD array size",
-                             "numComponents >= 1 and numTuples >= 0");
+            throw InputError(array_where, "absurd FIELD array size", "numComponents >= 1 and numTuples >= 0");
         }
         auto values = read_values<float>(std::uint64_t(components * tuples),
                                          legacy_type(spec[2], array_where), "FIELD array");
-        if (section_ == Section::PointData && components == 1 &&
-            std::uint64_t(tuples) == section_count_) {
+        if (section_ == Section::PointData && components == 1 && std::uint64_t(tuples) == section_count_) {
             arrays_.push_back({name, std::move(values)});
         }
         TextCursor ahead = cursor_;
@@ -304,8 +299,7 @@ void LegacyVtkReader::read_field() {
 void LegacyVtkReader::skip_tuples(std::uint64_t components_per_tuple) {
     const auto where = cursor_.here();
     const auto args = keyword_arguments(2, "name dataType");
-    read_values<float>(section_count_ * components_per_tuple, legacy_type(args[1], where),
-                       "attribute");
+    read_values<float>(section_count_ * components_per_tuple, legacy_type(args[1], where), "attribute");
 }
 
 // VTK 5.1 files carry METADATA blocks (INFORMATION, COMPONENT_NAMES) ending at a blank line.
@@ -317,13 +311,12 @@ void LegacyVtkReader::skip_metadata() {
 }
 
 template <typename Out>
-std::vector<Out> LegacyVtkReader::read_values(std::uint64_t count, ValueType type,
-                                              std::string_view what) {
+std::vector<Out> LegacyVtkReader::read_values(std::uint64_t count, ValueType type, std::string_view what) {
     if (!binary_) return read_ascii_values<Out>(count, what);
     const std::uint64_t needed = count * value_size(type);
-    require_bytes(needed, cursor_.rest().size(), cursor_.here_byte(),
-                  std::string(what) + " (" + std::to_string(count) + " " +
-                      value_type_name(type) + " values)");
+    require_bytes(
+        needed, cursor_.rest().size(), cursor_.here_byte(),
+        std::string(what) + " (" + std::to_string(count) + " " + value_type_name(type) + " values)");
     const auto* start = reinterpret_cast<const std::byte*>(cursor_.rest().data());
     std::vector<Out> values;
     if constexpr (std::is_same_v<Out, double>) {
@@ -345,9 +338,10 @@ std::vector<Out> LegacyVtkReader::read_ascii_values(std::uint64_t count, std::st
     for (std::uint64_t i = 0; i < count; ++i) {
         const std::string_view token = cursor_.next_token();
         if (token.empty()) {
-            throw InputError(cursor_.here(), "the file ends after " + std::to_string(i) + " of " +
-                                                 std::to_string(count) + " " + std::string(what) +
-                                                 " values", "more numbers");
+            throw InputError(cursor_.here(),
+                             "the file ends after " + std::to_string(i) + " of " + std::to_string(count) +
+                                 " " + std::string(what) + " values",
+                             "more numbers");
         }
         values[i] = static_cast<Out>(parse_real(token, cursor_.here(), what));
     }
@@ -379,13 +373,12 @@ std::string encode_block(const std::vector<float>& values, ValueType type, bool 
     return block + "\n";
 }
 
-std::string coordinates_block(const RectilinearGrid& grid, bool binary,
-                              const SourceLocation& target) {
+std::string coordinates_block(const RectilinearGrid& grid, bool binary, const SourceLocation& target) {
     std::string out;
     for (int axis = 0; axis < 3; ++axis) {
         const auto& planes = grid.planes(axis);
-        out += std::string(1, char('X' + axis)) + "_COORDINATES " + std::to_string(planes.size()) +
-               " double\n";
+        out +=
+            std::string(1, char('X' + axis)) + "_COORDINATES " + std::to_string(planes.size()) + " double\n";
         if (binary) {
             out += as_chars(encode_doubles(planes, ValueType::Float64, ByteOrder::Big, target));
             out += "\n";
@@ -400,8 +393,8 @@ std::string coordinates_block(const RectilinearGrid& grid, bool binary,
 
 std::string geometry_block(const RectilinearGrid& grid, bool binary, const SourceLocation& target) {
     const GridDims d = grid.dims();
-    const std::string dimensions = "DIMENSIONS " + std::to_string(d.nx) + " " +
-                                   std::to_string(d.ny) + " " + std::to_string(d.nz) + "\n";
+    const std::string dimensions =
+        "DIMENSIONS " + std::to_string(d.nx) + " " + std::to_string(d.ny) + " " + std::to_string(d.nz) + "\n";
     if (!grid.is_uniform()) {
         return "DATASET RECTILINEAR_GRID\n" + dimensions + coordinates_block(grid, binary, target);
     }
@@ -416,12 +409,10 @@ std::string geometry_block(const RectilinearGrid& grid, bool binary, const Sourc
 
 void check_legacy_options(const VolumeWriteOptions& options, const SourceLocation& target) {
     if (options.byte_order && *options.byte_order != ByteOrder::Big) {
-        throw InputError(target, "legacy VTK binary data is always big-endian",
-                         "byte order big or unset");
+        throw InputError(target, "legacy VTK binary data is always big-endian", "byte order big or unset");
     }
     if (options.encoding == VolumeEncoding::Appended || options.encoding == VolumeEncoding::Gzip) {
-        throw InputError(target, "legacy VTK has no appended or gzip encoding",
-                         "encoding ascii or binary");
+        throw InputError(target, "legacy VTK has no appended or gzip encoding", "encoding ascii or binary");
     }
     if (options.compress) {
         throw InputError(target, "legacy VTK cannot be compressed", "compress off, or .vti/.vtr");
@@ -445,8 +436,8 @@ void write_vtk_legacy(const std::filesystem::path& path, const RectilinearGrid& 
     text += geometry_block(grid, binary, target);
     text += "POINT_DATA " + std::to_string(grid.node_count()) + "\n";
     for (const auto& array : arrays_for_writing(grid, options, true, target)) {
-        text += "SCALARS " + encode_name(array.name) + " " +
-                std::string(legacy_type_name(array.type)) + " 1\nLOOKUP_TABLE default\n";
+        text += "SCALARS " + encode_name(array.name) + " " + std::string(legacy_type_name(array.type)) +
+                " 1\nLOOKUP_TABLE default\n";
         text += encode_block(array.values, array.type, binary, target);
     }
     save_file(path, {text});

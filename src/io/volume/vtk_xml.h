@@ -19,7 +19,7 @@ enum class VtkXmlKind { ImageData, RectilinearGrid };
 
 /// ImageData needs an evenly spaced grid (InputError otherwise); encoding
 /// Default/Binary (inline base64), Appended (raw) or Ascii.
-void write_vtk_xml(const std::filesystem::path& path, const RectilinearGrid& grid,
-                   VtkXmlKind kind, const VolumeWriteOptions& options);
+void write_vtk_xml(const std::filesystem::path& path, const RectilinearGrid& grid, VtkXmlKind kind,
+                   const VolumeWriteOptions& options);
 
 }  // namespace hexray

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <span>
-
 #include <pugixml.hpp>
+#include <span>
 
 #include "io/volume/encodings.h"
 #include "io/volume/text_header.h"
@@ -23,8 +22,7 @@ struct Extent {
 
 class VtkXmlReader {
 public:
-    explicit VtkXmlReader(const std::filesystem::path& path)
-        : file_(path), bytes_(read_file_bytes(path)) {}
+    explicit VtkXmlReader(const std::filesystem::path& path) : file_(path), bytes_(read_file_bytes(path)) {}
     RectilinearGrid read();
 
 private:
@@ -32,19 +30,16 @@ private:
     void parse_xml();
     void read_file_attributes(const pugi::xml_node& root);
     Extent read_extent(const pugi::xml_node& node, const char* attribute) const;
-    std::array<std::vector<double>, 3> image_planes(const pugi::xml_node& image,
-                                                    const Extent& extent) const;
+    std::array<std::vector<double>, 3> image_planes(const pugi::xml_node& image, const Extent& extent) const;
     std::array<std::vector<double>, 3> coordinate_planes(const pugi::xml_node& piece,
                                                          const Extent& extent) const;
     std::vector<VolumeArray> point_arrays(const pugi::xml_node& piece, std::uint64_t count) const;
     std::vector<std::byte> array_bytes(const pugi::xml_node& array, std::uint64_t count,
                                        ValueType type) const;
-    std::vector<std::byte> appended_bytes(const pugi::xml_node& array,
-                                          std::uint64_t expected) const;
+    std::vector<std::byte> appended_bytes(const pugi::xml_node& array, std::uint64_t expected) const;
     std::vector<std::byte> unpack(std::span<const std::byte> stored, std::uint64_t expected,
                                   const SourceLocation& where) const;
-    std::vector<std::byte> inflate_blocks(std::span<const std::byte> stored,
-                                          std::uint64_t expected,
+    std::vector<std::byte> inflate_blocks(std::span<const std::byte> stored, std::uint64_t expected,
                                           const SourceLocation& where) const;
     template <typename Out>
     std::vector<Out> read_array(const pugi::xml_node& array, std::uint64_t count) const;
@@ -71,11 +66,10 @@ RectilinearGrid VtkXmlReader::read() {
     const std::string type = root.attribute("type").as_string();
     const pugi::xml_node dataset = root.child(type.c_str());
     const Extent whole = read_extent(dataset, "WholeExtent");
-    const auto pieces = std::distance(dataset.children("Piece").begin(),
-                                      dataset.children("Piece").end());
+    const auto pieces = std::distance(dataset.children("Piece").begin(), dataset.children("Piece").end());
     if (pieces != 1) {
-        throw InputError(where(dataset), "the " + type + " has " + std::to_string(pieces) +
-                                             " pieces", "exactly one Piece");
+        throw InputError(where(dataset), "the " + type + " has " + std::to_string(pieces) + " pieces",
+                         "exactly one Piece");
     }
     const pugi::xml_node piece = dataset.child("Piece");
     const Extent extent = read_extent(piece, "Extent");
@@ -84,8 +78,7 @@ RectilinearGrid VtkXmlReader::read() {
         throw InputError(where(piece), "the Piece Extent differs from the WholeExtent",
                          "one Piece covering the whole extent");
     }
-    auto planes = type == "ImageData" ? image_planes(dataset, extent)
-                                      : coordinate_planes(piece, extent);
+    auto planes = type == "ImageData" ? image_planes(dataset, extent) : coordinate_planes(piece, extent);
     auto arrays = point_arrays(piece, extent.counts.node_count);
     return assemble_grid(std::move(planes), std::move(arrays), where(piece));
 }
@@ -113,8 +106,7 @@ void VtkXmlReader::parse_xml() {
     const pugi::xml_parse_result result = doc_.load_buffer(xml_.data(), xml_.size());
     if (!result) {
         throw InputError(where_offset(result.offset),
-                         std::string("not well-formed XML: ") + result.description(),
-                         "a VTK XML file");
+                         std::string("not well-formed XML: ") + result.description(), "a VTK XML file");
     }
     const pugi::xml_node root = doc_.child("VTKFile");
     if (!root) throw InputError(in_file(file_), "no VTKFile element", "a VTK XML file");
@@ -150,8 +142,8 @@ void VtkXmlReader::read_file_attributes(const pugi::xml_node& root) {
 Extent VtkXmlReader::read_extent(const pugi::xml_node& node, const char* attribute) const {
     const auto words = split_words(node.attribute(attribute).as_string());
     if (words.size() != 6) {
-        throw InputError(where(node), std::string(attribute) + " has " +
-                                          std::to_string(words.size()) + " numbers",
+        throw InputError(where(node),
+                         std::string(attribute) + " has " + std::to_string(words.size()) + " numbers",
                          "6 integers: x0 x1 y0 y1 z0 z1");
     }
     Extent extent{};
@@ -177,8 +169,7 @@ std::array<std::vector<double>, 3> VtkXmlReader::image_planes(const pugi::xml_no
     const auto spacing = triple("Spacing", 1.0);
     const auto direction = split_words(image.attribute("Direction").as_string());
     if (!direction.empty() &&
-        parse_reals(direction, where(image), "Direction") !=
-            std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}) {
+        parse_reals(direction, where(image), "Direction") != std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}) {
         throw InputError(where(image), "the image is rotated (Direction is not the identity)",
                          "Direction=\"1 0 0 0 1 0 0 0 1\"");
     }
@@ -210,8 +201,7 @@ std::array<std::vector<double>, 3> VtkXmlReader::coordinate_planes(const pugi::x
     return planes;
 }
 
-std::vector<VolumeArray> VtkXmlReader::point_arrays(const pugi::xml_node& piece,
-                                                    std::uint64_t count) const {
+std::vector<VolumeArray> VtkXmlReader::point_arrays(const pugi::xml_node& piece, std::uint64_t count) const {
     std::vector<VolumeArray> arrays;
     for (const pugi::xml_node& array : piece.child("PointData").children("DataArray")) {
         // A vector or tensor array has no place in a scalar grid: leave it.
@@ -236,8 +226,8 @@ std::vector<Out> VtkXmlReader::read_array(const pugi::xml_node& array, std::uint
     if (std::string(array.attribute("format").as_string()) == "ascii") {
         const auto words = split_words(array.child_value());
         if (words.size() != count) {
-            throw InputError(where(array), "ascii DataArray has " + std::to_string(words.size()) +
-                                               " values", std::to_string(count));
+            throw InputError(where(array), "ascii DataArray has " + std::to_string(words.size()) + " values",
+                             std::to_string(count));
         }
         std::vector<Out> values(count);
         for (std::size_t i = 0; i < count; ++i) {
@@ -259,13 +249,11 @@ std::vector<std::byte> VtkXmlReader::array_bytes(const pugi::xml_node& array, st
     const std::string format = array.attribute("format").as_string();
     if (format == "appended") return appended_bytes(array, expected);
     if (format != "binary") {
-        throw InputError(where(array), "DataArray format '" + format + "'",
-                         "ascii, binary or appended");
+        throw InputError(where(array), "DataArray format '" + format + "'", "ascii, binary or appended");
     }
     const auto decoded = base64_decode(array.child_value());
     if (!decoded) {
-        throw InputError(where(array), "the binary DataArray is not valid base64",
-                         "base64 text");
+        throw InputError(where(array), "the binary DataArray is not valid base64", "base64 text");
     }
     return unpack(*decoded, expected, where(array));
 }
@@ -278,16 +266,17 @@ std::vector<std::byte> VtkXmlReader::appended_bytes(const pugi::xml_node& array,
                          "an AppendedData section");
     }
     if (std::string(appended.attribute("encoding").as_string()) != "raw") {
-        throw InputError(where(appended), "AppendedData encoding '" +
-                                              std::string(appended.attribute("encoding").as_string()) +
-                                              "' is not supported", "encoding=\"raw\"");
+        throw InputError(where(appended),
+                         "AppendedData encoding '" + std::string(appended.attribute("encoding").as_string()) +
+                             "' is not supported",
+                         "encoding=\"raw\"");
     }
-    const std::int64_t offset = parse_integer(array.attribute("offset").as_string(), where(array),
-                                              "DataArray offset");
+    const std::int64_t offset =
+        parse_integer(array.attribute("offset").as_string(), where(array), "DataArray offset");
     const std::size_t available = bytes_.size() - appended_start_;
     if (offset < 0 || std::uint64_t(offset) >= available) {
-        throw InputError(where(array), "DataArray offset " + std::to_string(offset) +
-                                           " lies outside the appended data",
+        throw InputError(where(array),
+                         "DataArray offset " + std::to_string(offset) + " lies outside the appended data",
                          "an offset below " + std::to_string(available));
     }
     const auto* start = reinterpret_cast<const std::byte*>(bytes_.data() + appended_start_ + offset);
@@ -295,8 +284,7 @@ std::vector<std::byte> VtkXmlReader::appended_bytes(const pugi::xml_node& array,
                   at_byte(file_, appended_start_ + std::uint64_t(offset)));
 }
 
-std::vector<std::byte> VtkXmlReader::unpack(std::span<const std::byte> stored,
-                                            std::uint64_t expected,
+std::vector<std::byte> VtkXmlReader::unpack(std::span<const std::byte> stored, std::uint64_t expected,
                                             const SourceLocation& where) const {
     if (compressed_) return inflate_blocks(stored, expected, where);
     require_bytes(header_size_, stored.size(), where, "the block header");
@@ -312,8 +300,7 @@ std::vector<std::byte> VtkXmlReader::unpack(std::span<const std::byte> stored,
 
 // vtkZLibDataCompressor: [#blocks][block size][last block size or 0][compressed
 // size of each block], then the zlib streams one after another.
-std::vector<std::byte> VtkXmlReader::inflate_blocks(std::span<const std::byte> stored,
-                                                    std::uint64_t expected,
+std::vector<std::byte> VtkXmlReader::inflate_blocks(std::span<const std::byte> stored, std::uint64_t expected,
                                                     const SourceLocation& where) const {
     const std::size_t h = header_size_;
     require_bytes(3 * h, stored.size(), where, "the compression header");
@@ -324,8 +311,8 @@ std::vector<std::byte> VtkXmlReader::inflate_blocks(std::span<const std::byte> s
                             blocks - 1 <= expected / block_size &&
                             (blocks - 1) * block_size + last_size == expected;
     if (!consistent) {
-        throw InputError(where, "the compression header does not describe " +
-                                    std::to_string(expected) + " bytes",
+        throw InputError(where,
+                         "the compression header does not describe " + std::to_string(expected) + " bytes",
                          "blocks that add up to one value per node");
     }
     require_bytes(blocks * h, stored.size() - 3 * h, where, "the compressed block sizes");
@@ -361,8 +348,6 @@ SourceLocation VtkXmlReader::where(const pugi::xml_node& node) const {
 
 }  // namespace
 
-RectilinearGrid read_vtk_xml(const std::filesystem::path& path) {
-    return VtkXmlReader(path).read();
-}
+RectilinearGrid read_vtk_xml(const std::filesystem::path& path) { return VtkXmlReader(path).read(); }
 
 }  // namespace hexray

@@ -14,9 +14,8 @@ struct VtkXmlTypeName {
 };
 
 inline constexpr VtkXmlTypeName kVtkXmlTypeNames[] = {
-    {"UInt8", ValueType::UInt8},     {"Int8", ValueType::Int8},
-    {"UInt16", ValueType::UInt16},   {"Int16", ValueType::Int16},
-    {"Int32", ValueType::Int32},     {"UInt32", ValueType::UInt32},
+    {"UInt8", ValueType::UInt8},     {"Int8", ValueType::Int8},       {"UInt16", ValueType::UInt16},
+    {"Int16", ValueType::Int16},     {"Int32", ValueType::Int32},     {"UInt32", ValueType::UInt32},
     {"Float32", ValueType::Float32}, {"Float64", ValueType::Float64},
 };
 

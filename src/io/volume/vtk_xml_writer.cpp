@@ -1,9 +1,8 @@
 // Writing VTK XML ImageData and RectilinearGrid files (see vtk_xml.h).
 
 #include <limits>
-#include <sstream>
-
 #include <pugixml.hpp>
+#include <sstream>
 
 #include "io/volume/encodings.h"
 #include "io/volume/file_output.h"
@@ -47,7 +46,9 @@ private:
 };
 
 VtkXmlWriter::VtkXmlWriter(const std::filesystem::path& path, const VolumeWriteOptions& options)
-    : path_(path), target_(in_file(path)), options_(options),
+    : path_(path),
+      target_(in_file(path)),
+      options_(options),
       order_(options.byte_order.value_or(native_byte_order())) {
     check_options();
 }
@@ -106,8 +107,7 @@ void VtkXmlWriter::write(const RectilinearGrid& grid, VtkXmlKind kind) {
     save_file(path_, {text});
 }
 
-pugi::xml_node VtkXmlWriter::add_dataset(pugi::xml_node root, const RectilinearGrid& grid,
-                                         VtkXmlKind kind) {
+pugi::xml_node VtkXmlWriter::add_dataset(pugi::xml_node root, const RectilinearGrid& grid, VtkXmlKind kind) {
     const std::string extent = extent_text(grid.dims());
     pugi::xml_node dataset;
     if (kind == VtkXmlKind::ImageData) {
@@ -152,8 +152,8 @@ void VtkXmlWriter::add_array(pugi::xml_node parent, const std::string& name, Val
 void VtkXmlWriter::append_header_value(std::vector<std::byte>& out, std::uint64_t value) const {
     const bool wide = options_.header_type == VtkHeaderType::UInt64;
     if (!wide && value > std::numeric_limits<std::uint32_t>::max()) {
-        throw InputError(target_, "an array of " + std::to_string(value) +
-                                      " bytes overflows a UInt32 block header",
+        throw InputError(target_,
+                         "an array of " + std::to_string(value) + " bytes overflows a UInt32 block header",
                          "header type UInt64");
     }
     append_unsigned(out, value, wide ? 8 : 4, order_);
@@ -173,8 +173,7 @@ Packed VtkXmlWriter::pack(std::span<const std::byte> data) const {
     for (std::size_t b = 0; b < blocks; ++b) {
         const std::size_t start = b * kCompressionBlockSize;
         const auto block = compress_bytes(
-            data.subspan(start, std::min(kCompressionBlockSize, data.size() - start)),
-            ZlibWrapper::Zlib);
+            data.subspan(start, std::min(kCompressionBlockSize, data.size() - start)), ZlibWrapper::Zlib);
         append_header_value(packed.header, block.size());
         packed.payload.insert(packed.payload.end(), block.begin(), block.end());
     }
@@ -187,15 +186,15 @@ std::string VtkXmlWriter::document_text() const {
     std::string text = out.str();
     if (options_.encoding != VolumeEncoding::Appended) return text;
     const std::size_t end = text.rfind("</VTKFile>");
-    const std::string section = "  <AppendedData encoding=\"raw\">\n   _" +
-                                std::string(as_chars(appended_)) + "\n  </AppendedData>\n";
+    const std::string section = "  <AppendedData encoding=\"raw\">\n   _" + std::string(as_chars(appended_)) +
+                                "\n  </AppendedData>\n";
     return text.insert(end, section);
 }
 
 }  // namespace
 
-void write_vtk_xml(const std::filesystem::path& path, const RectilinearGrid& grid,
-                   VtkXmlKind kind, const VolumeWriteOptions& options) {
+void write_vtk_xml(const std::filesystem::path& path, const RectilinearGrid& grid, VtkXmlKind kind,
+                   const VolumeWriteOptions& options) {
     VtkXmlWriter(path, options).write(grid, kind);
 }
 

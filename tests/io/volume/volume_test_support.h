@@ -17,8 +17,8 @@
 namespace hexray::testing {
 
 inline constexpr ValueType kAllValueTypes[] = {
-    ValueType::UInt8, ValueType::Int8,    ValueType::UInt16,  ValueType::Int16,
-    ValueType::Int32, ValueType::UInt32,  ValueType::Float32, ValueType::Float64,
+    ValueType::UInt8, ValueType::Int8,   ValueType::UInt16,  ValueType::Int16,
+    ValueType::Int32, ValueType::UInt32, ValueType::Float32, ValueType::Float64,
 };
 
 /// Values that `type` stores exactly and that differ from node to node:
@@ -28,13 +28,25 @@ inline std::vector<float> sample_values(ValueType type, std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) {
         const float base = float((i * 37) % 101);
         switch (type) {
-            case ValueType::UInt8: values[i] = base + 150.0f * float(i % 2); break;
-            case ValueType::Int8: values[i] = base - 100.0f; break;
-            case ValueType::UInt16: values[i] = base * 600.0f; break;
-            case ValueType::Int16: values[i] = base * 300.0f - 15000.0f; break;
+            case ValueType::UInt8:
+                values[i] = base + 150.0f * float(i % 2);
+                break;
+            case ValueType::Int8:
+                values[i] = base - 100.0f;
+                break;
+            case ValueType::UInt16:
+                values[i] = base * 600.0f;
+                break;
+            case ValueType::Int16:
+                values[i] = base * 300.0f - 15000.0f;
+                break;
             case ValueType::Int32:
-            case ValueType::UInt32: values[i] = base * 65536.0f + float(i); break;
-            default: values[i] = base * 0.25f - 7.5f; break;
+            case ValueType::UInt32:
+                values[i] = base * 65536.0f + float(i);
+                break;
+            default:
+                values[i] = base * 0.25f - 7.5f;
+                break;
         }
     }
     if (type == ValueType::UInt8 && count > 1) values[1] = 255.0f;
