@@ -148,7 +148,12 @@ std::optional<TomlTable> TomlTable::table(std::string_view key) const {
     const toml::node* n = node(key);
     if (!n) return std::nullopt;
     if (!n->is_table()) fail_at(*n, key, "is " + describe_type(*n), "a table");
-    return TomlTable(*n->as_table(), file_, name_ + "." + std::string(key));
+    // Inside a table named by its header ("[[object]] #2") a sub-table is
+    // "[[object]] #2.transform"; inside the root, named by a description ("the
+    // scene"), it is called by its own header: "[camera]".
+    const std::string child =
+        name_.starts_with('[') ? name_ + "." + std::string(key) : "[" + std::string(key) + "]";
+    return TomlTable(*n->as_table(), file_, child);
 }
 
 }  // namespace hexray

@@ -19,7 +19,9 @@ namespace hexray {
 
 class TomlTable {
 public:
-    /// `name` is how messages call the table: "[camera]", "[[object]] #2".
+    /// `name` is how messages call the table: "[camera]", "[[object]] #2", or
+    /// a description ("the scene") for the root, whose sub-tables are then
+    /// called by their headers ("[camera]").
     TomlTable(const toml::table& table, std::filesystem::path file, std::string name);
 
     /// Throws for the first key not in `known`, listing the known ones.
