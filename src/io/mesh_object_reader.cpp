@@ -102,6 +102,10 @@ MeshData read_inline(const TomlTable& object) {
 
 std::unique_ptr<Renderable> read_mesh_object(const TomlTable& object, const std::filesystem::path& scene_folder) {
     const int sources = int(object.has("file")) + int(object.has("shape")) + int(object.has("vertices"));
+    // No source at all is most often a misspelt one ("files", "shpae"): name it.
+    if (sources == 0)
+        object.allow_only({"type", "file", "shape", "size", "radius", "height", "segments", "vertices",
+                           "triangles", "normals", "color", "transform"});
     if (sources != 1)
         throw InputError(object.location(), object.name() + " names " + std::to_string(sources) + " mesh sources",
                          "exactly one of file, shape or vertices/triangles");
