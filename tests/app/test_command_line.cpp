@@ -16,7 +16,6 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-
 #include "io/image_file.h"
 
 namespace hexray {
@@ -85,8 +84,9 @@ struct Result {
 Result hexray(const fs::path& dir, const std::string& args) {
     const fs::path out = dir / "logs" / "stdout.txt";
     const fs::path err = dir / "logs" / "stderr.txt";
-    const std::string command = "cd " + quoted(dir / "work") + " && " + quoted(std::string(HEXRAY_EXECUTABLE)) + " " +
-                                args + " >" + quoted(out) + " 2>" + quoted(err) + " </dev/null";
+    const std::string command = "cd " + quoted(dir / "work") + " && " +
+                                quoted(std::string(HEXRAY_EXECUTABLE)) + " " + args + " >" + quoted(out) +
+                                " 2>" + quoted(err) + " </dev/null";
     const int raw = std::system(command.c_str());
     Result r;
     r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
@@ -99,9 +99,15 @@ Result hexray(const fs::path& dir, const std::string& args) {
 // for the background. 16 × 12 pixels, 2 samples per pixel.
 std::string small_scene(int width = 16, int height = 12, int spp = 2) {
     return "[image]\n"
-           "width = " + std::to_string(width) + "\n"
-           "height = " + std::to_string(height) + "\n"
-           "samples_per_pixel = " + std::to_string(spp) + "\n"
+           "width = " +
+           std::to_string(width) +
+           "\n"
+           "height = " +
+           std::to_string(height) +
+           "\n"
+           "samples_per_pixel = " +
+           std::to_string(spp) +
+           "\n"
            "background = [0.25, 0.5, 0.75]\n"
            "\n"
            "[camera]\n"
@@ -337,7 +343,8 @@ TEST(CommandLine, DefaultOutputIsOutSceneStemPngInTheWorkingDirectory) {
     const fs::path image_path = dir / "work" / "out" / "little ball.png";
     ASSERT_TRUE(fs::exists(image_path));
     EXPECT_EQ(read_image(image_path).width(), 8);
-    EXPECT_FALSE(fs::exists(dir / "work" / "scenes" / "out")) << "relative to the working directory, not the scene";
+    EXPECT_FALSE(fs::exists(dir / "work" / "scenes" / "out"))
+        << "relative to the working directory, not the scene";
     EXPECT_EQ(names_in(dir / "work" / "out"), std::vector<std::string>{"little ball.png"});
 }
 
@@ -413,7 +420,8 @@ TEST(CommandLine, RenderWithoutSceneExitsTwo) {
 TEST(CommandLine, BadNumbersOnTheCommandLineExitTwo) {
     const fs::path dir = fresh_test_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
-    for (const char* args : {"--width 0", "--height -4", "--width abc", "--width 1.5", "--threads 0", "--width 40000"}) {
+    for (const char* args :
+         {"--width 0", "--height -4", "--width abc", "--width 1.5", "--threads 0", "--width 40000"}) {
         const Result r = hexray(dir, std::string("render scene.toml -o picture.png ") + args);
         EXPECT_EQ(r.status, 2) << args;
         EXPECT_NE(r.err, "") << args;

@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-
-#include "core/error.h"
 #include "io/image_file.h"
 
 namespace hexray {
@@ -43,11 +42,11 @@ std::vector<std::string> names_in(const fs::path& dir) {
 Image test_image() {
     Image image(5, 3);
     const glm::vec4 values[15] = {
-        {0.2f, 0.4f, 0.6f, 0.25f},  {0.0f, 0.0f, 0.0f, 0.0f},  {1.0f, 1.0f, 1.0f, 1.0f},
+        {0.2f, 0.4f, 0.6f, 0.25f},  {0.0f, 0.0f, 0.0f, 0.0f},       {1.0f, 1.0f, 1.0f, 1.0f},
         {0.3f, 0.5f, 0.7f, 0.0f},   {0.123f, 0.456f, 0.789f, 0.5f}, {0.9f, 0.1f, 0.05f, 0.75f},
-        {0.01f, 0.99f, 0.5f, 1.0f}, {0.6f, 0.3f, 0.2f, 0.1f},  {0.25f, 0.5f, 0.75f, 1.0f},
-        {0.4f, 0.4f, 0.4f, 0.004f}, {0.7f, 0.2f, 0.9f, 0.6f},  {0.33f, 0.66f, 0.99f, 0.33f},
-        {0.5f, 0.5f, 0.5f, 0.5f},   {0.05f, 0.15f, 0.25f, 0.9f}, {0.8f, 0.6f, 0.4f, 0.2f},
+        {0.01f, 0.99f, 0.5f, 1.0f}, {0.6f, 0.3f, 0.2f, 0.1f},       {0.25f, 0.5f, 0.75f, 1.0f},
+        {0.4f, 0.4f, 0.4f, 0.004f}, {0.7f, 0.2f, 0.9f, 0.6f},       {0.33f, 0.66f, 0.99f, 0.33f},
+        {0.5f, 0.5f, 0.5f, 0.5f},   {0.05f, 0.15f, 0.25f, 0.9f},    {0.8f, 0.6f, 0.4f, 0.2f},
     };
     for (int y = 0; y < 3; ++y)
         for (int x = 0; x < 5; ++x) image.at(x, y) = values[y * 5 + x];
@@ -64,7 +63,8 @@ void expect_round_trip(const fs::path& path, float tolerance) {
         for (int x = 0; x < written.width(); ++x)
             for (int c = 0; c < 4; ++c) {
                 if (tolerance == 0.0f)
-                    EXPECT_EQ(read.at(x, y)[c], written.at(x, y)[c]) << "pixel " << x << "," << y << " channel " << c;
+                    EXPECT_EQ(read.at(x, y)[c], written.at(x, y)[c])
+                        << "pixel " << x << "," << y << " channel " << c;
                 else
                     EXPECT_NEAR(read.at(x, y)[c], written.at(x, y)[c], tolerance)
                         << "pixel " << x << "," << y << " channel " << c;
@@ -136,7 +136,8 @@ TEST(ImageFile, ColourUnderZeroAlphaSurvivesInEveryFormat) {
         const Image read = read_image(dir / name);
         const float tol = std::string(name) == "z.png" ? 0.5f / 255.0f + 1e-6f : 0.5f / 65535.0f + 1e-7f;
         for (int x = 0; x < 2; ++x)
-            for (int c = 0; c < 4; ++c) EXPECT_NEAR(read.at(x, 0)[c], image.at(x, 0)[c], tol) << name << " x " << x;
+            for (int c = 0; c < 4; ++c)
+                EXPECT_NEAR(read.at(x, 0)[c], image.at(x, 0)[c], tol) << name << " x " << x;
     }
 }
 

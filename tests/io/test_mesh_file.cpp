@@ -11,10 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-
-#include "core/error.h"
 #include "io/mesh_file.h"
 
 namespace hexray {
@@ -158,10 +157,14 @@ TEST(MeshFile, ObjNormalsAreKeptPerVertex) {
     for (std::size_t i = 0; i < 3; ++i) {
         const glm::dvec3 p = mesh.positions[i];
         const glm::dvec3 n = mesh.normals[i];
-        if (p == glm::dvec3(0, 0, 0)) EXPECT_EQ(n, glm::dvec3(1, 0, 0));
-        else if (p == glm::dvec3(1, 0, 0)) EXPECT_EQ(n, glm::dvec3(0, 1, 0));
-        else if (p == glm::dvec3(0, 1, 0)) EXPECT_EQ(n, glm::dvec3(0, 0, 1));
-        else ADD_FAILURE() << "unexpected position " << p.x << " " << p.y << " " << p.z;
+        if (p == glm::dvec3(0, 0, 0))
+            EXPECT_EQ(n, glm::dvec3(1, 0, 0));
+        else if (p == glm::dvec3(1, 0, 0))
+            EXPECT_EQ(n, glm::dvec3(0, 1, 0));
+        else if (p == glm::dvec3(0, 1, 0))
+            EXPECT_EQ(n, glm::dvec3(0, 0, 1));
+        else
+            ADD_FAILURE() << "unexpected position " << p.x << " " << p.y << " " << p.z;
     }
 }
 
@@ -324,8 +327,9 @@ TEST(MeshFile, BinaryLittleEndianPlyTetrahedron) {
         EXPECT_GT(glm::dot(face_normal(c), c[0] - centroid), 0.0) << "outward winding kept";
     }
     std::vector<glm::dvec3> sorted = mesh.positions;
-    std::sort(sorted.begin(), sorted.end(),
-              [](const glm::dvec3& a, const glm::dvec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
+    std::sort(sorted.begin(), sorted.end(), [](const glm::dvec3& a, const glm::dvec3& b) {
+        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    });
     EXPECT_EQ(sorted[0], glm::dvec3(0, 0, 0));
     EXPECT_EQ(sorted[1], glm::dvec3(0, 0, 1.25));
     EXPECT_EQ(sorted[2], glm::dvec3(0, 1, 0));
@@ -342,13 +346,15 @@ TEST(MeshFile, MissingFileIsAnInputErrorNamingIt) {
 
 TEST(MeshFile, GarbageObjIsAnInputErrorNamingIt) {
     const fs::path dir = fresh_test_dir();
-    const fs::path file = write_file(dir / "garbage.obj", std::string("\x7f\x01\x02 not a mesh at all \xff\xfe\n", 25));
+    const fs::path file =
+        write_file(dir / "garbage.obj", std::string("\x7f\x01\x02 not a mesh at all \xff\xfe\n", 25));
     EXPECT_THAT(mesh_error(file), StartsWith(file.string() + ": "));
 }
 
 TEST(MeshFile, GarbagePlyIsAnInputErrorNamingIt) {
     const fs::path dir = fresh_test_dir();
-    const fs::path file = write_file(dir / "garbage.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n");
+    const fs::path file =
+        write_file(dir / "garbage.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n");
     EXPECT_THAT(mesh_error(file), StartsWith(file.string() + ": "));
 }
 
@@ -399,7 +405,9 @@ TEST(MeshFile, CowLoadsWithItsKnownCounts) {
     // Every one of the file's 2903 positions is used by some face; the mesh
     // holds no other position.
     std::vector<glm::dvec3> unique = mesh.positions;
-    auto less = [](const glm::dvec3& a, const glm::dvec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+    auto less = [](const glm::dvec3& a, const glm::dvec3& b) {
+        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    };
     std::sort(unique.begin(), unique.end(), less);
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
     EXPECT_EQ(unique.size(), 2903u);

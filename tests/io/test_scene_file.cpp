@@ -6,10 +6,9 @@
 #include <fstream>
 #include <string>
 
+#include "core/error.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-
-#include "core/error.h"
 #include "io/scene_file.h"
 #include "primitives/triangle_mesh.h"
 
@@ -176,7 +175,7 @@ TEST(SceneFileErrors, UnknownKeyInImage) {
         "  hieght = 48\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "hieght")));
-    EXPECT_THAT(c.message, HasSubstr("unknown key 'hieght'"));
+    EXPECT_THAT(c.message, HasSubstr("unknown key 'hieght' in [image]"));
     EXPECT_THAT(c.message, HasSubstr("width, height, samples_per_pixel, background"));
 }
 
@@ -261,7 +260,8 @@ TEST(SceneFileErrors, UnknownKeyInRender) {
 }
 
 TEST(SceneFileErrors, UnknownTransformStep) {
-    const std::string text = std::string(kTriangle) + "transform = { translate = [1.0, 0.0, 0.0], shear = 2.0 }\n";
+    const std::string text =
+        std::string(kTriangle) + "transform = { translate = [1.0, 0.0, 0.0], shear = 2.0 }\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "shear")));
     EXPECT_THAT(c.message, HasSubstr("'shear'"));
@@ -269,15 +269,17 @@ TEST(SceneFileErrors, UnknownTransformStep) {
 }
 
 TEST(SceneFileErrors, UnknownTransformStepInArrayForm) {
-    const std::string text = std::string(kTriangle) + "transform = [ { translate = [1.0, 0.0, 0.0] }, { mirror = 1.0 } ]\n";
+    const std::string text =
+        std::string(kTriangle) + "transform = [ { translate = [1.0, 0.0, 0.0] }, { mirror = 1.0 } ]\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "1.0 }")));
     EXPECT_THAT(c.message, HasSubstr("unknown step 'mirror'"));
 }
 
 TEST(SceneFileErrors, UnknownKeyInRotate) {
-    const std::string text = std::string(kTriangle) +
-                             "transform = { rotate = { axis = [0.0, 1.0, 0.0], angle = 30.0, degrees = true } }\n";
+    const std::string text =
+        std::string(kTriangle) +
+        "transform = { rotate = { axis = [0.0, 1.0, 0.0], angle = 30.0, degrees = true } }\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "degrees")));
     EXPECT_THAT(c.message, HasSubstr("axis, angle"));
@@ -291,8 +293,7 @@ TEST(SceneFileErrors, FovAsStringIsAWrongType) {
         "fov = \"wide\"\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "\"wide\"")));
-    EXPECT_THAT(c.message, HasSubstr("key 'fov'"));
-    EXPECT_THAT(c.message, HasSubstr("is a string"));
+    EXPECT_THAT(c.message, HasSubstr("key 'fov' in [camera]: is a string"));
     EXPECT_THAT(c.message, HasSubstr("expected a number"));
 }
 
@@ -459,7 +460,8 @@ TEST(SceneFileErrors, MissingMeshFileNamesKeyAndResolvedPath) {
 TEST(SceneFileErrors, UnreadableMeshFileNamesTheMeshFile) {
     const fs::path dir = fresh_test_dir();
     const fs::path mesh = write_file(dir / "broken.obj", "v 0 0 0\nl 1 1\n");
-    const fs::path file = write_file(dir / "scene.toml", "[[object]]\ntype = \"mesh\"\nfile = \"broken.obj\"\n");
+    const fs::path file =
+        write_file(dir / "scene.toml", "[[object]]\ntype = \"mesh\"\nfile = \"broken.obj\"\n");
     EXPECT_THAT(scene_error(file), StartsWith(mesh.string() + ": "));
 }
 
@@ -497,6 +499,18 @@ TEST(SceneFileErrors, MoreThanOneMeshSource) {
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "[[object]]")));
     EXPECT_THAT(c.message, HasSubstr("names 2 mesh sources"));
     EXPECT_THAT(c.message, HasSubstr("exactly one of file, shape or vertices/triangles"));
+}
+
+// A misspelt source key is an unknown key, named where it is, not "no source".
+TEST(SceneFileErrors, MisspeltMeshSourceIsNamedAsUnknownKey) {
+    for (const char* line : {"files = \"tri.obj\"\n", "shpae = \"box\"\n", "vertex = [[0.0, 0.0, 0.0]]\n"}) {
+        const std::string text = std::string("[[object]]\ntype = \"mesh\"\ncolor = [1.0, 1.0, 1.0]\n") + line;
+        const Case c = scene_case(text);
+        const std::string key = std::string(line).substr(0, std::string(line).find(' '));
+        EXPECT_THAT(c.message, StartsWith(c.file.string() + ":4:1: ")) << line;
+        EXPECT_THAT(c.message, HasSubstr("unknown key '" + key + "' in [[object]] #1")) << line;
+        EXPECT_THAT(c.message, HasSubstr("file, shape")) << line;
+    }
 }
 
 TEST(SceneFileErrors, NoMeshSource) {
@@ -606,7 +620,7 @@ TEST(SceneFileErrors, OpacityThresholdAboveOne) {
         "opacity_threshold = 1.5\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "opacity_threshold")));
-    EXPECT_THAT(c.message, HasSubstr("key 'opacity_threshold'"));
+    EXPECT_THAT(c.message, HasSubstr("key 'opacity_threshold' in [render]"));
     EXPECT_THAT(c.message, HasSubstr("(0, 1]"));
 }
 
@@ -645,8 +659,8 @@ TEST(SceneFileErrors, ZeroScaleTransform) {
 }
 
 TEST(SceneFileErrors, ZeroRotationAxis) {
-    const std::string text = std::string(kTriangle) +
-                             "transform = { rotate = { axis = [0.0, 0.0, 0.0], angle = 10.0 } }\n";
+    const std::string text =
+        std::string(kTriangle) + "transform = { rotate = { axis = [0.0, 0.0, 0.0], angle = 10.0 } }\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "transform")));
     EXPECT_THAT(c.message, HasSubstr("axis is zero"));
@@ -817,7 +831,8 @@ TEST(SceneFile, InlineMeshKeepsItsVerticesTrianglesAndColor) {
 }
 
 TEST(SceneFile, InlineNormalsAreUsed) {
-    const std::string text = std::string(kTriangle) + "normals = [[0.0, 0.0, 2.0], [0.0, 3.0, 0.0], [4.0, 0.0, 0.0]]\n";
+    const std::string text =
+        std::string(kTriangle) + "normals = [[0.0, 0.0, 2.0], [0.0, 3.0, 0.0], [4.0, 0.0, 0.0]]\n";
     const Scene scene = read_scene(write_file(fresh_test_dir() / "s.toml", text));
     const TriangleMesh& mesh = mesh_of(scene, 0);
     ASSERT_EQ(mesh.normals().size(), 3u);
@@ -834,7 +849,8 @@ TEST(SceneFile, TransformTableAppliesScaleRotateTranslate) {
         "type = \"mesh\"\n"
         "vertices = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\n"
         "triangles = [[0, 1, 2]]\n"
-        "transform = { translate = [10.0, 0.0, 0.0], rotate = { axis = [0.0, 0.0, 2.0], angle = 90.0 }, scale = 2.0 }\n";
+        "transform = { translate = [10.0, 0.0, 0.0], rotate = { axis = [0.0, 0.0, 2.0], angle = 90.0 }, "
+        "scale = 2.0 }\n";
     const Scene scene = read_scene(write_file(fresh_test_dir() / "s.toml", text));
     const auto& p = mesh_of(scene, 0).positions();
     ASSERT_EQ(p.size(), 3u);
@@ -845,7 +861,8 @@ TEST(SceneFile, TransformTableAppliesScaleRotateTranslate) {
 }
 
 TEST(SceneFile, TransformTableWithVectorScale) {
-    const std::string text = std::string(kTriangle) + "transform = { scale = [2.0, 3.0, 4.0], translate = [0.0, 0.0, 1.0] }\n";
+    const std::string text =
+        std::string(kTriangle) + "transform = { scale = [2.0, 3.0, 4.0], translate = [0.0, 0.0, 1.0] }\n";
     const Scene scene = read_scene(write_file(fresh_test_dir() / "s.toml", text));
     const auto& p = mesh_of(scene, 0).positions();
     expect_near(p[0], {0.0, 0.0, 1.0});
@@ -874,8 +891,9 @@ TEST(SceneFile, TransformArrayAppliesStepsInTheOrderWritten) {
 }
 
 TEST(SceneFile, TransformArrayMayRepeatSteps) {
-    const std::string text = std::string(kTriangle) +
-                             "transform = [ { translate = [1.0, 0.0, 0.0] }, { scale = 2.0 }, { translate = [1.0, 0.0, 0.0] } ]\n";
+    const std::string text =
+        std::string(kTriangle) +
+        "transform = [ { translate = [1.0, 0.0, 0.0] }, { scale = 2.0 }, { translate = [1.0, 0.0, 0.0] } ]\n";
     const Scene scene = read_scene(write_file(fresh_test_dir() / "s.toml", text));
     const auto& p = mesh_of(scene, 0).positions();
     expect_near(p[0], {3.0, 0.0, 0.0});  // (0,0,0) -> (1,0,0) -> (2,0,0) -> (3,0,0)
@@ -884,8 +902,8 @@ TEST(SceneFile, TransformArrayMayRepeatSteps) {
 }
 
 TEST(SceneFile, TransformStepWithTwoKeysIsAnError) {
-    const std::string text = std::string(kTriangle) +
-                             "transform = [ { translate = [1.0, 0.0, 0.0], scale = 2.0 } ]\n";
+    const std::string text =
+        std::string(kTriangle) + "transform = [ { translate = [1.0, 0.0, 0.0], scale = 2.0 } ]\n";
     const Case c = scene_case(text);
     EXPECT_THAT(c.message, StartsWith(at(c.file, text, "{ translate")));
     EXPECT_THAT(c.message, HasSubstr("one key"));
@@ -921,14 +939,16 @@ TEST(SceneFile, MeshFileIsResolvedAgainstTheSceneFolder) {
 TEST(SceneFile, MeshFileWithParentFolderPath) {
     const fs::path dir = fresh_test_dir();
     write_file(dir / "data" / "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-    const fs::path file = write_file(dir / "scenes" / "s.toml", "[[object]]\ntype = \"mesh\"\nfile = \"../data/quad.obj\"\n");
+    const fs::path file =
+        write_file(dir / "scenes" / "s.toml", "[[object]]\ntype = \"mesh\"\nfile = \"../data/quad.obj\"\n");
     const Scene scene = read_scene(file);
     EXPECT_EQ(mesh_of(scene, 0).triangle_count(), 2u);
 }
 
 TEST(SceneFile, AbsoluteMeshPathIsUsedAsIs) {
     const fs::path dir = fresh_test_dir();
-    const fs::path mesh = fs::absolute(write_file(dir / "elsewhere" / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    const fs::path mesh =
+        fs::absolute(write_file(dir / "elsewhere" / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
     const fs::path file = write_file(dir / "scenes" / "s.toml",
                                      "[[object]]\ntype = \"mesh\"\nfile = \"" + mesh.string() + "\"\n");
     EXPECT_EQ(mesh_of(read_scene(file), 0).triangle_count(), 1u);
@@ -960,8 +980,8 @@ TEST(SceneFile, BuiltInShapesLoad) {
 }
 
 TEST(SceneFile, ObjectsKeepTheirOrder) {
-    const std::string text = std::string(kTriangle) + "transform = { translate = [0.0, 0.0, 1.0] }\n" + kTriangle +
-                             "transform = { translate = [0.0, 0.0, 2.0] }\n";
+    const std::string text = std::string(kTriangle) + "transform = { translate = [0.0, 0.0, 1.0] }\n" +
+                             kTriangle + "transform = { translate = [0.0, 0.0, 2.0] }\n";
     const Scene scene = read_scene(write_file(fresh_test_dir() / "s.toml", text));
     ASSERT_EQ(scene.objects.size(), 2u);
     EXPECT_EQ(mesh_of(scene, 0).positions()[0].z, 1.0);
