@@ -6,8 +6,10 @@
 //  2. intersection list — `intersect` tests the candidate elements whose
 //     footprint covers the ray's pixel and appends its hits (surfaces) or
 //     entry/exit pairs (volumes) to the list;
-//  3. shade — `shade` composites what the object shows between two depths
-//     (or at a surface hit) into the pixel.
+//  3. shade — a surface hit composites itself into the pixel (`shade`); a
+//     volume span is sampled (`sample`) at the sample positions t0 + k·dt
+//     shared by every volume on the ray, so overlapping volumes interleave
+//     sample by sample and cell or volume boundaries leave no seams.
 // `prepare` runs alone; `intersect` and `shade` run on many threads at once
 // and must not change the object.
 
@@ -25,9 +27,27 @@
 
 namespace hexray {
 
+/// The ray's sample positions t0 + k·dt, shared by every volume on it.
+struct SamplePositions {
+    double t0 = 0.0;
+    double dt = 0.0;  // 0: the scene has no volume
+};
+
 struct ShadeContext {
     std::span<const Light> lights;
+    SamplePositions samples;
 };
+
+/// What a volume remembers along one ray between its samples: the previous
+/// sample, for isosurface crossings. The walk keeps one per object per ray
+/// and forgets it where the object's spans stop being contiguous.
+struct VolumeRayState {
+    bool has_previous = false;
+    double previous_t = 0.0;
+    double previous_value = 0.0;
+};
+
+class SampleMix;
 
 class Renderable {
 public:
@@ -44,10 +64,20 @@ public:
     virtual void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
                            IntersectionList& list) const = 0;
 
-    /// Task 3: composites `hit` (a surface) or the span from `hit` (a volume
-    /// entry) over `interval` into `pixel`.
+    /// Task 3 for surfaces: composites the surface hit into `pixel`.
+    /// `interval` is [hit.t, hit.t].
     virtual void shade(const Ray& ray, const Intersection& hit, const DepthInterval& interval,
                        const ShadeContext& context, Pixel& pixel) const = 0;
+
+    /// Task 3 for volumes: adds to `mix` the sample at depth `t` of the span
+    /// that `entry` opened, standing for `length` of ray, and any isosurface
+    /// crossed since the previous sample. Surfaces add nothing.
+    virtual void sample(const Ray& /*ray*/, const Intersection& /*entry*/, double /*t*/, double /*length*/,
+                        const ShadeContext& /*context*/, VolumeRayState& /*state*/, SampleMix& /*mix*/) const {}
+
+    /// The largest sample spacing (world units) this object wants; the frame
+    /// samples every volume at the smallest request. Surfaces want none (0).
+    virtual double preferred_step() const { return 0.0; }
 };
 
 }  // namespace hexray

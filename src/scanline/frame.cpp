@@ -84,6 +84,18 @@ private:
 
 }  // namespace
 
+SamplePositions sample_positions(const Scene& scene) {
+    double dt = scene.render.step;
+    if (!(dt > 0.0)) {
+        dt = 0.0;
+        for (const auto& object : scene.objects) {
+            const double wanted = object->preferred_step();
+            if (wanted > 0.0 && (dt == 0.0 || wanted < dt)) dt = wanted;
+        }
+    }
+    return SamplePositions{0.0, dt};
+}
+
 Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& progress) {
     const ImageSettings& settings = scene.image;
     const Camera camera(scene.camera, settings.width, settings.height);
@@ -99,7 +111,8 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
 
     const auto render_start = Clock::now();
     const FrameInputs inputs{camera, settings, scene.render, objects, scanline_lists,
-                             ShadeContext{scene.lights}, PixelSampler(settings.samples_per_pixel)};
+                             ShadeContext{scene.lights, sample_positions(scene)},
+                             PixelSampler(settings.samples_per_pixel)};
     Image image(settings.width, settings.height);
     const int bands = (settings.height + kBandRows - 1) / kBandRows;
     std::atomic<std::uint64_t> tests{0};

@@ -22,6 +22,10 @@ struct FrameStats {
 /// call at a time.
 using ProgressCallback = std::function<void(int rows_done, int rows_total)>;
 
+/// The ray's shared sample positions: `[render] step`, or else the smallest
+/// step any object asks for (t0 = 0, the ray's origin).
+SamplePositions sample_positions(const Scene& scene);
+
 /// Renders `scene` at its image size. RGB is the objects composited over the
 /// background; alpha is the opacity the rays gathered from the objects alone.
 Image render_frame(Scene& scene, FrameStats* stats = nullptr, const ProgressCallback& progress = {});

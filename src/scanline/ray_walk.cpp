@@ -1,6 +1,9 @@
 #include "scanline/ray_walk.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "composite/sample_mix.h"
 
 namespace hexray {
 namespace {
@@ -9,36 +12,79 @@ bool same_span(const Intersection& entry, const Intersection& exit) {
     return entry.object == exit.object && entry.element == exit.element;
 }
 
+// The per-ray scratch of one thread: open spans, per-object volume state.
+struct WalkState {
+    std::vector<Intersection> open;
+    std::vector<VolumeRayState> volumes;
+    std::vector<int> open_count;
+    SampleMix mix;
+
+    void reset(std::size_t objects) {
+        open.clear();
+        volumes.assign(objects, VolumeRayState{});
+        open_count.assign(objects, 0);
+    }
+};
+
+// Samples every open span over [a, b]; returns true once the pixel is opaque.
+bool sample_stretch(const Ray& ray, double a, double b, std::span<const Renderable* const> objects,
+                    const ShadeContext& context, WalkState& state, Pixel& pixel) {
+    const SamplePositions& s = context.samples;
+    if (!(s.dt > 0.0)) return false;
+    auto sample_at = [&](double t, double length) {
+        state.mix.clear();
+        for (const Intersection& span : state.open)
+            objects[span.object]->sample(ray, span, t, length, context, state.volumes[span.object], state.mix);
+        state.mix.composite_into(pixel);
+        return pixel.is_opaque();
+    };
+    // Sample positions t0 + k·dt in [a, b).
+    const double first = std::ceil((a - s.t0) / s.dt);
+    const double last = std::ceil((b - s.t0) / s.dt) - 1.0;
+    if (last < first) return sample_at(0.5 * (a + b), b - a);
+    for (double k = first; k <= last; k += 1.0) {
+        const double t = s.t0 + k * s.dt;
+        const double from = k == first ? a : t - 0.5 * s.dt;
+        const double to = k == last ? b : t + 0.5 * s.dt;
+        if (sample_at(t, to - from)) return true;
+    }
+    return false;
+}
+
+void close_span(const Intersection& exit, WalkState& state) {
+    auto it = std::find_if(state.open.begin(), state.open.end(),
+                           [&](const Intersection& e) { return same_span(e, exit); });
+    if (it == state.open.end()) return;
+    state.open.erase(it);
+    // A gap in the object along the ray: no isosurface crossing spans it.
+    if (--state.open_count[exit.object] == 0) state.volumes[exit.object].has_previous = false;
+}
+
 }  // namespace
 
 void walk_intersections(const Ray& ray, const IntersectionList& list,
                         std::span<const Renderable* const> objects, const ShadeContext& context,
                         Pixel& pixel) {
-    // Few volumes overlap on one ray: a small vector beats any set.
-    thread_local std::vector<Intersection> open;
-    open.clear();
+    thread_local WalkState state;
+    state.reset(objects.size());
     double t_previous = ray.t_min;
-    for (const Intersection& event : list.entries()) {
-        if (!open.empty() && event.t > t_previous) {
-            const DepthInterval stretch{t_previous, event.t};
-            for (const Intersection& span : open) {
-                objects[span.object]->shade(ray, span, stretch, context, pixel);
-                if (pixel.is_opaque()) return;
-            }
-        }
+    const auto& entries = list.entries();
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const Intersection& event = entries[i];
+        if (!state.open.empty() && event.t > t_previous &&
+            sample_stretch(ray, t_previous, event.t, objects, context, state, pixel))
+            return;
         t_previous = std::max(t_previous, event.t);
         switch (event.kind) {
             case IntersectionKind::surface:
                 objects[event.object]->shade(ray, event, {event.t, event.t}, context, pixel);
                 if (pixel.is_opaque()) return;
                 break;
-            case IntersectionKind::volume_entry: open.push_back(event); break;
-            case IntersectionKind::volume_exit: {
-                auto it = std::find_if(open.begin(), open.end(),
-                                       [&](const Intersection& e) { return same_span(e, event); });
-                if (it != open.end()) open.erase(it);
+            case IntersectionKind::volume_entry:
+                state.open.push_back(event);
+                ++state.open_count[event.object];
                 break;
-            }
+            case IntersectionKind::volume_exit: close_span(event, state); break;
         }
     }
 }

@@ -18,6 +18,7 @@ struct ImageSettings {
 
 struct RenderSettings {
     double opacity_threshold = 0.99;  // a ray stops once its pixel is this opaque
+    double step = 0.0;                // volume sample spacing; 0: the smallest any volume asks for
 };
 
 /// Everything a frame needs, as a scene file describes it.

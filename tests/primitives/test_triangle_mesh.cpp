@@ -126,7 +126,7 @@ TEST(TriangleMesh, ShadesWithLambertFromTheInterpolatedNormal) {
     mesh.intersect(ray, ids, 0, list);
     ASSERT_EQ(list.size(), 1u);
     Pixel pixel;
-    mesh.shade(ray, list.entries()[0], {5.0, 5.0}, ShadeContext{lights}, pixel);
+    mesh.shade(ray, list.entries()[0], {5.0, 5.0}, ShadeContext{lights, {}}, pixel);
     const double lambert = 0.8 + 0.1;  // n = +z, l = (0, 0.6, 0.8)
     EXPECT_NEAR(pixel.color().x, 0.5 * lambert, 1e-12);
     EXPECT_NEAR(pixel.color().y, 0.25 * lambert, 1e-12);
@@ -148,7 +148,7 @@ TEST(TriangleMesh, BackFacesAreLitAsSeenFromTheViewer) {
     mesh.intersect(ray, ids, 0, list);
     ASSERT_EQ(list.size(), 1u);
     Pixel pixel;
-    mesh.shade(ray, list.entries()[0], {5.0, 5.0}, ShadeContext{lights}, pixel);
+    mesh.shade(ray, list.entries()[0], {5.0, 5.0}, ShadeContext{lights, {}}, pixel);
     EXPECT_NEAR(pixel.color().x, 1.0, 1e-12);
 }
 

@@ -1,0 +1,141 @@
+#include "composite/transfer_function.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hexray {
+namespace {
+
+// Enough entries that the closest two control points are 4 entries apart,
+// so a narrow shell (M's Table 3) survives tabulation; bounded for memory.
+constexpr std::size_t kMinTableSize = 4096;
+constexpr std::size_t kMaxTableSize = 1u << 20;
+
+template <typename Point, typename Value>
+Value piecewise_linear(const std::vector<Point>& points, double v, Value Point::*member) {
+    if (v <= points.front().value) return points.front().*member;
+    if (v >= points.back().value) return points.back().*member;
+    const auto hi = std::upper_bound(points.begin(), points.end(), v,
+                                     [](double x, const Point& p) { return x < p.value; });
+    const auto lo = hi - 1;
+    const double span = hi->value - lo->value;
+    if (span <= 0.0) return (*hi).*member;  // a step
+    const double f = (v - lo->value) / span;
+    return (*lo).*member + f * ((*hi).*member - (*lo).*member);
+}
+
+template <typename Point>
+void sort_and_check(std::vector<Point>& points, const char* what) {
+    if (points.empty()) throw std::invalid_argument(std::string(what) + " has no control points");
+    for (const Point& p : points)
+        if (!std::isfinite(p.value)) throw std::invalid_argument(std::string(what) + " has a value that is not finite");
+    std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.value < b.value; });
+}
+
+}  // namespace
+
+TransferFunction::TransferFunction(std::vector<ColorPoint> colors, std::vector<OpacityPoint> opacities,
+                                   double opacity_unit)
+    : color_points_(std::move(colors)), opacity_points_(std::move(opacities)), opacity_unit_(opacity_unit) {
+    sort_and_check(color_points_, "the colour map");
+    sort_and_check(opacity_points_, "the opacity map");
+    for (const auto& p : opacity_points_)
+        if (!(p.opacity >= 0.0 && p.opacity <= 1.0)) throw std::invalid_argument("an opacity lies outside [0, 1]");
+    if (!(opacity_unit > 0.0 && std::isfinite(opacity_unit)))
+        throw std::invalid_argument("opacity_unit must be a positive length");
+    build_tables();
+}
+
+TransferFunction TransferFunction::paper(double lo, double hi, double opacity_unit) {
+    if (!(hi > lo)) throw std::invalid_argument("the range must have hi > lo");
+    const double mid = 0.5 * (lo + hi);
+    return TransferFunction({{lo, {0.0, 1.0, 0.0}}, {mid, {0.0, 0.0, 1.0}}, {hi, {1.0, 0.0, 0.0}}},
+                            {{lo, 0.0}, {hi, 1.0}}, opacity_unit);
+}
+
+void TransferFunction::build_tables() {
+    domain_min_ = std::min(color_points_.front().value, opacity_points_.front().value);
+    domain_max_ = std::max(color_points_.back().value, opacity_points_.back().value);
+    if (!(domain_max_ > domain_min_)) domain_max_ = domain_min_ + 1.0;
+    double closest = domain_max_ - domain_min_;
+    auto gaps = [&](const auto& points) {
+        for (std::size_t i = 1; i < points.size(); ++i)
+            if (points[i].value > points[i - 1].value) closest = std::min(closest, points[i].value - points[i - 1].value);
+    };
+    gaps(color_points_);
+    gaps(opacity_points_);
+    const double wanted = 4.0 * (domain_max_ - domain_min_) / closest;
+    const std::size_t size = std::clamp(static_cast<std::size_t>(std::min(wanted, double(kMaxTableSize))),
+                                        kMinTableSize, kMaxTableSize);
+    color_table_.resize(size);
+    opacity_table_.resize(size);
+    for (std::size_t i = 0; i < size; ++i) {
+        const double v = domain_min_ + (domain_max_ - domain_min_) * static_cast<double>(i) / static_cast<double>(size - 1);
+        color_table_[i] = piecewise_linear(color_points_, v, &ColorPoint::color);
+        opacity_table_[i] = piecewise_linear(opacity_points_, v, &OpacityPoint::opacity);
+    }
+}
+
+double TransferFunction::table_position(double value) const {
+    const double f = (value - domain_min_) / (domain_max_ - domain_min_);
+    return std::clamp(f, 0.0, 1.0) * static_cast<double>(opacity_table_.size() - 1);
+}
+
+glm::dvec3 TransferFunction::color(double value) const {
+    const double p = table_position(value);
+    const auto i = std::min(static_cast<std::size_t>(p), color_table_.size() - 2);
+    const double f = p - static_cast<double>(i);
+    return color_table_[i] + f * (color_table_[i + 1] - color_table_[i]);
+}
+
+double TransferFunction::opacity(double value) const {
+    const double p = table_position(value);
+    const auto i = std::min(static_cast<std::size_t>(p), opacity_table_.size() - 2);
+    const double f = p - static_cast<double>(i);
+    return opacity_table_[i] + f * (opacity_table_[i + 1] - opacity_table_[i]);
+}
+
+double TransferFunction::opacity_for_length(double value, double length) const {
+    const double a = opacity(value);
+    if (a <= 0.0 || length <= 0.0) return 0.0;
+    if (a >= 1.0) return 1.0;
+    return 1.0 - std::pow(1.0 - a, length / opacity_unit_);
+}
+
+double TransferFunction::max_opacity(double lo, double hi) const {
+    // Over the table entries spanning [lo, hi], plus the ends themselves.
+    double m = std::max(opacity(lo), opacity(hi));
+    const auto first = static_cast<std::size_t>(std::ceil(table_position(lo)));
+    const auto last = static_cast<std::size_t>(std::floor(table_position(hi)));
+    for (std::size_t i = first; i <= last && i < opacity_table_.size(); ++i) m = std::max(m, opacity_table_[i]);
+    return m;
+}
+
+}  // namespace hexray
+
+namespace hexray {
+
+TransferFunction make_shell_transfer(std::vector<Shell> shells, double opacity_unit) {
+    if (shells.empty()) throw std::invalid_argument("no shells given");
+    std::sort(shells.begin(), shells.end(), [](const Shell& a, const Shell& b) { return a.value < b.value; });
+    std::vector<ColorPoint> colors;
+    std::vector<OpacityPoint> opacities;
+    for (std::size_t i = 0; i < shells.size(); ++i) {
+        const Shell& s = shells[i];
+        if (!(s.width > 0.0)) throw std::invalid_argument("a shell's width must be positive");
+        if (i > 0 && shells[i - 1].value + shells[i - 1].width >= s.value - s.width)
+            throw std::invalid_argument("shells overlap");
+        const double lo = s.value - s.width, hi = s.value + s.width;
+        colors.push_back({lo, s.color});
+        colors.push_back({hi, s.color});
+        // Steps up and down at the shell's edges.
+        opacities.push_back({lo, 0.0});
+        opacities.push_back({lo, s.opacity});
+        opacities.push_back({hi, s.opacity});
+        opacities.push_back({hi, 0.0});
+    }
+    return TransferFunction(std::move(colors), std::move(opacities), opacity_unit);
+}
+
+}  // namespace hexray

@@ -1,0 +1,82 @@
+#pragma once
+// Colour and opacity transfer functions (R §3.1, after Upson and Keeler):
+// tables indexed by value, built from piecewise-linear control points.
+//
+// The table's opacity is the opacity of a slab `opacity_unit` thick (as
+// ParaView's ScalarOpacityUnitDistance); a sample standing for a length l of
+// ray gets 1 − (1 − α)^(l / unit), so a uniform slab composites to the same
+// pixel for any step.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace hexray {
+
+struct ColorPoint {
+    double value;
+    glm::dvec3 color;
+};
+struct OpacityPoint {
+    double value;
+    double opacity;
+};
+
+class TransferFunction {
+public:
+    /// Piecewise linear through the points (sorted here); constant beyond the
+    /// first and last. Throws std::invalid_argument when either list is empty,
+    /// an opacity lies outside [0, 1] or a value is not finite.
+    TransferFunction(std::vector<ColorPoint> colors, std::vector<OpacityPoint> opacities, double opacity_unit = 1.0);
+
+    /// R's: low values green, medium blue, high red; opacity rising linearly
+    /// from 0 at `lo` to 1 at `hi`.
+    static TransferFunction paper(double lo, double hi, double opacity_unit = 1.0);
+
+    glm::dvec3 color(double value) const;
+    double opacity(double value) const;
+    /// The opacity of a sample standing for `length` of ray.
+    double opacity_for_length(double value, double length) const;
+
+    /// The largest table opacity over [lo, hi]: zero means samples there are
+    /// invisible (empty-space skipping).
+    double max_opacity(double lo, double hi) const;
+
+    double opacity_unit() const { return opacity_unit_; }
+    double domain_min() const { return domain_min_; }
+    double domain_max() const { return domain_max_; }
+    const std::vector<ColorPoint>& color_points() const { return color_points_; }
+    const std::vector<OpacityPoint>& opacity_points() const { return opacity_points_; }
+
+private:
+    double table_position(double value) const;
+    void build_tables();
+
+    std::vector<ColorPoint> color_points_;
+    std::vector<OpacityPoint> opacity_points_;
+    double opacity_unit_;
+    double domain_min_ = 0.0, domain_max_ = 1.0;
+    std::vector<glm::dvec3> color_table_;
+    std::vector<double> opacity_table_;
+};
+
+}  // namespace hexray
+
+namespace hexray {
+
+/// M's target values (its Table 3): values within `width` of `value` show
+/// `color` at `opacity`; everything else is transparent.
+struct Shell {
+    double value = 0.0;
+    double width = 0.0;
+    glm::dvec3 color{1.0};
+    double opacity = 1.0;
+};
+
+/// A transfer function of non-overlapping shells. Throws
+/// std::invalid_argument when shells overlap or a width is not positive.
+TransferFunction make_shell_transfer(std::vector<Shell> shells, double opacity_unit = 1.0);
+
+}  // namespace hexray

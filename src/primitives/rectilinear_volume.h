@@ -1,0 +1,57 @@
+#pragma once
+// A rectilinear volume (R §3.1): placed in the world by a transform; the ray
+// enters and leaves through the grid's bounding box, found in grid space.
+
+#include <memory>
+
+#include "core/transform.h"
+#include "grid/rectilinear_sampler.h"
+#include "grid/value_range_blocks.h"
+#include "primitives/volume_primitive.h"
+
+namespace hexray {
+
+struct RectilinearVolumeSettings {
+    std::string field;
+    std::string color_field;  // empty: colour from `field` too
+    Interpolation interpolation = Interpolation::trilinear;
+    double step = 0.0;        // world units; 0: half the smallest spacing
+    bool skip_empty_space = true;
+};
+
+class RectilinearVolume final : public VolumePrimitive {
+public:
+    /// Throws InputError (from the grid) when a field is missing.
+    RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid, const RectilinearVolumeSettings& settings,
+                      const Transform& placement, VolumeStyle style);
+
+    std::string_view kind() const override { return "rectilinear_volume"; }
+    std::vector<ScreenFootprint> prepare(const Camera& camera) override;
+    void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
+                   IntersectionList& list) const override;
+    double preferred_step() const override { return step_; }
+
+    const RectilinearGrid& grid() const { return *grid_; }
+
+protected:
+    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const override;
+    bool is_empty_space(const glm::dvec3& world, const Intersection& entry, double& representative) const override;
+
+private:
+    std::vector<std::uint8_t> classify_blocks() const;
+
+    std::shared_ptr<const RectilinearGrid> grid_;
+    RectilinearSampler sampler_;
+    const NamedField* field_;
+    const NamedField* color_field_;
+    Interpolation interpolation_;
+    Transform placement_;
+    double step_;
+    std::optional<ValueRangeBlocks> blocks_;
+    std::vector<std::uint8_t> block_invisible_;
+};
+
+/// Half the smallest world-space spacing of the grid's planes under `placement`.
+double default_volume_step(const RectilinearGrid& grid, const Transform& placement);
+
+}  // namespace hexray
