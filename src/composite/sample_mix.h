@@ -22,12 +22,17 @@ public:
     /// Composites the surfaces (nearest first), then the mixed medium.
     void composite_into(Pixel& pixel);
 
-private:
     struct Surface {
         double t;
         glm::dvec3 color;
         double alpha;
     };
+    /// The surfaces added since the last clear, in the order added.
+    const std::vector<Surface>& surfaces() const { return surfaces_; }
+    /// The mixed medium's opacity so far.
+    double medium_alpha() const { return media_ == 1 ? alpha_sum_ : 1.0 - transparency_; }
+
+private:
     std::vector<Surface> surfaces_;
     glm::dvec3 color_sum_{0.0};
     double alpha_sum_ = 0.0;

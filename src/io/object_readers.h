@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "composite/volume_style.h"
 #include "core/transform.h"
 #include "io/toml_table.h"
 #include "primitives/renderable.h"
@@ -13,6 +14,19 @@ namespace hexray {
 
 /// `type = "mesh"`: a file, a built-in shape or inline arrays.
 std::unique_ptr<Renderable> read_mesh_object(const TomlTable& object, const std::filesystem::path& scene_folder);
+
+/// `type = "rectilinear_volume"`: a volume file or a generated analytic field.
+std::unique_ptr<Renderable> read_rectilinear_volume_object(const TomlTable& object,
+                                                           const std::filesystem::path& scene_folder);
+
+/// The keys read_volume_style reads, for the volume readers' allow_only.
+std::span<const std::string_view> volume_style_keys();
+
+/// A volume's look: `transfer`, `isosurfaces`, `shading`, `gradient_threshold`
+/// and `material`. [field_min, field_max] is the field's range, the default
+/// for a transfer function's range.
+VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
+                              const std::filesystem::path& scene_folder);
 
 /// The object's `transform` key (identity when absent): a table
 /// { scale, rotate = { axis, angle }, translate } applied in that order, or an

@@ -48,11 +48,13 @@ CameraSettings read_camera(const TomlTable& t) {
 }
 
 RenderSettings read_render_settings(const TomlTable& t) {
-    t.allow_only({"opacity_threshold"});
+    t.allow_only({"opacity_threshold", "step"});
     RenderSettings r;
     r.opacity_threshold = t.number("opacity_threshold", r.opacity_threshold);
     if (!(r.opacity_threshold > 0.0 && r.opacity_threshold <= 1.0))
         t.fail("opacity_threshold", "is " + std::to_string(r.opacity_threshold), "a number in (0, 1]");
+    r.step = t.number("step", r.step);
+    if (t.has("step") && !(r.step > 0.0)) t.fail("step", "is not positive", "a positive length");
     return r;
 }
 
@@ -95,7 +97,8 @@ std::vector<Light> default_lights(const CameraSettings& camera) {
 std::unique_ptr<Renderable> read_object(const TomlTable& t, const std::filesystem::path& folder) {
     const std::string type = t.string("type");
     if (type == "mesh") return read_mesh_object(t, folder);
-    t.fail("type", "object type '" + type + "' is not supported", "\"mesh\"");
+    if (type == "rectilinear_volume") return read_rectilinear_volume_object(t, folder);
+    t.fail("type", "object type '" + type + "' is not supported", "\"mesh\" or \"rectilinear_volume\"");
 }
 
 // Calls `read` on each table of the array of tables `key` ([[key]]).

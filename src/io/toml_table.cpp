@@ -62,6 +62,10 @@ void TomlTable::fail_at(const toml::node& node, std::string_view key, const std:
 }
 
 void TomlTable::allow_only(std::initializer_list<std::string_view> known) const {
+    allow_only(std::span<const std::string_view>(known.begin(), known.size()));
+}
+
+void TomlTable::allow_only(std::span<const std::string_view> known) const {
     for (auto&& [k, v] : *table_) {
         bool found = false;
         for (std::string_view name : known) found = found || k.str() == name;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,7 @@ public:
 
     /// Throws for the first key not in `known`, listing the known ones.
     void allow_only(std::initializer_list<std::string_view> known) const;
+    void allow_only(std::span<const std::string_view> known) const;
 
     bool has(std::string_view key) const { return table_->contains(key); }
     const std::string& name() const { return name_; }
