@@ -24,11 +24,20 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
 
 std::filesystem::path output_path(const RenderOptions& options) {
     if (options.output) return *options.output;
-    const std::filesystem::path folder = "out";
+    return std::filesystem::path("out") / (options.scene.stem().string() + ".png");
+}
+
+// The default folder is made when the image is ready; a folder the user
+// named must already exist, and is checked before anything is rendered.
+void ensure_output_folder(const std::filesystem::path& out, bool may_create) {
+    const std::filesystem::path folder = out.has_parent_path() ? out.parent_path() : ".";
     std::error_code ec;
+    if (std::filesystem::is_directory(folder, ec)) return;
+    if (!may_create)
+        throw InputError(SourceLocation(out), "cannot write: folder '" + folder.string() + "' does not exist",
+                         "an existing folder");
     std::filesystem::create_directories(folder, ec);
     if (ec) throw InputError(SourceLocation(folder), "cannot create the output folder: " + ec.message());
-    return folder / (options.scene.stem().string() + ".png");
 }
 
 }  // namespace
@@ -44,6 +53,10 @@ int run_render(const RenderOptions& options) {
                          "unsupported image format '" + options.output->extension().string() + "'",
                          ".png, .tif, .tiff or .exr");
 
+    // Every check that needs no rendering comes first: a bad output fails at once.
+    const std::filesystem::path out = output_path(options);
+    if (options.output) ensure_output_folder(out, false);
+
     Scene scene = read_scene(options.scene);
     if (options.width) scene.image.width = *options.width;
     if (options.height) scene.image.height = *options.height;
@@ -54,7 +67,7 @@ int run_render(const RenderOptions& options) {
     const Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
 
-    const std::filesystem::path out = output_path(options);
+    ensure_output_folder(out, !options.output);
     const auto write_start = Clock::now();
     write_image(out, image);
     const auto end = Clock::now();

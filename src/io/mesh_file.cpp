@@ -4,6 +4,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <map>
+#include <tuple>
+
 #include "core/error.h"
 
 namespace hexray {
@@ -43,6 +46,24 @@ void append_node(const aiScene& scene, const aiNode& node, const glm::dmat4& par
         append_node(scene, *node.mChildren[i], to_world, out, all_have_normals);
 }
 
+// Without normals, vertices that assimp kept apart (it splits OBJ groups into
+// meshes) are one vertex where their positions are equal, so derived normals
+// show no seams along group boundaries.
+void weld_equal_positions(MeshData& mesh) {
+    std::map<std::tuple<double, double, double>, std::uint32_t> first_at;
+    std::vector<std::uint32_t> remap(mesh.positions.size());
+    std::vector<glm::dvec3> welded;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::dvec3& p = mesh.positions[i];
+        const auto [it, inserted] = first_at.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(welded.size()));
+        if (inserted) welded.push_back(p);
+        remap[i] = it->second;
+    }
+    for (auto& t : mesh.triangles)
+        for (auto& v : t) v = remap[v];
+    mesh.positions = std::move(welded);
+}
+
 }  // namespace
 
 MeshData read_mesh(const std::filesystem::path& path) {
@@ -57,7 +78,10 @@ MeshData read_mesh(const std::filesystem::path& path) {
     MeshData mesh;
     bool all_have_normals = true;
     append_node(*scene, *scene->mRootNode, glm::dmat4(1.0), mesh, all_have_normals);
-    if (!all_have_normals) mesh.normals.clear();  // derive them all, consistently
+    if (!all_have_normals) {  // derive them all, consistently
+        mesh.normals.clear();
+        weld_equal_positions(mesh);
+    }
     if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangles", "at least one triangle");
     return mesh;
 }

@@ -87,8 +87,9 @@ MeshData read_inline(const TomlTable& object) {
     object.allow_only({"type", "vertices", "triangles", "normals", "color", "transform"});
     MeshData mesh;
     mesh.positions = read_points(object, "vertices");
-    if (mesh.positions.empty()) object.fail("vertices", "is empty", "at least three vertices");
+    if (mesh.positions.empty()) object.fail("vertices", "is empty", "at least one vertex");
     mesh.triangles = read_triangles(object, mesh.positions.size());
+    if (mesh.triangles.empty()) object.fail("triangles", "is empty", "at least one [i, j, k]");
     if (object.has("normals")) {
         mesh.normals = read_points(object, "normals");
         if (mesh.normals.size() != mesh.positions.size())
@@ -112,13 +113,19 @@ std::unique_ptr<Renderable> read_mesh_object(const TomlTable& object, const std:
     MeshData mesh;
     if (object.has("file")) {
         object.allow_only({"type", "file", "color", "transform"});
-        mesh = read_mesh(resolve_existing_file(object, "file", scene_folder));
+        const auto file = resolve_existing_file(object, "file", scene_folder);
+        try {
+            mesh = read_mesh(file);
+        } catch (const InputError& e) {  // the mesh file's own place, and where the scene names it
+            throw InputError(std::string(e.what()) + " (named by " + object.location_of("file").to_string() + ")");
+        }
     } else if (object.has("shape")) {
         mesh = read_shape(object);
     } else {
         mesh = read_inline(object);
     }
     const glm::dvec3 color = object.vec3("color", kDefaultColor);
+    if (glm::any(glm::lessThan(color, glm::dvec3(0.0)))) object.fail("color", "has a negative component", "components ≥ 0");
     return std::make_unique<TriangleMesh>(mesh, read_transform(object), color);
 }
 

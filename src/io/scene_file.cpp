@@ -24,6 +24,8 @@ ImageSettings read_image_settings(const TomlTable& t) {
     s.height = bounded_integer(t, "height", s.height, 1, kMaxImageSide);
     s.samples_per_pixel = bounded_integer(t, "samples_per_pixel", s.samples_per_pixel, 1, 4096);
     s.background = t.vec3("background", s.background);
+    if (glm::any(glm::lessThan(s.background, glm::dvec3(0.0))))
+        t.fail("background", "has a negative component", "components ≥ 0");
     return s;
 }
 
@@ -39,8 +41,16 @@ CameraSettings read_camera(const TomlTable& t) {
     c.up = t.vec3("up", c.up);
     c.fov_degrees = t.number("fov", c.fov_degrees);
     c.view_height = t.number("view_height", c.view_height);
+    // Each problem at the key that causes it.
+    if (c.eye == c.look_at) t.fail("look_at", "is the eye's position", "a point other than eye");
+    if (glm::length(glm::cross(c.look_at - c.eye, c.up)) == 0.0)
+        t.fail("up", "is zero or parallel to the view direction", "a vector not parallel to look_at - eye");
+    if (c.projection == Projection::perspective && !(c.fov_degrees > 0.0 && c.fov_degrees < 180.0))
+        t.fail("fov", "is " + std::to_string(c.fov_degrees), "degrees strictly between 0 and 180");
+    if (c.projection == Projection::orthographic && !(c.view_height > 0.0))
+        t.fail("view_height", "is " + std::to_string(c.view_height), "a positive height");
     try {
-        Camera(c, 1, 1);  // checks the settings describe a camera
+        Camera(c, 1, 1);  // whatever the checks above missed
     } catch (const std::invalid_argument& e) {
         throw InputError(t.location(), "[camera] describes no camera: " + std::string(e.what()));
     }
@@ -77,11 +87,13 @@ Light read_light(const TomlTable& t) {
         t.fail("type", "is '" + type + "'", "\"directional\", \"point\" or \"ambient\"");
     }
     light.intensity = t.number("intensity", light.intensity);
+    if (light.intensity < 0.0) t.fail("intensity", "is negative", "a number ≥ 0");
     light.color = t.vec3("color", light.color);
+    if (glm::any(glm::lessThan(light.color, glm::dvec3(0.0)))) t.fail("color", "has a negative component", "components ≥ 0");
     return light;
 }
 
-// No [[light]]: a headlight along the view and a little ambient light, so a
+// No [[light]] at all (`light = []` asks for none): a headlight along the view and a little ambient light, so a
 // scene without lights still shows its shapes.
 std::vector<Light> default_lights(const CameraSettings& camera) {
     Light head;
@@ -107,6 +119,7 @@ void for_each_table(const TomlTable& root, std::string_view key, Read&& read) {
     const toml::node* node = root.node(key);
     if (!node) return;
     const toml::array* array = node->as_array();
+    if (array && array->empty()) return;  // `light = []`: asks for none
     if (!array || !array->is_array_of_tables())
         root.fail_at(*node, key, "is " + describe_type(*node), "[[" + std::string(key) + "]] tables");
     int index = 0;

@@ -678,30 +678,29 @@ TEST(SceneFileErrors, UpParallelToTheView) {
         "look_at = [0.0, 0.0, 0.0]\n"
         "up = [0.0, 1.0, 0.0]\n";
     const Case c = scene_case(text);
-    EXPECT_THAT(c.message, StartsWith(at(c.file, text, "[camera]")));
-    EXPECT_THAT(c.message, HasSubstr("[camera] describes no camera"));
+    // At the key that causes it: `up` on line 7.
+    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":7:1: key 'up' in [camera]"));
     EXPECT_THAT(c.message, HasSubstr("parallel"));
 }
 
 TEST(SceneFileErrors, EyeOnLookAt) {
     const std::string text = "[camera]\neye = [1.0, 2.0, 3.0]\nlook_at = [1.0, 2.0, 3.0]\n";
     const Case c = scene_case(text);
-    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":1:1: "));
-    EXPECT_THAT(c.message, HasSubstr("same point"));
+    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":3:1: key 'look_at' in [camera]"));
+    EXPECT_THAT(c.message, HasSubstr("the eye's position"));
 }
 
 TEST(SceneFileErrors, FovOf180Degrees) {
     const std::string text = "[camera]\nfov = 180.0\n";
     const Case c = scene_case(text);
-    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":1:1: "));
-    EXPECT_THAT(c.message, HasSubstr("fov"));
+    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":2:1: key 'fov' in [camera]"));
+    EXPECT_THAT(c.message, HasSubstr("strictly between 0 and 180"));
 }
 
 TEST(SceneFileErrors, OrthographicWithZeroViewHeight) {
     const std::string text = "[camera]\nprojection = \"orthographic\"\nview_height = 0.0\n";
     const Case c = scene_case(text);
-    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":1:1: "));
-    EXPECT_THAT(c.message, HasSubstr("view_height"));
+    EXPECT_THAT(c.message, StartsWith(c.file.string() + ":3:1: key 'view_height' in [camera]"));
 }
 
 TEST(SceneFileErrors, ErrorNamesTheSceneFileEvenWhenItsFolderIsRelative) {
