@@ -1,0 +1,35 @@
+#include "grid/hex_cell.h"
+
+#include <algorithm>
+
+namespace hexray {
+
+std::array<std::size_t, 8> cell_corner_nodes(const CurvilinearGrid& grid, const CellIndex& cell) {
+    std::array<std::size_t, 8> nodes{};
+    for (int c = 0; c < 8; ++c)
+        nodes[static_cast<std::size_t>(c)] =
+            grid.node_index(cell.i + static_cast<std::size_t>(c & 1), cell.j + static_cast<std::size_t>((c >> 1) & 1),
+                            cell.k + static_cast<std::size_t>((c >> 2) & 1));
+    return nodes;
+}
+
+std::array<NodeTriangle, 2> split_quad(const std::array<std::size_t, 4>& q) {
+    const auto smallest = static_cast<std::size_t>(std::min_element(q.begin(), q.end()) - q.begin());
+    if (smallest % 2 == 0) return {{{q[0], q[1], q[2]}, {q[0], q[2], q[3]}}};  // diagonal q0–q2
+    return {{{q[1], q[2], q[3]}, {q[1], q[3], q[0]}}};                         // diagonal q1–q3
+}
+
+std::array<NodeTriangle, 12> cell_triangles(const CurvilinearGrid& grid, const CellIndex& cell) {
+    const auto nodes = cell_corner_nodes(grid, cell);
+    std::array<NodeTriangle, 12> triangles{};
+    for (std::size_t f = 0; f < 6; ++f) {
+        std::array<std::size_t, 4> quad{};
+        for (std::size_t v = 0; v < 4; ++v) quad[v] = nodes[static_cast<std::size_t>(kHexFaceCorners[f][v])];
+        const auto halves = split_quad(quad);
+        triangles[2 * f] = halves[0];
+        triangles[2 * f + 1] = halves[1];
+    }
+    return triangles;
+}
+
+}  // namespace hexray

@@ -1,0 +1,37 @@
+#pragma once
+// A hexahedral cell bounded by 12 triangles (R §3.3). Each quad face is split
+// along the diagonal through its smallest global node index, a rule both
+// cells sharing the face compute identically from the face's node indices, so
+// a ray leaving one cell enters its neighbour through the same triangles.
+
+#include <array>
+#include <cstddef>
+
+#include "grid/curvilinear_grid.h"
+
+namespace hexray {
+
+/// The 6 faces as corner numbers (corner = di + 2·dj + 4·dk), each in cyclic
+/// order: faces i−, i+, j−, j+, k−, k+.
+inline constexpr std::array<std::array<int, 4>, 6> kHexFaceCorners{{
+    {0, 4, 6, 2},  // i−
+    {1, 3, 7, 5},  // i+
+    {0, 1, 5, 4},  // j−
+    {2, 6, 7, 3},  // j+
+    {0, 2, 3, 1},  // k−
+    {4, 5, 7, 6},  // k+
+}};
+
+using NodeTriangle = std::array<std::size_t, 3>;
+
+/// The global node indices of a cell's 8 corners.
+std::array<std::size_t, 8> cell_corner_nodes(const CurvilinearGrid& grid, const CellIndex& cell);
+
+/// The two triangles of a quad face given its 4 node indices in cyclic order,
+/// split along the diagonal through the smallest index.
+std::array<NodeTriangle, 2> split_quad(const std::array<std::size_t, 4>& quad);
+
+/// The 12 triangles bounding the cell, two per face in kHexFaceCorners order.
+std::array<NodeTriangle, 12> cell_triangles(const CurvilinearGrid& grid, const CellIndex& cell);
+
+}  // namespace hexray
