@@ -11,6 +11,8 @@
 #include "app/stats_json.h"
 #include "core/error.h"
 #include "io/image_file.h"
+#include "io/legend.h"
+#include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
 #include "scanline/frame.h"
 
@@ -40,6 +42,17 @@ void ensure_output_folder(const std::filesystem::path& out, bool may_create) {
     if (ec) throw InputError(SourceLocation(folder), "cannot create the output folder: " + ec.message());
 }
 
+// M §6's colour legend: the transfer function of the scene's first volume.
+void draw_scene_legend(const Scene& scene, Image& image) {
+    for (const auto& object : scene.objects)
+        if (const auto* volume = dynamic_cast<const VolumePrimitive*>(object.get())) {
+            LegendOptions options;
+            options.title = scene.image.legend_title;
+            draw_legend(image, volume->style().transfer, options);
+            return;
+        }
+}
+
 }  // namespace
 
 int run_render(const RenderOptions& options) {
@@ -64,8 +77,9 @@ int run_render(const RenderOptions& options) {
 
     FrameStats frame;
     ProgressBar bar("rendering", !options.quiet && ProgressBar::stderr_is_terminal());
-    const Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
+    Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
+    if (scene.image.legend) draw_scene_legend(scene, image);
 
     ensure_output_folder(out, !options.output);
     const auto write_start = Clock::now();

@@ -18,7 +18,7 @@ int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallb
 }
 
 ImageSettings read_image_settings(const TomlTable& t) {
-    t.allow_only({"width", "height", "samples_per_pixel", "background"});
+    t.allow_only({"width", "height", "samples_per_pixel", "background", "legend", "legend_title"});
     ImageSettings s;
     s.width = bounded_integer(t, "width", s.width, 1, kMaxImageSide);
     s.height = bounded_integer(t, "height", s.height, 1, kMaxImageSide);
@@ -26,6 +26,8 @@ ImageSettings read_image_settings(const TomlTable& t) {
     s.background = t.vec3("background", s.background);
     if (glm::any(glm::lessThan(s.background, glm::dvec3(0.0))))
         t.fail("background", "has a negative component", "components ≥ 0");
+    s.legend = t.boolean("legend", s.legend);
+    s.legend_title = t.string("legend_title", s.legend_title);
     return s;
 }
 

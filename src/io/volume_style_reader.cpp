@@ -4,6 +4,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "io/colormap_file.h"
 #include "io/object_readers.h"
 
 namespace hexray {
@@ -57,13 +58,27 @@ std::vector<Shell> read_shells(const TomlTable& t) {
     return shells;
 }
 
-TransferFunction read_transfer_table(const TomlTable& t, double field_min, double field_max) {
+// ParaView's colour presets with opacity points of our own.
+TransferFunction read_colormap_transfer(const TomlTable& t, double unit, const std::filesystem::path& folder) {
+    t.allow_only({"colormap", "name", "opacity", "opacity_unit"});
+    std::vector<ColorPoint> colors = read_paraview_colormap(resolve_existing_file(t, "colormap", folder), t.string("name", ""));
+    std::vector<OpacityPoint> opacities;
+    for (const auto& r : rows_of(t, "opacity", 2)) {
+        if (!(r[1] >= 0.0 && r[1] <= 1.0)) t.fail("opacity", "has an opacity outside [0, 1]", "0 ≤ opacity ≤ 1");
+        opacities.push_back({r[0], r[1]});
+    }
+    return TransferFunction(std::move(colors), std::move(opacities), unit);
+}
+
+TransferFunction read_transfer_table(const TomlTable& t, double field_min, double field_max,
+                                     const std::filesystem::path& folder) {
     const int forms = int(t.has("preset")) + int(t.has("points")) + int(t.has("shells")) + int(t.has("colormap"));
     if (forms > 1)
         throw InputError(t.location(), t.name() + " mixes transfer-function forms",
                          "one of preset, points, shells or colormap");
     const double unit = t.number("opacity_unit", 1.0);
     if (!(unit > 0.0)) t.fail("opacity_unit", "is not positive", "a positive length");
+    if (t.has("colormap")) return read_colormap_transfer(t, unit, folder);
     if (t.has("points")) {
         t.allow_only({"points", "opacity_unit"});
         std::vector<ColorPoint> colors;
@@ -129,11 +144,11 @@ Material read_material(const TomlTable& object) {
 std::span<const std::string_view> volume_style_keys() { return kStyleKeys; }
 
 VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
-                              const std::filesystem::path& /*scene_folder*/) {
+                              const std::filesystem::path& scene_folder) {
     VolumeStyle style;
     if (const auto t = object.table("transfer")) {
         try {
-            style.transfer = read_transfer_table(*t, field_min, field_max);
+            style.transfer = read_transfer_table(*t, field_min, field_max, scene_folder);
         } catch (const std::invalid_argument& e) {
             object.fail("transfer", e.what());
         }

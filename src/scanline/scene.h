@@ -1,6 +1,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/camera.h"
@@ -14,6 +15,8 @@ struct ImageSettings {
     int height = 512;
     int samples_per_pixel = 1;
     glm::dvec3 background{0.0};
+    bool legend = false;       // draw the first volume's colour bar (M §6)
+    std::string legend_title;
 };
 
 struct RenderSettings {
