@@ -1,0 +1,53 @@
+#pragma once
+// Values inside one hexahedral cell of a curvilinear grid from its 8 corners
+// (corner c at offsets (c & 1, c >> 1 & 1, c >> 2 & 1)):
+//
+// - isoparametric: invert the cell's trilinear map X(r, s, t) = Σ N_c P_c by
+//   Newton's method, then interpolate trilinearly in (r, s, t). C0 across
+//   faces, exact for fields linear in physical space on parallelepipeds; the
+//   reference.
+// - physical trilinear: R's a + bx + cy + dz + exy + fxz + gyz + hxyz fitted
+//   to the 8 corners (an 8 × 8 system); not C0 across faces, and singular on
+//   some cells (e.g. a parallelogram face has xy, x, y dependent), which is
+//   detected.
+
+#include <array>
+#include <optional>
+
+#include <glm/glm.hpp>
+
+namespace hexray {
+
+using CellCorners = std::array<glm::dvec3, 8>;
+using CornerValues = std::array<double, 8>;
+
+/// X(r, s, t) for local coordinates in [0, 1]³.
+glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local);
+
+/// The local coordinates of `p` in the cell: Newton's method from the centre,
+/// stopping when the step is below 1e-12 in local units or the residual below
+/// 1e-10 of the cell's size. nullopt where it does not converge within 30
+/// iterations or the Jacobian is singular relative to the cell's size
+/// (|det J| < 1e-12 · size³) — a collapsed or badly tangled cell.
+std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p);
+
+/// R's physical-space trilinear polynomial for one cell, in coordinates
+/// centred on the cell and scaled by its size, so conditioning reflects the
+/// shape, not the position or units.
+class PhysicalTrilinear {
+public:
+    /// nullopt when the 8 × 8 system is singular or ill-conditioned (the
+    /// ratio of smallest to largest pivot below 1e-10).
+    static std::optional<PhysicalTrilinear> fit(const CellCorners& corners, const CornerValues& values);
+    double operator()(const glm::dvec3& p) const;
+
+private:
+    glm::dvec3 centre_{0.0};
+    double inverse_scale_ = 1.0;
+    std::array<double, 8> coefficients_{};
+};
+
+/// The cell's size: its longest corner-to-corner extent.
+double cell_size(const CellCorners& corners);
+
+}  // namespace hexray

@@ -1,0 +1,274 @@
+#include "primitives/curvilinear_volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/exact_predicates.h"
+#include "grid/hex_cell.h"
+
+namespace hexray {
+namespace {
+
+std::size_t cells_along(std::size_t nodes) { return nodes > 1 ? nodes - 1 : 0; }
+
+// Offsets to the neighbour across each face, kHexFaceCorners order.
+constexpr int kFaceOffsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+
+CellCorners corners_of(const CurvilinearGrid& grid, const std::array<std::size_t, 8>& nodes) {
+    CellCorners c{};
+    for (std::size_t i = 0; i < 8; ++i) c[i] = grid.point(nodes[i]);
+    return c;
+}
+
+CornerValues values_of(const NamedField& field, const std::array<std::size_t, 8>& nodes) {
+    CornerValues v{};
+    for (std::size_t i = 0; i < 8; ++i) v[i] = field.values[nodes[i]];
+    return v;
+}
+
+// Half the median over cells of their smallest non-zero edge: a step that
+// resolves typical cells without a world step fixed for the whole grid.
+double half_median_smallest_edge(const CurvilinearGrid& grid) {
+    const GridDims d = grid.dims();
+    std::vector<double> smallest;
+    for (std::size_t k = 0; k + 1 < d.nz; ++k)
+        for (std::size_t j = 0; j + 1 < d.ny; ++j)
+            for (std::size_t i = 0; i + 1 < d.nx; ++i) {
+                const auto nodes = cell_corner_nodes(grid, {i, j, k});
+                double m = std::numeric_limits<double>::infinity();
+                for (int c = 0; c < 8; ++c)
+                    for (int axis = 0; axis < 3; ++axis) {
+                        const int other = c | (1 << axis);
+                        if (other == c) continue;
+                        const double e = glm::length(grid.point(nodes[static_cast<std::size_t>(other)]) -
+                                                     grid.point(nodes[static_cast<std::size_t>(c)]));
+                        if (e > 0.0 && std::isfinite(e)) m = std::min(m, e);
+                    }
+                if (std::isfinite(m)) smallest.push_back(m);
+            }
+    if (smallest.empty()) return 1.0;
+    auto mid = smallest.begin() + static_cast<std::ptrdiff_t>(smallest.size() / 2);
+    std::nth_element(smallest.begin(), mid, smallest.end());
+    return 0.5 * *mid;
+}
+
+// A ray through a cell's edge or vertex may touch it over no length: such a
+// span is left out, since its exit would sort before its entry and leave it
+// open for the rest of the ray.
+void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) {
+    if (!(t_exit > t_entry)) return;
+    list.add({t_entry, self, cell, IntersectionKind::volume_entry, 0.0, 0.0});
+    list.add({t_exit, self, cell, IntersectionKind::volume_exit, 0.0, 0.0});
+}
+
+}  // namespace
+
+CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid,
+                                     const CurvilinearVolumeSettings& settings, VolumeStyle style)
+    : VolumePrimitive(std::move(style), !settings.color_field.empty(), 2e-4 * half_median_smallest_edge(*grid)),
+      grid_(std::move(grid)),
+      field_(&grid_->field(settings.field)),
+      color_field_(settings.color_field.empty() ? field_ : &grid_->field(settings.color_field)),
+      interpolation_(settings.interpolation),
+      strategy_(settings.strategy),
+      step_(settings.step > 0.0 ? settings.step : half_median_smallest_edge(*grid_)) {
+    const std::size_t cells = grid_->cell_count();
+    usable_.assign(cells, 0);
+    zero_area_.assign(cells, 0);
+    for (std::uint32_t c = 0; c < cells; ++c) {
+        const auto nodes = cell_corner_nodes(*grid_, cell_index(c));
+        usable_[c] = std::all_of(nodes.begin(), nodes.end(), [&](std::size_t n) { return grid_->is_valid(n); });
+        if (!usable_[c]) continue;
+        const auto triangles = cell_triangles(*grid_, cell_index(c));
+        for (std::size_t t = 0; t < 12; ++t)
+            if (is_zero_area_triangle(grid_->point(triangles[t][0]), grid_->point(triangles[t][1]),
+                                      grid_->point(triangles[t][2])))
+                zero_area_[c] = static_cast<std::uint16_t>(zero_area_[c] | (1u << t));
+    }
+    find_boundary_faces();
+    for (auto& f : fits_) f.reset(new LazyFit[cells]);
+}
+
+std::size_t CurvilinearVolume::usable_cell_count() const {
+    return static_cast<std::size_t>(std::count(usable_.begin(), usable_.end(), std::uint8_t{1}));
+}
+
+CellIndex CurvilinearVolume::cell_index(std::uint32_t cell) const {
+    const GridDims d = grid_->dims();
+    const std::size_t cx = cells_along(d.nx), cy = cells_along(d.ny);
+    return {cell % cx, (cell / cx) % cy, cell / (cx * cy)};
+}
+
+std::uint32_t CurvilinearVolume::cell_id(const CellIndex& c) const {
+    const GridDims d = grid_->dims();
+    return static_cast<std::uint32_t>(c.i + cells_along(d.nx) * (c.j + cells_along(d.ny) * c.k));
+}
+
+std::optional<std::uint32_t> CurvilinearVolume::neighbour(std::uint32_t cell, int face) const {
+    const GridDims d = grid_->dims();
+    const CellIndex c = cell_index(cell);
+    const long i = static_cast<long>(c.i) + kFaceOffsets[face][0];
+    const long j = static_cast<long>(c.j) + kFaceOffsets[face][1];
+    const long k = static_cast<long>(c.k) + kFaceOffsets[face][2];
+    if (i < 0 || j < 0 || k < 0 || i >= static_cast<long>(cells_along(d.nx)) ||
+        j >= static_cast<long>(cells_along(d.ny)) || k >= static_cast<long>(cells_along(d.nz)))
+        return std::nullopt;
+    const std::uint32_t n = cell_id({static_cast<std::size_t>(i), static_cast<std::size_t>(j), static_cast<std::size_t>(k)});
+    if (!cell_usable(n)) return std::nullopt;
+    return n;
+}
+
+void CurvilinearVolume::find_boundary_faces() {
+    for (std::uint32_t c = 0; c < usable_.size(); ++c) {
+        if (!cell_usable(c)) continue;
+        for (int f = 0; f < 6; ++f)
+            if (!neighbour(c, f)) boundary_faces_.push_back({c, static_cast<std::uint8_t>(f)});
+    }
+}
+
+std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
+    std::vector<std::optional<ScreenPoint>> projected;
+    projected.reserve(grid_->node_count());
+    for (const auto& p : grid_->points()) projected.push_back(camera.project(p));
+    std::vector<ScreenFootprint> footprints;
+    if (strategy_ == CellStrategy::scanline) {
+        footprints.resize(usable_.size());
+        for (std::uint32_t c = 0; c < usable_.size(); ++c) {
+            if (!cell_usable(c)) continue;
+            FootprintBuilder b;
+            for (std::size_t n : cell_corner_nodes(*grid_, cell_index(c))) b.add(projected[n]);
+            footprints[c] = b.finish(camera.width(), camera.height());
+        }
+        return footprints;
+    }
+    footprints.reserve(boundary_faces_.size());
+    for (const BoundaryFace& face : boundary_faces_) {
+        const auto nodes = cell_corner_nodes(*grid_, cell_index(face.cell));
+        FootprintBuilder b;
+        for (int corner : kHexFaceCorners[face.face]) b.add(projected[nodes[static_cast<std::size_t>(corner)]]);
+        footprints.push_back(b.finish(camera.width(), camera.height()));
+    }
+    return footprints;
+}
+
+void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits) const {
+    hits.clear();
+    const auto triangles = cell_triangles(*grid_, cell_index(cell));
+    for (int t = 0; t < 12; ++t) {
+        if (zero_area_[cell] & (1u << t)) continue;  // decided exactly, once
+        std::array<std::size_t, 3> nodes = triangles[static_cast<std::size_t>(t)];
+        std::sort(nodes.begin(), nodes.end());  // bit-identical results in both cells of a face
+        const auto hit = intersect_triangle(frame, grid_->point(nodes[0]), grid_->point(nodes[1]), grid_->point(nodes[2]));
+        if (hit) hits.push_back({hit->t, t, nodes});
+    }
+    std::sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) { return a.t < b.t; });
+}
+
+void CurvilinearVolume::intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
+                                  IntersectionList& list) const {
+    if (strategy_ == CellStrategy::scanline) intersect_cells(ray, candidates, self, list);
+    else walk_from_boundary(ray, candidates, self, list);
+}
+
+void CurvilinearVolume::intersect_cells(const Ray& ray, std::span<const ElementId> cells, std::uint32_t self,
+                                        IntersectionList& list) const {
+    const RayTriangleFrame frame(ray);
+    thread_local std::vector<CellHit> hits;
+    for (ElementId cell : cells) {
+        hit_cell(frame, cell, hits);
+        // An odd count: the ray starts inside the cell. A non-convex cell
+        // gives more than two hits: consecutive hits pair into spans.
+        std::size_t first = 0;
+        if (hits.size() % 2 == 1) {
+            add_span(ray.t_min, hits[0].t, self, cell, list);
+            first = 1;
+        }
+        for (std::size_t h = first; h + 1 < hits.size(); h += 2) add_span(hits[h].t, hits[h + 1].t, self, cell, list);
+    }
+}
+
+double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, std::uint32_t cell, const CellHit& entry,
+                                     std::uint32_t self, IntersectionList& list) const {
+    thread_local std::vector<CellHit> hits;
+    CellHit at = entry;
+    for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
+        hit_cell(frame, cell, hits);
+        const auto exit = std::find_if(hits.begin(), hits.end(),
+                                       [&](const CellHit& h) { return h.t >= at.t && h.nodes != at.nodes; });
+        if (exit == hits.end()) return at.t;  // entered through an exit face: nothing to walk
+        add_span(at.t, exit->t, self, cell, list);
+        const auto next = neighbour(cell, exit->triangle / 2);
+        if (!next) return exit->t;  // out through a boundary face
+        at = *exit;
+        cell = *next;
+    }
+    return at.t;
+}
+
+void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
+                                           IntersectionList& list) const {
+    const RayTriangleFrame frame(ray);
+    struct BoundaryHit {
+        CellHit hit;
+        std::uint32_t cell;
+    };
+    thread_local std::vector<BoundaryHit> entries;
+    thread_local std::vector<CellHit> hits;
+    entries.clear();
+    for (ElementId f : faces) {
+        const BoundaryFace& face = boundary_faces_[f];
+        hit_cell(frame, face.cell, hits);
+        for (const CellHit& h : hits)
+            if (h.triangle / 2 == face.face) entries.push_back({h, face.cell});
+    }
+    std::sort(entries.begin(), entries.end(), [](const BoundaryHit& a, const BoundaryHit& b) {
+        return std::tie(a.hit.t, a.cell) < std::tie(b.hit.t, b.cell);
+    });
+    double done = -std::numeric_limits<double>::infinity();
+    for (const BoundaryHit& e : entries) {
+        if (e.hit.t <= done) continue;  // passed while walking
+        done = std::max(done, walk_cells(frame, e.cell, e.hit, self, list));
+    }
+}
+
+const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, const NamedField& field) const {
+    LazyFit& lazy = fits_[&field == field_ ? 0 : 1][cell];
+    std::call_once(lazy.once, [&] {
+        const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
+        lazy.fit = PhysicalTrilinear::fit(corners_of(*grid_, nodes), values_of(field, nodes));
+        ++counters_.trilinear_fits;
+        if (!lazy.fit) ++counters_.singular_fits;
+    });
+    return lazy.fit ? &*lazy.fit : nullptr;
+}
+
+double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field) const {
+    const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
+    const CellCorners corners = corners_of(*grid_, nodes);
+    const CornerValues values = values_of(field, nodes);
+    Interpolation method = interpolation_;
+    if (method == Interpolation::trilinear) {
+        if (const PhysicalTrilinear* fit = trilinear_fit(cell, field)) return (*fit)(p);
+        method = Interpolation::isoparametric;  // singular or ill-conditioned: the documented fallback
+    }
+    if (method == Interpolation::isoparametric) {
+        if (const auto local = invert_trilinear_map(corners, p)) return weighted_sum(trilinear_weights(*local), values);
+        ++counters_.failed_inversions;
+        method = Interpolation::inverse_distance;
+    }
+    if (method == Interpolation::nearest) {
+        std::size_t best = 0;
+        for (std::size_t c = 1; c < 8; ++c)
+            if (glm::length(corners[c] - p) < glm::length(corners[best] - p)) best = c;
+        return values[best];
+    }
+    return weighted_sum(inverse_distance_weights(corners, p), values);
+}
+
+std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
+                                                  FieldRole role) const {
+    return cell_value(entry.element, world, role == FieldRole::color ? *color_field_ : *field_);
+}
+
+}  // namespace hexray

@@ -1,0 +1,112 @@
+#pragma once
+// A curvilinear volume (R §3.3): every hexahedral cell is bounded by 12
+// triangles (grid/hex_cell.h), so rays enter and leave cells through the same
+// watertight triangle tests meshes use. Two strategies fill the intersection
+// list with the same entry/exit pairs, one per cell a ray crosses:
+//
+//  - scanline: R's — every cell is an element with its own screen
+//    footprint; the frame's scanline and active lists hand a ray the cells
+//    whose footprint covers its pixel, and each is intersected;
+//  - walk: the grid's boundary faces are the elements; from each boundary
+//    face a ray enters through, it walks from cell to cell through the shared
+//    faces (Garrity 1990) until it leaves the grid, then takes the next
+//    boundary entry, so rays that leave and re-enter a non-convex grid are
+//    followed.
+//
+// Cells touching an invalid node (iblank 0, non-finite coordinates) are
+// holes: never rendered, never sampled.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+
+#include "grid/curvilinear_grid.h"
+#include "grid/hex_interpolation.h"
+#include "grid/interpolation.h"
+#include "primitives/ray_triangle.h"
+#include "primitives/volume_primitive.h"
+
+namespace hexray {
+
+enum class CellStrategy { scanline, walk };
+
+struct CurvilinearVolumeSettings {
+    std::string field;
+    std::string color_field;  // empty: colour from `field`
+    Interpolation interpolation = Interpolation::isoparametric;
+    CellStrategy strategy = CellStrategy::walk;
+    double step = 0.0;        // world units; 0: from the cells' sizes (see preferred_step)
+};
+
+/// How often the physical trilinear fit had to fall back, for reports.
+struct InterpolationCounters {
+    std::atomic<std::uint64_t> trilinear_fits{0};
+    std::atomic<std::uint64_t> singular_fits{0};         // fell back to isoparametric
+    std::atomic<std::uint64_t> failed_inversions{0};     // fell back to inverse distance
+};
+
+class CurvilinearVolume final : public VolumePrimitive {
+public:
+    CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid, const CurvilinearVolumeSettings& settings,
+                      VolumeStyle style);
+
+    std::string_view kind() const override { return "curvilinear_volume"; }
+    std::vector<ScreenFootprint> prepare(const Camera& camera) override;
+    void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
+                   IntersectionList& list) const override;
+    /// Half the median over cells of their smallest non-zero edge.
+    double preferred_step() const override { return step_; }
+
+    const CurvilinearGrid& grid() const { return *grid_; }
+    const InterpolationCounters& counters() const { return counters_; }
+    std::size_t usable_cell_count() const;
+
+protected:
+    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const override;
+
+private:
+    struct CellHit {
+        double t;
+        int triangle;                       // 0..11 in the cell, two per face
+        std::array<std::size_t, 3> nodes;   // sorted: the same triangle in both cells of a face
+    };
+    struct BoundaryFace {
+        std::uint32_t cell;
+        std::uint8_t face;  // 0..5, kHexFaceCorners order
+    };
+
+    CellIndex cell_index(std::uint32_t cell) const;
+    std::uint32_t cell_id(const CellIndex& c) const;
+    std::optional<std::uint32_t> neighbour(std::uint32_t cell, int face) const;
+    bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
+    /// The ray's hits with the cell's non-degenerate triangles, by depth.
+    void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits) const;
+    void intersect_cells(const Ray& ray, std::span<const ElementId> cells, std::uint32_t self,
+                         IntersectionList& list) const;
+    void walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
+                            IntersectionList& list) const;
+    double walk_cells(const RayTriangleFrame& frame, std::uint32_t cell, const CellHit& entry, std::uint32_t self,
+                      IntersectionList& list) const;
+    void find_boundary_faces();
+    double cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field) const;
+    const PhysicalTrilinear* trilinear_fit(std::uint32_t cell, const NamedField& field) const;
+
+    std::shared_ptr<const CurvilinearGrid> grid_;
+    const NamedField* field_;
+    const NamedField* color_field_;
+    Interpolation interpolation_;
+    CellStrategy strategy_;
+    double step_;
+    std::vector<std::uint8_t> usable_;          // per cell: all 8 corners valid
+    std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
+    std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
+    mutable InterpolationCounters counters_;
+    // Physical trilinear fits, made on first use (per field: opacity, colour).
+    struct LazyFit {
+        std::once_flag once;
+        std::optional<PhysicalTrilinear> fit;
+    };
+    mutable std::unique_ptr<LazyFit[]> fits_[2];
+};
+
+}  // namespace hexray

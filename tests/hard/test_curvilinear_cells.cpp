@@ -1,0 +1,101 @@
+// Hard cases for curvilinear cells (R §3.3): rays exactly through nodes and
+// along edges of warped grids, collapsed and inverted cells.
+//
+// Found bug (2026-12-12): a ray through a node touches some cells over zero
+// length; their exit sorted before their entry at the same depth and left
+// the span open, counting the rest of the ray twice.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "primitives/curvilinear_volume.h"
+#include "scanline/frame.h"
+#include "support/warped_box.h"
+
+namespace hexray {
+namespace {
+
+using test::warped_box;
+
+double constant(const glm::dvec3&) { return 0.5; }
+
+VolumeStyle constant_style(double unit_opacity) {
+    VolumeStyle style;
+    style.transfer = TransferFunction({{0.0, glm::dvec3(1.0, 0.6, 0.2)}}, {{0.0, unit_opacity}});
+    return style;
+}
+
+CurvilinearVolumeSettings settings(CellStrategy strategy, Interpolation method = Interpolation::isoparametric,
+                                   double step = 0.0) {
+    CurvilinearVolumeSettings s;
+    s.field = "value";
+    s.strategy = strategy;
+    s.interpolation = method;
+    s.step = step;
+    return s;
+}
+
+Scene orthographic_down_z(int size, double view = 0.9) {
+    Scene s;
+    s.image.width = s.image.height = size;
+    s.camera.projection = Projection::orthographic;
+    s.camera.eye = {0.5, 0.5, 5.0};
+    s.camera.look_at = {0.5, 0.5, 0.0};
+    s.camera.view_height = view;
+    s.render.opacity_threshold = 1.0;
+    return s;
+}
+
+Image render(Scene& s) { return render_frame(s); }
+
+TEST(CurvilinearHard, RaysThroughNodesAndAlongEdgesCrossEachCellOnce) {
+    // Orthographic rays aimed exactly at the grid's interior node columns of
+    // an undisplaced box (so they run along cell edges) and through warped
+    // nodes of a warped one.
+    const double sigma = 0.8;
+    for (double amplitude : {0.0, 0.3})
+        for (CellStrategy strategy : {CellStrategy::scanline, CellStrategy::walk}) {
+            // 5 pixels over a view 1 wide, shifted by a pixel's half: pixel
+            // centres land on x, y = 0.2, 0.4, 0.6, 0.8, the nodes of a 6-node box.
+            Scene s = orthographic_down_z(5, 1.0);
+            s.camera.eye = {0.5 + 0.1, 0.5 - 0.1, 5.0};
+            s.camera.look_at = {0.5 + 0.1, 0.5 - 0.1, 0.0};
+            s.objects.push_back(std::make_unique<CurvilinearVolume>(warped_box(6, amplitude, constant),
+                                                                    settings(strategy, Interpolation::isoparametric, 0.05),
+                                                                    constant_style(1.0 - std::exp(-sigma))));
+            const Image image = render(s);
+            for (int y = 0; y < 4; ++y)
+                for (int x = 0; x < 4; ++x)
+                    EXPECT_NEAR(image.at(x, y + 1).w, 1.0 - std::exp(-sigma), 1e-6)
+                        << "amplitude " << amplitude << " pixel " << x << "," << y + 1;
+        }
+}
+
+
+TEST(CurvilinearHard, CollapsedAndInvertedCellsNeverCrash) {
+    // A 3 × 3 × 3 grid: one corner column collapsed onto its neighbour (a
+    // zero-length edge, as at the blunt fin's wall) and one node pushed
+    // through its cell (inverted).
+    auto grid = warped_box(3, 0.0, constant);
+    std::vector<glm::dvec3> points = grid->points();
+    for (std::size_t k = 0; k < 3; ++k) points[grid->node_index(0, 0, k)] = points[grid->node_index(1, 0, k)];
+    points[grid->node_index(2, 2, 2)] = {0.2, 0.2, 0.2};
+    auto bent = std::make_shared<CurvilinearGrid>(grid->dims(), points);
+    bent->add_field("value", std::vector<float>(points.size(), 0.5f));
+    for (CellStrategy strategy : {CellStrategy::scanline, CellStrategy::walk}) {
+        Scene s;
+        s.image.width = s.image.height = 16;
+        s.camera.eye = {1.8, 1.4, 2.2};
+        s.camera.look_at = {0.5, 0.5, 0.5};
+        s.objects.push_back(std::make_unique<CurvilinearVolume>(bent, settings(strategy), constant_style(0.5)));
+        const Image image = render(s);
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x)
+                for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(image.at(x, y)[c]));
+    }
+}
+
+
+}  // namespace
+}  // namespace hexray
