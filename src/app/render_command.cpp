@@ -70,7 +70,9 @@ int run_render(const RenderOptions& options) {
     const std::filesystem::path out = output_path(options);
     if (options.output) ensure_output_folder(out, false);
 
-    Scene scene = read_scene(options.scene);
+    std::vector<SceneOverride> overrides;
+    for (const std::string& o : options.overrides) overrides.push_back(parse_scene_override(o));
+    Scene scene = read_scene(options.scene, overrides);
     if (options.width) scene.image.width = *options.width;
     if (options.height) scene.image.height = *options.height;
     const auto loaded = Clock::now();

@@ -1,6 +1,8 @@
 #pragma once
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace hexray {
 
@@ -11,6 +13,7 @@ struct RenderOptions {
     std::optional<int> threads;
     bool stats = false;
     bool quiet = false;
+    std::vector<std::string> overrides;  // --set KEY=VALUE
 };
 
 /// `hexray render`: loads the scene, renders it and writes the image. User

@@ -7,7 +7,8 @@
 namespace hexray {
 namespace {
 
-// Enough entries that the closest two control points are 4 entries apart,
+// Enough entries that the closest two control points are at least 4 table
+// intervals apart,
 // so a narrow shell (M's Table 3) survives tabulation; bounded for memory.
 constexpr std::size_t kMinTableSize = 4096;
 constexpr std::size_t kMaxTableSize = 1u << 20;
@@ -65,7 +66,7 @@ void TransferFunction::build_tables() {
     };
     gaps(color_points_);
     gaps(opacity_points_);
-    const double wanted = 4.0 * (domain_max_ - domain_min_) / closest;
+    const double wanted = std::ceil(4.0 * (domain_max_ - domain_min_) / closest) + 1.0;  // intervals + 1 entries
     const std::size_t size = std::clamp(static_cast<std::size_t>(std::min(wanted, double(kMaxTableSize))),
                                         kMinTableSize, kMaxTableSize);
     color_table_.resize(size);

@@ -131,8 +131,9 @@ void for_each_table(const TomlTable& root, std::string_view key, Read&& read) {
 
 }  // namespace
 
-Scene read_scene(const std::filesystem::path& path) {
-    const toml::table document = parse_toml_file(path);
+Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides) {
+    toml::table document = parse_toml_file(path);
+    apply_scene_overrides(document, overrides);
     const TomlTable root(document, path, "the scene");
     root.allow_only({"image", "camera", "render", "light", "object"});
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <filesystem>
 
+#include "io/scene_overrides.h"
 #include "scanline/scene.h"
 
 namespace hexray {
@@ -9,6 +10,10 @@ namespace hexray {
 /// reference) and loads what it names. Relative paths in it are relative to
 /// the scene file's folder. Every mistake is an InputError naming the file,
 /// line, column and key.
-Scene read_scene(const std::filesystem::path& path);
+///
+/// `overrides` (`--set KEY=VALUE`) replace keys of the file before it is read;
+/// a mistake in an overridden value is reported at the scene file's line of
+/// the key it replaced, or at its table when the key is new.
+Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});
 
 }  // namespace hexray
