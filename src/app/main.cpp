@@ -4,9 +4,11 @@
 
 #include <cstdio>
 #include <exception>
+#include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "app/generate_command.h"
 #include "app/render_command.h"
 #include "core/error.h"
 
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     hexray::RenderOptions render_options;
     add_render_command(app, render_options);
+    hexray::GenerateOptions generate_options;
+    hexray::add_generate_command(app, generate_options);
 
     try {
         app.parse(argc, argv);
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
 
     try {
         if (app.got_subcommand("render")) return hexray::run_render(render_options);
+        if (app.got_subcommand("generate")) return hexray::run_generate(generate_options, std::cout);
     } catch (const hexray::InputError& e) {
         std::fprintf(stderr, "hexray: %s\n", e.what());
         return kExitInputError;
