@@ -1,0 +1,195 @@
+#include "app/info_command.h"
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace hexray {
+namespace {
+
+using Json = nlohmann::ordered_json;  // keys in the order the shape lists them
+
+std::optional<bool> yes_no(const std::optional<std::string>& value, const char* option) {
+    if (!value) return std::nullopt;
+    if (*value == "yes") return true;
+    if (*value == "no") return false;
+    throw InputError(std::string(option) + ": '" + *value + "' is not an answer (expected yes or no)");
+}
+
+// A value that was a float32 in the file, written with the fewest digits
+// that give that float back (0.1926, not 0.19259999692440033).
+Json float32_number(double value) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, static_cast<float>(value)).ptr;
+    *end = '\0';
+    return Json(std::strtod(text, nullptr));
+}
+
+Json coordinate(double value, const Plot3dFormat& format) {
+    const bool stored_as_float = !format.ascii && format.precision == Plot3dPrecision::float32;
+    return stored_as_float ? float32_number(value) : Json(value);
+}
+
+Json format_json(const Plot3dFormat& f) {
+    return Json{{"byte_order", f.byte_order == ByteOrder::Big ? "big" : "little"},
+                {"record_markers", f.record_markers},
+                {"precision", f.precision == Plot3dPrecision::float64 ? "float64" : "float32"},
+                {"iblank", f.iblank},
+                {"ascii", f.ascii},
+                {"blocks", f.blocks},
+                {"multi_block", f.multi_block}};
+}
+
+Json edges_json(const EdgeLengthStats& e) {
+    return Json{{"min", e.min}, {"min_nonzero", e.min_nonzero}, {"max", e.max}, {"zero_count", e.zero_count}};
+}
+
+Json cells_json(const CellClassification& c) {
+    return Json{{"total", c.total},
+                {"degenerate", c.degenerate},
+                {"inverted", c.inverted},
+                {"nonplanar_faces", c.nonplanar_faces},
+                {"nonconvex", c.nonconvex},
+                {"touches_invalid", c.touches_invalid},
+                {"handedness", c.handedness == Handedness::left ? "left" : "right"}};
+}
+
+Json block_json(const BlockReport& b, const Plot3dFormat& format) {
+    Json bounds = Json::array();
+    for (int axis = 0; axis < 3; ++axis) {
+        bounds.push_back(coordinate(b.bounds_min[axis], format));
+        bounds.push_back(coordinate(b.bounds_max[axis], format));
+    }
+    Json by_axis = Json::object();
+    for (std::size_t a = 0; a < 3; ++a) by_axis[std::string(1, "ijk"[a])] = edges_json(b.edges_by_axis[a]);
+    Json fields = Json::object();
+    for (const FieldRange& f : b.fields)  // no valid value: null, not a made-up number
+        fields[f.name] = f.count == 0 ? Json{{"min", nullptr}, {"max", nullptr}}
+                                      : Json{{"min", float32_number(f.min)}, {"max", float32_number(f.max)}};
+    return Json{{"dims", {b.dims.nx, b.dims.ny, b.dims.nz}},
+                {"bounds", bounds},
+                {"edge_length", edges_json(b.edges)},
+                {"edge_length_by_axis", by_axis},
+                {"cells", cells_json(b.cells)},
+                {"blanked_nodes", b.blanked_nodes},
+                {"non_finite_nodes", b.non_finite_nodes},
+                {"fields", fields}};
+}
+
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", value);
+    return text;
+}
+
+std::string format_line(const Plot3dFormat& f) {
+    if (f.ascii) return "ASCII, " + std::string(f.iblank ? "iblank" : "no iblank");
+    return std::string(f.byte_order == ByteOrder::Big ? "big-endian" : "little-endian") + ", " +
+           (f.record_markers ? "Fortran record markers" : "no record markers") + ", " +
+           (f.precision == Plot3dPrecision::float64 ? "float64" : "float32") + ", " +
+           (f.iblank ? "iblank" : "no iblank") + (f.multi_block ? ", multi-block header" : "");
+}
+
+std::string edge_line(const EdgeLengthStats& e) {
+    return "min " + number(e.min) + ", smallest non-zero " + number(e.min_nonzero) + ", max " +
+           number(e.max) + ", " + std::to_string(e.zero_count) + " of " + std::to_string(e.count) +
+           " zero-length";
+}
+
+void write_block_table(std::ostringstream& out, const BlockReport& b) {
+    const CellClassification& c = b.cells;
+    out << "  dims              " << b.dims.nx << " x " << b.dims.ny << " x " << b.dims.nz << "\n"
+        << "  bounds            x [" << number(b.bounds_min.x) << ", " << number(b.bounds_max.x) << "]  y ["
+        << number(b.bounds_min.y) << ", " << number(b.bounds_max.y) << "]  z [" << number(b.bounds_min.z)
+        << ", " << number(b.bounds_max.z) << "]\n"
+        << "  edge length       " << edge_line(b.edges) << "\n";
+    for (std::size_t a = 0; a < 3; ++a)
+        out << "    along "
+            << "ijk"[a] << "         " << edge_line(b.edges_by_axis[a]) << "\n";
+    out << "  cells             " << c.total << " (" << (c.handedness == Handedness::left ? "left" : "right")
+        << "-handed)\n"
+        << "    degenerate      " << c.degenerate << "\n"
+        << "    inverted        " << c.inverted << "\n"
+        << "    non-planar face " << c.nonplanar_faces << "\n"
+        << "    non-convex      " << c.nonconvex << "\n"
+        << "    touch invalid   " << c.touches_invalid << "\n"
+        << "  blanked nodes     " << b.blanked_nodes << "\n"
+        << "  non-finite nodes  " << b.non_finite_nodes << "\n";
+    for (const FieldRange& f : b.fields)
+        out << "  field " << f.name << std::string(f.name.size() < 12 ? 12 - f.name.size() : 1, ' ')
+            << (f.count == 0 ? std::string("no valid values")
+                             : "min " + number(f.min) + ", max " + number(f.max))
+            << "\n";
+}
+
+}  // namespace
+
+Plot3dOverrides plot3d_overrides(const InfoOptions& o) {
+    Plot3dOverrides overrides;
+    if (o.byte_order) {
+        if (*o.byte_order != "little" && *o.byte_order != "big")
+            throw InputError("--byte-order: '" + *o.byte_order +
+                             "' is not a byte order (expected little or big)");
+        overrides.byte_order = *o.byte_order == "big" ? ByteOrder::Big : ByteOrder::Little;
+    }
+    if (o.precision) {
+        if (*o.precision != "float32" && *o.precision != "float64")
+            throw InputError("--precision: '" + *o.precision +
+                             "' is not a precision (expected float32 or float64)");
+        overrides.precision = *o.precision == "float64" ? Plot3dPrecision::float64 : Plot3dPrecision::float32;
+    }
+    overrides.record_markers = yes_no(o.record_markers, "--record-markers");
+    overrides.iblank = yes_no(o.iblank, "--iblank");
+    overrides.multi_block = yes_no(o.multi_block, "--multi-block");
+    return overrides;
+}
+
+std::string info_json(const Plot3dFormat& format, std::span<const BlockReport> blocks) {
+    Json doc{{"format", format_json(format)}, {"blocks", Json::array()}};
+    for (const BlockReport& b : blocks) doc["blocks"].push_back(block_json(b, format));
+    return doc.dump() + "\n";
+}
+
+std::string info_table(const std::filesystem::path& grid, const Plot3dFormat& format,
+                       std::span<const BlockReport> blocks) {
+    std::ostringstream out;
+    out << grid.string() << ": PLOT3D grid, " << format_line(format) << ", " << blocks.size()
+        << (blocks.size() == 1 ? " block\n" : " blocks\n");
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+        out << "block " << b + 1 << " of " << blocks.size() << "\n";
+        write_block_table(out, blocks[b]);
+    }
+    return out.str();
+}
+
+std::string info_report(const InfoOptions& options) {
+    const Plot3dOverrides overrides = plot3d_overrides(options);
+    const Plot3dGridFile grid = read_plot3d_grid(options.grid, overrides);
+    std::optional<Plot3dSolutionFile> solution;
+    if (options.solution) {
+        std::vector<GridDims> dims;
+        for (const CurvilinearGrid& g : grid.blocks) dims.push_back(g.dims());
+        solution = read_plot3d_solution(*options.solution, dims, overrides);
+        if (solution->blocks.size() != grid.blocks.size())
+            throw InputError(SourceLocation(*options.solution),
+                             "has " + std::to_string(solution->blocks.size()) + " blocks, the grid " +
+                                 std::to_string(grid.blocks.size()));
+    }
+    std::vector<BlockReport> reports;
+    for (std::size_t b = 0; b < grid.blocks.size(); ++b)
+        reports.push_back(make_block_report(grid.blocks[b], solution ? &solution->blocks[b] : nullptr,
+                                            options.fields, options.gas));
+    return options.json ? info_json(grid.format, reports) : info_table(options.grid, grid.format, reports);
+}
+
+int run_info(const InfoOptions& options) {
+    const std::string report = info_report(options);
+    std::fwrite(report.data(), 1, report.size(), stdout);
+    return 0;
+}
+
+}  // namespace hexray
