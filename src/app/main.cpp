@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/generate_command.h"
+#include "app/info_command.h"
 #include "app/render_command.h"
 #include "core/error.h"
 
@@ -32,6 +33,23 @@ void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
     render->add_flag("-q,--quiet", options.quiet, "No progress bar and no messages");
 }
 
+void add_info_command(CLI::App& app, hexray::InfoOptions& options) {
+    CLI::App* info =
+        app.add_subcommand("info", "Report a PLOT3D grid's size, spacing, cells and field ranges");
+    info->add_option("grid", options.grid, "PLOT3D grid (XYZ) file")->required();
+    info->add_option("solution", options.solution, "PLOT3D solution (Q) file, for derived fields");
+    info->add_flag("--json", options.json, "Print one JSON document instead of a table");
+    info->add_option("--field", options.fields, "A field to give the range of, e.g. density (repeatable)")
+        ->allow_extra_args(false);
+    info->add_option("--gamma", options.gas.gamma, "Ratio of specific heats (default 1.4)");
+    info->add_option("--gas-constant", options.gas.gas_constant, "Gas constant R (default 1)");
+    info->add_option("--byte-order", options.byte_order, "PLOT3D layout override: little or big");
+    info->add_option("--record-markers", options.record_markers, "PLOT3D layout override: yes or no");
+    info->add_option("--precision", options.precision, "PLOT3D layout override: float32 or float64");
+    info->add_option("--iblank", options.iblank, "PLOT3D layout override: yes or no");
+    info->add_option("--multi-block", options.multi_block, "PLOT3D layout override: yes or no");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,6 +60,8 @@ int main(int argc, char** argv) {
     add_render_command(app, render_options);
     hexray::GenerateOptions generate_options;
     hexray::add_generate_command(app, generate_options);
+    hexray::InfoOptions info_options;
+    add_info_command(app, info_options);
 
     try {
         app.parse(argc, argv);
@@ -59,6 +79,7 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return hexray::run_render(render_options);
         if (app.got_subcommand("generate")) return hexray::run_generate(generate_options, std::cout);
+        if (app.got_subcommand("info")) return hexray::run_info(info_options);
     } catch (const hexray::InputError& e) {
         std::fprintf(stderr, "hexray: %s\n", e.what());
         return kExitInputError;
