@@ -81,13 +81,14 @@ enum class Section { Geometry, PointData, CellData };
 class LegacyVtkReader {
 public:
     LegacyVtkReader(std::string_view text, const std::filesystem::path& file) : cursor_(text, file) {}
-    RectilinearGrid read();
+    VtkDataset read();
 
 private:
     void read_preamble();
     std::string read_geometry();
     void read_geometry_keyword(const std::string& keyword);
     void read_coordinates(int axis);
+    void read_points();
     void read_scalars();
     void read_field();
     void skip_tuples(std::uint64_t components_per_tuple);
@@ -103,16 +104,18 @@ private:
     TextCursor cursor_;
     bool binary_ = false;
     bool rectilinear_ = false;
+    bool structured_grid_ = false;
     Section section_ = Section::Geometry;
     std::uint64_t section_count_ = 0;
     std::optional<NodeCounts> dims_;
     glm::dvec3 origin_{0.0};
     glm::dvec3 spacing_{1.0};
     std::array<std::vector<double>, 3> coordinates_;
+    std::vector<double> points_;  // x y z per node
     std::vector<VolumeArray> arrays_;
 };
 
-RectilinearGrid LegacyVtkReader::read() {
+VtkDataset LegacyVtkReader::read() {
     read_preamble();
     std::string keyword = read_geometry();
     while (!keyword.empty()) {
@@ -141,7 +144,20 @@ RectilinearGrid LegacyVtkReader::read() {
     if (section_ == Section::Geometry) {
         throw InputError(cursor_.here(), "the file has no POINT_DATA", "POINT_DATA with SCALARS");
     }
-    return assemble_grid(planes(), std::move(arrays_), in_file(cursor_.file()));
+    VtkDataset dataset;
+    dataset.structured_grid = structured_grid_;
+    dataset.dims = {dims_->n[0], dims_->n[1], dims_->n[2]};
+    if (structured_grid_) {
+        if (points_.empty()) throw InputError(in_file(cursor_.file()), "POINTS missing", "POINTS n dataType");
+        dataset.points.resize(points_.size() / 3);
+        for (std::size_t n = 0; n < dataset.points.size(); ++n)
+            dataset.points[n] = {points_[3 * n], points_[3 * n + 1], points_[3 * n + 2]};
+    } else {
+        dataset.planes = planes();
+    }
+    dataset.arrays = std::move(arrays_);
+    dataset.where = in_file(cursor_.file());
+    return dataset;
 }
 
 void LegacyVtkReader::read_preamble() {
@@ -172,11 +188,12 @@ std::string LegacyVtkReader::read_geometry() {
                          "DATASET RECTILINEAR_GRID");
     }
     const std::string kind = to_lower(trim(cursor_.rest_of_line()));
-    if (kind != "structured_points" && kind != "rectilinear_grid") {
+    if (kind != "structured_points" && kind != "rectilinear_grid" && kind != "structured_grid") {
         throw InputError(cursor_.here(), "unsupported dataset '" + kind + "'",
-                         "STRUCTURED_POINTS or RECTILINEAR_GRID");
+                         "STRUCTURED_POINTS, RECTILINEAR_GRID or STRUCTURED_GRID");
     }
     rectilinear_ = kind == "rectilinear_grid";
+    structured_grid_ = kind == "structured_grid";
     for (;;) {
         std::string keyword = to_lower(cursor_.next_token());
         if (keyword.empty() || keyword == "point_data" || keyword == "cell_data") {
@@ -190,7 +207,10 @@ std::string LegacyVtkReader::read_geometry() {
 void LegacyVtkReader::read_geometry_keyword(const std::string& keyword) {
     if (keyword == "dimensions") {
         dims_ = parse_node_counts(keyword_arguments(3, "DIMENSIONS nx ny nz"), cursor_.here(), "DIMENSIONS");
-    } else if (!rectilinear_ && (keyword == "origin" || keyword == "spacing" || keyword == "aspect_ratio")) {
+    } else if (structured_grid_ && keyword == "points") {
+        read_points();
+    } else if (!rectilinear_ && !structured_grid_ &&
+               (keyword == "origin" || keyword == "spacing" || keyword == "aspect_ratio")) {
         const auto v = parse_reals(keyword_arguments(3, "three numbers"), cursor_.here(), keyword);
         if (keyword != "origin" && !(v[0] > 0.0 && v[1] > 0.0 && v[2] > 0.0)) {
             throw InputError(cursor_.here(), "SPACING must be positive", "three numbers > 0");
@@ -209,9 +229,13 @@ void LegacyVtkReader::read_geometry_keyword(const std::string& keyword) {
     } else {
         throw InputError(cursor_.here(),
                          "unexpected keyword '" + keyword + "' in the " +
-                             (rectilinear_ ? "RECTILINEAR_GRID" : "STRUCTURED_POINTS") + " geometry",
-                         rectilinear_ ? "DIMENSIONS, X_COORDINATES, Y_COORDINATES, Z_COORDINATES"
-                                      : "DIMENSIONS, ORIGIN, SPACING");
+                             (rectilinear_       ? "RECTILINEAR_GRID"
+                              : structured_grid_ ? "STRUCTURED_GRID"
+                                                 : "STRUCTURED_POINTS") +
+                             " geometry",
+                         rectilinear_       ? "DIMENSIONS, X_COORDINATES, Y_COORDINATES, Z_COORDINATES"
+                         : structured_grid_ ? "DIMENSIONS, POINTS"
+                                            : "DIMENSIONS, ORIGIN, SPACING");
     }
 }
 
@@ -225,6 +249,23 @@ void LegacyVtkReader::read_coordinates(int axis) {
                          std::to_string(dims_->n[axis]));
     }
     coordinates_[axis] = read_values<double>(std::uint64_t(n), legacy_type(args[1], where), "coordinates");
+}
+
+void LegacyVtkReader::read_points() {
+    const auto where = cursor_.here();
+    const auto args = keyword_arguments(2, "POINTS n dataType");
+    if (!dims_) throw InputError(where, "POINTS before DIMENSIONS", "DIMENSIONS first");
+    const std::int64_t n = parse_integer(args[0], where, "point count");
+    if (n < 0 || std::uint64_t(n) != dims_->node_count) {
+        throw InputError(where, "POINTS " + std::to_string(n) + " does not match DIMENSIONS",
+                         std::to_string(dims_->node_count) + " points");
+    }
+    // Three doubles a point must not overflow the byte count read_values checks.
+    if (std::uint64_t(n) > (std::uint64_t(1) << 56)) {
+        throw InputError(where, "POINTS " + std::to_string(n) + " is absurdly many",
+                         "a point count below 2^56");
+    }
+    points_ = read_values<double>(3 * std::uint64_t(n), legacy_type(args[1], where), "POINTS");
 }
 
 std::uint64_t LegacyVtkReader::read_section_count(std::string_view keyword) {
@@ -421,9 +462,18 @@ void check_legacy_options(const VolumeWriteOptions& options, const SourceLocatio
 
 }  // namespace
 
-RectilinearGrid read_vtk_legacy(const std::filesystem::path& path) {
+VtkDataset read_vtk_legacy_dataset(const std::filesystem::path& path) {
     const std::string bytes = read_file_bytes(path);
     return LegacyVtkReader(bytes, path).read();
+}
+
+RectilinearGrid read_vtk_legacy(const std::filesystem::path& path) {
+    VtkDataset dataset = read_vtk_legacy_dataset(path);
+    if (dataset.structured_grid) {
+        throw InputError(dataset.where, "a STRUCTURED_GRID is a curvilinear grid, not a rectilinear volume",
+                         "DATASET STRUCTURED_POINTS or RECTILINEAR_GRID");
+    }
+    return assemble_grid(std::move(dataset.planes), std::move(dataset.arrays), dataset.where);
 }
 
 void write_vtk_legacy(const std::filesystem::path& path, const RectilinearGrid& grid,

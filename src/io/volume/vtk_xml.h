@@ -1,5 +1,6 @@
 #pragma once
-// VTK XML serial files: ImageData (.vti) and RectilinearGrid (.vtr), one
+// VTK XML serial files: ImageData (.vti) and RectilinearGrid (.vtr) (and
+// StructuredGrid (.vts), for the curvilinear grid reader), one
 // Piece, point data as DataArrays in ascii, inline base64 ("binary") or raw
 // appended form, UInt32 or UInt64 block headers, either byte order, and
 // zlib-compressed blocks (vtkZLibDataCompressor). Layout per the VTK
@@ -9,11 +10,15 @@
 
 #include "grid/rectilinear_grid.h"
 #include "io/volume/volume_options.h"
+#include "io/volume/vtk_dataset.h"
 
 namespace hexray {
 
-/// Reads either kind; the VTKFile element's type says which.
+/// Reads either rectilinear kind; the VTKFile element's type says which. A
+/// StructuredGrid is refused: it is curvilinear (see read_vtk_xml_dataset).
 RectilinearGrid read_vtk_xml(const std::filesystem::path& path);
+/// ImageData, RectilinearGrid or StructuredGrid, as read.
+VtkDataset read_vtk_xml_dataset(const std::filesystem::path& path);
 
 enum class VtkXmlKind { ImageData, RectilinearGrid };
 

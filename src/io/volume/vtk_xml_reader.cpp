@@ -23,7 +23,7 @@ struct Extent {
 class VtkXmlReader {
 public:
     explicit VtkXmlReader(const std::filesystem::path& path) : file_(path), bytes_(read_file_bytes(path)) {}
-    RectilinearGrid read();
+    VtkDataset read();
 
 private:
     void split_appended_section();
@@ -33,6 +33,7 @@ private:
     std::array<std::vector<double>, 3> image_planes(const pugi::xml_node& image, const Extent& extent) const;
     std::array<std::vector<double>, 3> coordinate_planes(const pugi::xml_node& piece,
                                                          const Extent& extent) const;
+    std::vector<glm::dvec3> structured_points(const pugi::xml_node& piece, const Extent& extent) const;
     std::vector<VolumeArray> point_arrays(const pugi::xml_node& piece, std::uint64_t count) const;
     std::vector<std::byte> array_bytes(const pugi::xml_node& array, std::uint64_t count,
                                        ValueType type) const;
@@ -58,7 +59,7 @@ private:
     bool compressed_ = false;
 };
 
-RectilinearGrid VtkXmlReader::read() {
+VtkDataset VtkXmlReader::read() {
     split_appended_section();
     parse_xml();
     const pugi::xml_node root = doc_.child("VTKFile");
@@ -78,9 +79,18 @@ RectilinearGrid VtkXmlReader::read() {
         throw InputError(where(piece), "the Piece Extent differs from the WholeExtent",
                          "one Piece covering the whole extent");
     }
-    auto planes = type == "ImageData" ? image_planes(dataset, extent) : coordinate_planes(piece, extent);
-    auto arrays = point_arrays(piece, extent.counts.node_count);
-    return assemble_grid(std::move(planes), std::move(arrays), where(piece));
+    VtkDataset result;
+    result.structured_grid = type == "StructuredGrid";
+    result.dims = {extent.counts.n[0], extent.counts.n[1], extent.counts.n[2]};
+    if (result.structured_grid) {
+        result.points = structured_points(piece, extent);
+    } else {
+        result.planes =
+            type == "ImageData" ? image_planes(dataset, extent) : coordinate_planes(piece, extent);
+    }
+    result.arrays = point_arrays(piece, extent.counts.node_count);
+    result.where = where(piece);
+    return result;
 }
 
 // Raw appended data is not XML; hand pugixml only the text before it, with the
@@ -111,9 +121,9 @@ void VtkXmlReader::parse_xml() {
     const pugi::xml_node root = doc_.child("VTKFile");
     if (!root) throw InputError(in_file(file_), "no VTKFile element", "a VTK XML file");
     const std::string type = root.attribute("type").as_string();
-    if (type != "ImageData" && type != "RectilinearGrid") {
+    if (type != "ImageData" && type != "RectilinearGrid" && type != "StructuredGrid") {
         throw InputError(where(root), "VTKFile type '" + type + "' is not supported",
-                         "ImageData or RectilinearGrid");
+                         "ImageData or RectilinearGrid, or StructuredGrid for a curvilinear grid");
     }
     if (!root.child(type.c_str())) {
         throw InputError(where(root), "no " + type + " element", "<" + type + "> in VTKFile");
@@ -201,6 +211,25 @@ std::array<std::vector<double>, 3> VtkXmlReader::coordinate_planes(const pugi::x
     return planes;
 }
 
+std::vector<glm::dvec3> VtkXmlReader::structured_points(const pugi::xml_node& piece,
+                                                        const Extent& extent) const {
+    const pugi::xml_node array = piece.child("Points").child("DataArray");
+    if (!array || array.attribute("NumberOfComponents").as_int(1) != 3) {
+        throw InputError(where(array ? array : piece), "the StructuredGrid has no 3-component Points array",
+                         "<Points><DataArray NumberOfComponents=\"3\" ...>");
+    }
+    // Bounded by what the file could inflate to, so that the byte count below cannot overflow.
+    const std::uint64_t values = 3 * extent.counts.node_count;
+    if (values > largest_inflated_size(bytes_.size())) {
+        throw InputError(where(array), "the extent needs " + std::to_string(values) + " point coordinates",
+                         "an extent the file can hold");
+    }
+    const std::vector<double> xyz = read_array<double>(array, values);
+    std::vector<glm::dvec3> points(xyz.size() / 3);
+    for (std::size_t n = 0; n < points.size(); ++n) points[n] = {xyz[3 * n], xyz[3 * n + 1], xyz[3 * n + 2]};
+    return points;
+}
+
 std::vector<VolumeArray> VtkXmlReader::point_arrays(const pugi::xml_node& piece, std::uint64_t count) const {
     std::vector<VolumeArray> arrays;
     for (const pugi::xml_node& array : piece.child("PointData").children("DataArray")) {
@@ -265,11 +294,10 @@ std::vector<std::byte> VtkXmlReader::appended_bytes(const pugi::xml_node& array,
         throw InputError(where(array), "format=\"appended\" but the file has no AppendedData",
                          "an AppendedData section");
     }
-    if (std::string(appended.attribute("encoding").as_string()) != "raw") {
-        throw InputError(where(appended),
-                         "AppendedData encoding '" + std::string(appended.attribute("encoding").as_string()) +
-                             "' is not supported",
-                         "encoding=\"raw\"");
+    const std::string encoding = appended.attribute("encoding").as_string();
+    if (encoding != "raw" && encoding != "base64") {
+        throw InputError(where(appended), "AppendedData encoding '" + encoding + "' is not supported",
+                         "encoding=\"raw\" or \"base64\"");
     }
     const std::int64_t offset =
         parse_integer(array.attribute("offset").as_string(), where(array), "DataArray offset");
@@ -279,9 +307,20 @@ std::vector<std::byte> VtkXmlReader::appended_bytes(const pugi::xml_node& array,
                          "DataArray offset " + std::to_string(offset) + " lies outside the appended data",
                          "an offset below " + std::to_string(available));
     }
-    const auto* start = reinterpret_cast<const std::byte*>(bytes_.data() + appended_start_ + offset);
-    return unpack({start, available - std::size_t(offset)}, expected,
-                  at_byte(file_, appended_start_ + std::uint64_t(offset)));
+    const std::size_t begin = appended_start_ + std::size_t(offset);
+    if (encoding == "base64") {
+        // Offsets count base64 characters; the array's streams (block header,
+        // then data) run on towards the closing tag, and unpack takes what it needs.
+        const std::size_t end = std::min(bytes_.find('<', begin), bytes_.size());
+        const auto decoded = base64_decode(std::string_view(bytes_).substr(begin, end - begin));
+        if (!decoded) {
+            throw InputError(at_byte(file_, begin), "the appended DataArray is not valid base64",
+                             "base64 text");
+        }
+        return unpack(*decoded, expected, at_byte(file_, begin));
+    }
+    const auto* start = reinterpret_cast<const std::byte*>(bytes_.data() + begin);
+    return unpack({start, available - std::size_t(offset)}, expected, at_byte(file_, begin));
 }
 
 std::vector<std::byte> VtkXmlReader::unpack(std::span<const std::byte> stored, std::uint64_t expected,
@@ -348,6 +387,15 @@ SourceLocation VtkXmlReader::where(const pugi::xml_node& node) const {
 
 }  // namespace
 
-RectilinearGrid read_vtk_xml(const std::filesystem::path& path) { return VtkXmlReader(path).read(); }
+VtkDataset read_vtk_xml_dataset(const std::filesystem::path& path) { return VtkXmlReader(path).read(); }
+
+RectilinearGrid read_vtk_xml(const std::filesystem::path& path) {
+    VtkDataset dataset = read_vtk_xml_dataset(path);
+    if (dataset.structured_grid) {
+        throw InputError(dataset.where, "a StructuredGrid is a curvilinear grid, not a rectilinear volume",
+                         "VTKFile type ImageData or RectilinearGrid");
+    }
+    return assemble_grid(std::move(dataset.planes), std::move(dataset.arrays), dataset.where);
+}
 
 }  // namespace hexray
