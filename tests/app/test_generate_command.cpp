@@ -19,6 +19,7 @@
 #include "gmock/gmock.h"
 #include "grid/curvilinear_generators.h"
 #include "gtest/gtest.h"
+#include "io/plot3d_file.h"
 #include "io/plot3d_writer.h"
 
 namespace hexray {
@@ -185,6 +186,43 @@ TEST(GenerateCommand, BadDimsAndByteOrderExitTwo) {
     EXPECT_EQ(hexray(dir, "generate warped_box -o b.xyz --byte-order middle").status, 2);
     EXPECT_EQ(hexray(dir, "generate warped_box").status, 2);
     EXPECT_TRUE(fs::is_empty(dir / "work"));
+}
+
+// Every generator's files, in a few layouts, read back through the PLOT3D
+// reader with its layout detected from the bytes alone.
+TEST(GenerateCommand, FilesReadBackThroughTheReader) {
+    const fs::path dir = fresh_dir();
+    const std::vector<std::string> layouts{"", "--byte-order big --no-record-markers", "--float64",
+                                           "--ascii"};
+    for (const auto& info : curvilinear_generators()) {
+        const std::string name(info.name);
+        const auto expected = make_curvilinear({name, GridDims{6, 5, 4}});
+        for (std::size_t l = 0; l < layouts.size(); ++l) {
+            SCOPED_TRACE(name + " " + layouts[l]);
+            const std::string stem = name + std::to_string(l);
+            const std::string solution = info.has_solution ? " --solution " + stem + ".q" : "";
+            const Result r = hexray(
+                dir, "generate " + name + " -o " + stem + ".xyz --dims 6,5,4 " + layouts[l] + solution);
+            ASSERT_EQ(r.status, 0) << r.err;
+            const Plot3dGridFile grid = read_plot3d_grid(dir / "work" / (stem + ".xyz"));
+            ASSERT_EQ(grid.blocks.size(), 1u);
+            ASSERT_EQ(grid.blocks[0].dims(), (GridDims{6, 5, 4}));
+            EXPECT_EQ(grid.format.byte_order, l == 1 ? ByteOrder::Big : ByteOrder::Little);
+            EXPECT_EQ(grid.format.ascii, l == 3);
+            for (std::size_t n = 0; n < expected.grid.node_count(); ++n)
+                for (int axis = 0; axis < 3; ++axis)
+                    ASSERT_EQ(static_cast<float>(grid.blocks[0].point(n)[axis]),
+                              static_cast<float>(expected.grid.point(n)[axis]))
+                        << "node " << n;
+            if (!info.has_solution) continue;
+            const std::vector<GridDims> dims{grid.blocks[0].dims()};
+            const Plot3dSolutionFile q = read_plot3d_solution(dir / "work" / (stem + ".q"), dims);
+            ASSERT_EQ(q.blocks.size(), 1u);
+            EXPECT_EQ(q.blocks[0].energy, expected.solution->energy);
+            EXPECT_EQ(q.blocks[0].momentum_y, expected.solution->momentum_y);
+            EXPECT_FLOAT_EQ(static_cast<float>(q.blocks[0].conditions.mach), 0.3f);
+        }
+    }
 }
 
 }  // namespace

@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "core/error.h"
+#include "grid/curvilinear_generators.h"
 #include "gtest/gtest.h"
+#include "io/plot3d_file.h"
 #include "io/plot3d_writer.h"
 
 namespace hexray {
@@ -230,6 +232,105 @@ TEST(Plot3dWriter, RefusesWhatPlot3dCannotHold) {
         FAIL() << "a missing folder was accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
+    }
+}
+
+// --- Round trips through the PLOT3D reader (src/io/plot3d_file.h) -------------
+
+// Two generated blocks of different shapes; the first carries every kind of iblank.
+std::vector<GeneratedCurvilinear> round_trip_blocks() {
+    std::vector<GeneratedCurvilinear> blocks;
+    blocks.push_back(make_curvilinear({"o_grid_cylinder", GridDims{7, 4, 3}}));
+    blocks.push_back(make_curvilinear({"o_grid_cylinder", GridDims{5, 3, 2}}));
+    std::vector<std::int32_t> iblank(blocks[0].grid.node_count(), 1);
+    for (std::size_t n = 0; n < iblank.size(); n += 5) iblank[n] = n % 2 == 0 ? 0 : -1;
+    blocks[0].grid.set_iblank(iblank);
+    return blocks;
+}
+
+// What a reader gets back: float32 rounds, float64 and ASCII float64 are exact,
+// and ASCII float32 text is the shortest decimal of the float.
+double as_stored(double value, const Plot3dWriteOptions& o) {
+    return o.float64 ? value : static_cast<double>(static_cast<float>(value));
+}
+double as_read(double value, const Plot3dWriteOptions& o) {
+    return o.ascii && !o.float64 ? static_cast<double>(static_cast<float>(value)) : value;
+}
+
+void expect_format(const Plot3dWriteOptions& o, std::size_t blocks, const Plot3dFormat& format) {
+    EXPECT_EQ(format.ascii, o.ascii);
+    EXPECT_EQ(format.blocks, blocks);
+    EXPECT_EQ(format.multi_block, o.multi_block);
+    if (o.ascii) return;
+    EXPECT_EQ(format.byte_order, o.byte_order);
+    EXPECT_EQ(format.record_markers, o.record_markers);
+    EXPECT_EQ(format.precision, o.float64 ? Plot3dPrecision::float64 : Plot3dPrecision::float32);
+}
+
+std::vector<LayoutCase> round_trip_layouts() {
+    std::vector<LayoutCase> layouts = binary_layouts();
+    layouts.push_back({"ascii", {.ascii = true}});
+    layouts.push_back({"ascii_float64_iblank_multi",
+                       {.float64 = true, .iblank = true, .multi_block = true, .ascii = true}});
+    return layouts;
+}
+
+TEST(Plot3dWriter, GridsReadBackThroughTheReaderInEveryLayout) {
+    const fs::path dir = fresh_dir();
+    const auto generated = round_trip_blocks();
+    for (const auto& layout : round_trip_layouts()) {
+        SCOPED_TRACE(layout.name);
+        const Plot3dWriteOptions& o = layout.options;
+        std::vector<CurvilinearGrid> blocks{generated[0].grid};
+        if (o.multi_block) blocks.push_back(generated[1].grid);
+        const fs::path path = dir / (std::string(layout.name) + ".xyz");
+        write_plot3d_grid(path, blocks, o);
+        const Plot3dGridFile file = read_plot3d_grid(path);
+        expect_format(o, blocks.size(), file.format);
+        EXPECT_EQ(file.format.iblank, o.iblank);
+        ASSERT_EQ(file.blocks.size(), blocks.size());
+        for (std::size_t b = 0; b < blocks.size(); ++b) {
+            ASSERT_EQ(file.blocks[b].dims(), blocks[b].dims());
+            for (std::size_t n = 0; n < blocks[b].node_count(); ++n)
+                for (int axis = 0; axis < 3; ++axis)
+                    ASSERT_EQ(as_read(file.blocks[b].point(n)[axis], o),
+                              as_stored(blocks[b].point(n)[axis], o))
+                        << "block " << b << " node " << n << " axis " << axis;
+            if (o.iblank && b == 0) {
+                EXPECT_EQ(file.blocks[b].iblank(), blocks[b].iblank());
+            }
+        }
+    }
+}
+
+TEST(Plot3dWriter, SolutionsReadBackThroughTheReaderInEveryLayout) {
+    const fs::path dir = fresh_dir();
+    const auto generated = round_trip_blocks();
+    for (const auto& layout : round_trip_layouts()) {
+        SCOPED_TRACE(layout.name);
+        const Plot3dWriteOptions& o = layout.options;
+        std::vector<FlowSolution> blocks{*generated[0].solution};
+        if (o.multi_block) blocks.push_back(*generated[1].solution);
+        std::vector<GridDims> dims;
+        for (const auto& q : blocks) dims.push_back(q.dims);
+        const fs::path path = dir / (std::string(layout.name) + ".q");
+        write_plot3d_solution(path, blocks, o);
+        const Plot3dSolutionFile file = read_plot3d_solution(path, dims);
+        expect_format(o, blocks.size(), file.format);
+        ASSERT_EQ(file.blocks.size(), blocks.size());
+        for (std::size_t b = 0; b < blocks.size(); ++b) {
+            const FlowSolution &wrote = blocks[b], &read = file.blocks[b];
+            EXPECT_EQ(read.dims, wrote.dims);
+            EXPECT_EQ(as_read(read.conditions.mach, o), as_stored(wrote.conditions.mach, o));
+            EXPECT_EQ(read.conditions.alpha, wrote.conditions.alpha);
+            EXPECT_EQ(read.conditions.reynolds, wrote.conditions.reynolds);
+            EXPECT_EQ(read.conditions.time, wrote.conditions.time);
+            EXPECT_EQ(read.density, wrote.density);  // floats: exact in every layout
+            EXPECT_EQ(read.momentum_x, wrote.momentum_x);
+            EXPECT_EQ(read.momentum_y, wrote.momentum_y);
+            EXPECT_EQ(read.momentum_z, wrote.momentum_z);
+            EXPECT_EQ(read.energy, wrote.energy);
+        }
     }
 }
 
