@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "composite/volume_style.h"
 #include "core/transform.h"
@@ -18,6 +19,11 @@ std::unique_ptr<Renderable> read_mesh_object(const TomlTable& object, const std:
 /// `type = "rectilinear_volume"`: a volume file or a generated analytic field.
 std::unique_ptr<Renderable> read_rectilinear_volume_object(const TomlTable& object,
                                                            const std::filesystem::path& scene_folder);
+
+/// `type = "curvilinear_volume"`: PLOT3D or VTK structured grids, or a
+/// generated one; one volume per block.
+std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const TomlTable& object,
+                                                                         const std::filesystem::path& scene_folder);
 
 /// The keys read_volume_style reads, for the volume readers' allow_only.
 std::span<const std::string_view> volume_style_keys();

@@ -108,11 +108,18 @@ std::vector<Light> default_lights(const CameraSettings& camera) {
     return {head, ambient};
 }
 
-std::unique_ptr<Renderable> read_object(const TomlTable& t, const std::filesystem::path& folder) {
+// One [[object]] may make several renderables (a multi-block grid).
+void read_object(const TomlTable& t, const std::filesystem::path& folder,
+                 std::vector<std::unique_ptr<Renderable>>& objects) {
     const std::string type = t.string("type");
-    if (type == "mesh") return read_mesh_object(t, folder);
-    if (type == "rectilinear_volume") return read_rectilinear_volume_object(t, folder);
-    t.fail("type", "object type '" + type + "' is not supported", "\"mesh\" or \"rectilinear_volume\"");
+    if (type == "mesh") return objects.push_back(read_mesh_object(t, folder));
+    if (type == "rectilinear_volume") return objects.push_back(read_rectilinear_volume_object(t, folder));
+    if (type == "curvilinear_volume") {
+        for (auto& volume : read_curvilinear_volume_objects(t, folder)) objects.push_back(std::move(volume));
+        return;
+    }
+    t.fail("type", "object type '" + type + "' is not supported",
+           "\"mesh\", \"rectilinear_volume\" or \"curvilinear_volume\"");
 }
 
 // Calls `read` on each table of the array of tables `key` ([[key]]).
@@ -145,7 +152,7 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverr
     for_each_table(root, "light", [&](const TomlTable& t) { scene.lights.push_back(read_light(t)); });
     if (!root.has("light")) scene.lights = default_lights(scene.camera);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-    for_each_table(root, "object", [&](const TomlTable& t) { scene.objects.push_back(read_object(t, folder)); });
+    for_each_table(root, "object", [&](const TomlTable& t) { read_object(t, folder, scene.objects); });
     return scene;
 }
 

@@ -53,16 +53,28 @@ double half_median_smallest_edge(const CurvilinearGrid& grid) {
     return 0.5 * *mid;
 }
 
-// A ray through a cell's edge or vertex may touch it over no length: such a
-// span is left out, since its exit would sort before its entry and leave it
-// open for the rest of the ray.
-void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) {
-    if (!(t_exit > t_entry)) return;
-    list.add({t_entry, self, cell, IntersectionKind::volume_entry, 0.0, 0.0});
-    list.add({t_exit, self, cell, IntersectionKind::volume_exit, 0.0, 0.0});
+double half_mean_edge(const CurvilinearGrid& grid, const std::array<std::size_t, 8>& nodes) {
+    double sum = 0.0;
+    for (int c = 0; c < 8; ++c)
+        for (int axis = 0; axis < 3; ++axis)
+            if (!(c & (1 << axis)))
+                sum += glm::length(grid.point(nodes[static_cast<std::size_t>(c | (1 << axis))]) -
+                                   grid.point(nodes[static_cast<std::size_t>(c)]));
+    return 0.5 * sum / 12.0;
 }
 
 }  // namespace
+
+// A ray through a cell's edge or vertex may touch it over no length: such a
+// span is left out, since its exit would sort before its entry and leave it
+// open for the rest of the ray.
+void CurvilinearVolume::add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell,
+                                 IntersectionList& list) const {
+    if (!(t_exit > t_entry)) return;
+    const double step = cell_step_.empty() ? 0.0 : cell_step_[cell];
+    list.add({t_entry, self, cell, IntersectionKind::volume_entry, step, 0.0});
+    list.add({t_exit, self, cell, IntersectionKind::volume_exit, 0.0, 0.0});
+}
 
 CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid,
                                      const CurvilinearVolumeSettings& settings, VolumeStyle style)
@@ -72,7 +84,7 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
       color_field_(settings.color_field.empty() ? field_ : &grid_->field(settings.color_field)),
       interpolation_(settings.interpolation),
       strategy_(settings.strategy),
-      step_(settings.step > 0.0 ? settings.step : half_median_smallest_edge(*grid_)) {
+      step_(settings.step > 0.0 ? settings.step : 0.0) {
     const std::size_t cells = grid_->cell_count();
     usable_.assign(cells, 0);
     zero_area_.assign(cells, 0);
@@ -85,6 +97,11 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
             if (is_zero_area_triangle(grid_->point(triangles[t][0]), grid_->point(triangles[t][1]),
                                       grid_->point(triangles[t][2])))
                 zero_area_[c] = static_cast<std::uint16_t>(zero_area_[c] | (1u << t));
+    }
+    if (step_ == 0.0) {
+        cell_step_.assign(cells, 0.0f);
+        for (std::uint32_t c = 0; c < cells; ++c)
+            if (usable_[c]) cell_step_[c] = static_cast<float>(half_mean_edge(*grid_, cell_corner_nodes(*grid_, cell_index(c))));
     }
     find_boundary_faces();
     for (auto& f : fits_) f.reset(new LazyFit[cells]);

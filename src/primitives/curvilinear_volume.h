@@ -35,7 +35,7 @@ struct CurvilinearVolumeSettings {
     std::string color_field;  // empty: colour from `field`
     Interpolation interpolation = Interpolation::isoparametric;
     CellStrategy strategy = CellStrategy::walk;
-    double step = 0.0;        // world units; 0: from the cells' sizes (see preferred_step)
+    double step = 0.0;        // world units, shared by the whole ray; 0: each cell's own (cell_step)
 };
 
 /// How often the physical trilinear fit had to fall back, for reports.
@@ -54,8 +54,12 @@ public:
     std::vector<ScreenFootprint> prepare(const Camera& camera) override;
     void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
                    IntersectionList& list) const override;
-    /// Half the median over cells of their smallest non-zero edge.
+    /// The object's `step` when one was given; else 0: each cell is sampled
+    /// at its own step instead (cell_step), since no single world step
+    /// serves a grid whose edges run from 0.0007 to 3.3 (the blunt fin's).
     double preferred_step() const override { return step_; }
+    /// A cell's own sample step: half the mean length of its 12 edges.
+    double cell_step(std::uint32_t cell) const { return cell_step_[cell]; }
 
     const CurvilinearGrid& grid() const { return *grid_; }
     const InterpolationCounters& counters() const { return counters_; }
@@ -81,6 +85,7 @@ private:
     bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
     /// The ray's hits with the cell's non-degenerate triangles, by depth.
     void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits) const;
+    void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) const;
     void intersect_cells(const Ray& ray, std::span<const ElementId> cells, std::uint32_t self,
                          IntersectionList& list) const;
     void walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
@@ -99,6 +104,7 @@ private:
     double step_;
     std::vector<std::uint8_t> usable_;          // per cell: all 8 corners valid
     std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
+    std::vector<float> cell_step_;              // per cell; empty when `step` was given
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
     mutable InterpolationCounters counters_;
     // Physical trilinear fits, made on first use (per field: opacity, colour).

@@ -16,7 +16,8 @@ struct Intersection {
     std::uint32_t object = 0;   // index of the owning renderable in the scene
     std::uint32_t element = 0;  // triangle, cell, ... within the owner
     IntersectionKind kind = IntersectionKind::surface;
-    double u = 0.0, v = 0.0;    // owner-defined parameters, e.g. barycentrics
+    double u = 0.0, v = 0.0;    // surfaces: owner-defined, e.g. barycentrics; volume entries: u is the
+                                // span's own sample step (0: the ray's shared positions)
 };
 
 /// A stretch of ray depth [t_begin, t_end]; a surface hit has t_begin == t_end.

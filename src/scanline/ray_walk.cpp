@@ -29,7 +29,11 @@ struct WalkState {
 // Samples every open span over [a, b]; returns true once the pixel is opaque.
 bool sample_stretch(const Ray& ray, double a, double b, std::span<const Renderable* const> objects,
                     const ShadeContext& context, WalkState& state, Pixel& pixel) {
-    const SamplePositions& s = context.samples;
+    // A span may ask for its own finer step (a small cell); the stretch is
+    // sampled at the finest step any open span asks for.
+    SamplePositions s = context.samples;
+    for (const Intersection& span : state.open)
+        if (span.u > 0.0 && (s.dt == 0.0 || span.u < s.dt)) s.dt = span.u;
     if (!(s.dt > 0.0)) return false;
     auto sample_at = [&](double t, double length) {
         state.mix.clear();
