@@ -45,8 +45,8 @@ void check_request(const GenerateOptions& options, const CurvilinearGeneratorInf
         for (const auto& other : curvilinear_generators())
             if (other.has_solution)
                 with_solution += (with_solution.empty() ? "" : ", ") + std::string(other.name);
-        throw InputError("generate: --solution: \"" + options.name + "\" carries no flow solution (" +
-                         with_solution + " do)");
+        throw InputError("generate: --solution: \"" + options.name +
+                         "\" carries no flow solution (generators with one: " + with_solution + ")");
     }
     if (options.solution &&
         std::filesystem::absolute(*options.solution) == std::filesystem::absolute(*options.output))
