@@ -244,7 +244,7 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     });
     double done = -std::numeric_limits<double>::infinity();
     for (const BoundaryHit& e : entries) {
-        if (e.hit.t <= done) continue;  // passed while walking
+        if (e.hit.t < done) continue;  // passed while walking (equal: across a seam, the other side)
         done = std::max(done, walk_cells(frame, e.cell, e.hit, self, list));
     }
 }

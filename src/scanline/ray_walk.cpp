@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "composite/sample_mix.h"
 
@@ -17,12 +18,14 @@ struct WalkState {
     std::vector<Intersection> open;
     std::vector<VolumeRayState> volumes;
     std::vector<int> open_count;
+    std::vector<double> closed_at;  // where the object's last span closed; NaN while open or never opened
     SampleMix mix;
 
     void reset(std::size_t objects) {
         open.clear();
         volumes.assign(objects, VolumeRayState{});
         open_count.assign(objects, 0);
+        closed_at.assign(objects, std::numeric_limits<double>::quiet_NaN());
     }
 };
 
@@ -55,13 +58,22 @@ bool sample_stretch(const Ray& ray, double a, double b, std::span<const Renderab
     return false;
 }
 
+void open_span(const Intersection& entry, WalkState& state) {
+    state.open.push_back(entry);
+    ++state.open_count[entry.object];
+    // A gap in the object along the ray: no isosurface crossing spans it. An
+    // exit and the next cell's entry at the same depth (a shared face) is none.
+    const double closed = state.closed_at[entry.object];
+    if (!std::isnan(closed) && entry.t > closed) state.volumes[entry.object].has_previous = false;
+    state.closed_at[entry.object] = std::numeric_limits<double>::quiet_NaN();
+}
+
 void close_span(const Intersection& exit, WalkState& state) {
     auto it = std::find_if(state.open.begin(), state.open.end(),
                            [&](const Intersection& e) { return same_span(e, exit); });
     if (it == state.open.end()) return;
     state.open.erase(it);
-    // A gap in the object along the ray: no isosurface crossing spans it.
-    if (--state.open_count[exit.object] == 0) state.volumes[exit.object].has_previous = false;
+    if (--state.open_count[exit.object] == 0) state.closed_at[exit.object] = exit.t;
 }
 
 }  // namespace
@@ -84,10 +96,7 @@ void walk_intersections(const Ray& ray, const IntersectionList& list,
                 objects[event.object]->shade(ray, event, {event.t, event.t}, context, pixel);
                 if (pixel.is_opaque()) return;
                 break;
-            case IntersectionKind::volume_entry:
-                state.open.push_back(event);
-                ++state.open_count[event.object];
-                break;
+            case IntersectionKind::volume_entry: open_span(event, state); break;
             case IntersectionKind::volume_exit: close_span(event, state); break;
         }
     }

@@ -99,3 +99,28 @@ TEST(CurvilinearHard, CollapsedAndInvertedCellsNeverCrash) {
 
 }  // namespace
 }  // namespace hexray
+
+namespace hexray {
+namespace {
+
+// Found bug (2026-12-12): the walk forgot a volume's previous sample at every
+// cell boundary (an exit closes the object's last open span for an instant),
+// so isosurfaces crossed between samples in different cells were missed.
+TEST(CurvilinearHard, IsosurfaceCrossedBetweenCellsIsFoundOnEveryRay) {
+    for (CellStrategy strategy : {CellStrategy::scanline, CellStrategy::walk}) {
+        Scene s = orthographic_down_z(20);
+        VolumeStyle style;
+        style.transfer = TransferFunction({{0.0, glm::dvec3(1.0)}}, {{0.0, 0.0}});
+        style.isosurfaces = {Isosurface{0.5, glm::dvec3(1.0), 1.0}};  // the plane z = 0.5 of a field z
+        auto grid = warped_box(6, 0.3, [](const glm::dvec3& p) { return p.z; });
+        s.objects.push_back(std::make_unique<CurvilinearVolume>(grid, settings(strategy), style));
+        const Image image = render(s);
+        int missed = 0;
+        for (int y = 0; y < 20; ++y)
+            for (int x = 0; x < 20; ++x) missed += image.at(x, y).w < 0.999f;
+        EXPECT_EQ(missed, 0) << (strategy == CellStrategy::walk ? "walk" : "scanline");
+    }
+}
+
+}  // namespace
+}  // namespace hexray
