@@ -31,6 +31,8 @@ void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
         ->check(CLI::Range(1, 1024));
     render->add_flag("--stats", options.stats, "Print timings and counts as one JSON line on stdout");
     render->add_flag("-q,--quiet", options.quiet, "No progress bar and no messages");
+    render->add_option("--set", options.overrides,
+                       "Override a scene key, KEY=VALUE, e.g. object.0.grid=/data/bluntfinxyz.bin (repeatable)");
 }
 
 void add_info_command(CLI::App& app, hexray::InfoOptions& options) {
