@@ -27,6 +27,19 @@ std::array<double, 8> monomials(const glm::dvec3& q) {
 
 }  // namespace
 
+glm::dvec3 isoparametric_gradient(const CellCorners& corners, const CornerValues& values, const glm::dvec3& l) {
+    glm::dvec3 local_gradient(0.0);
+    for (int c = 0; c < 8; ++c) {
+        const double wr = (c & 1) ? l.x : 1.0 - l.x, sr = (c & 1) ? 1.0 : -1.0;
+        const double ws = (c & 2) ? l.y : 1.0 - l.y, ss = (c & 2) ? 1.0 : -1.0;
+        const double wt = (c & 4) ? l.z : 1.0 - l.z, st = (c & 4) ? 1.0 : -1.0;
+        local_gradient += values[static_cast<std::size_t>(c)] * glm::dvec3(sr * ws * wt, wr * ss * wt, wr * ws * st);
+    }
+    const glm::dmat3 j = jacobian(corners, l);
+    if (glm::determinant(j) == 0.0) return glm::dvec3(0.0);
+    return glm::transpose(glm::inverse(j)) * local_gradient;
+}
+
 glm::dvec3 trilinear_map(const CellCorners& p, const glm::dvec3& l) {
     glm::dvec3 x(0.0);
     for (int c = 0; c < 8; ++c) {
@@ -97,6 +110,15 @@ std::optional<PhysicalTrilinear> PhysicalTrilinear::fit(const CellCorners& corne
         f.coefficients_[r] = s / m[r][r];
     }
     return f;
+}
+
+glm::dvec3 PhysicalTrilinear::gradient(const glm::dvec3& p) const {
+    const glm::dvec3 q = (p - centre_) * inverse_scale_;
+    const auto& a = coefficients_;  // 1, x, y, z, xy, xz, yz, xyz
+    const glm::dvec3 dq(a[1] + a[4] * q.y + a[5] * q.z + a[7] * q.y * q.z,
+                        a[2] + a[4] * q.x + a[6] * q.z + a[7] * q.x * q.z,
+                        a[3] + a[5] * q.x + a[6] * q.y + a[7] * q.x * q.y);
+    return dq * inverse_scale_;
 }
 
 double PhysicalTrilinear::operator()(const glm::dvec3& p) const {

@@ -31,6 +31,11 @@ glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local);
 /// (|det J| < 1e-12 · size³) — a collapsed or badly tangled cell.
 std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p);
 
+/// The physical-space gradient of the field interpolated trilinearly in the
+/// cell's local coordinates: J⁻ᵀ ∇_local f, at `local`. Zero where the
+/// Jacobian is singular.
+glm::dvec3 isoparametric_gradient(const CellCorners& corners, const CornerValues& values, const glm::dvec3& local);
+
 /// R's physical-space trilinear polynomial for one cell, in coordinates
 /// centred on the cell and scaled by its size, so conditioning reflects the
 /// shape, not the position or units.
@@ -40,6 +45,7 @@ public:
     /// ratio of smallest to largest pivot below 1e-10).
     static std::optional<PhysicalTrilinear> fit(const CellCorners& corners, const CornerValues& values);
     double operator()(const glm::dvec3& p) const;
+    glm::dvec3 gradient(const glm::dvec3& p) const;
 
 private:
     glm::dvec3 centre_{0.0};

@@ -283,6 +283,19 @@ double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, co
     return weighted_sum(inverse_distance_weights(corners, p), values);
 }
 
+glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Intersection& entry) const {
+    const std::uint32_t cell = entry.element;
+    if (interpolation_ == Interpolation::trilinear)
+        if (const PhysicalTrilinear* fit = trilinear_fit(cell, *field_)) return fit->gradient(world);
+    if (interpolation_ == Interpolation::trilinear || interpolation_ == Interpolation::isoparametric) {
+        const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
+        const CellCorners corners = corners_of(*grid_, nodes);
+        if (const auto local = invert_trilinear_map(corners, world))
+            return isoparametric_gradient(corners, values_of(*field_, nodes), *local);
+    }
+    return VolumePrimitive::gradient_at(world, entry);
+}
+
 std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
                                                   FieldRole role) const {
     return cell_value(entry.element, world, role == FieldRole::color ? *color_field_ : *field_);

@@ -67,6 +67,9 @@ public:
 
 protected:
     std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const override;
+    /// The interpolant's own gradient (isoparametric, physical trilinear);
+    /// central differences for nearest and inverse distance.
+    glm::dvec3 gradient_at(const glm::dvec3& world, const Intersection& entry) const override;
 
 private:
     struct CellHit {

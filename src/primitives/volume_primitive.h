@@ -38,8 +38,9 @@ protected:
         return false;
     }
 
-    /// The gradient of the opacity field by central differences.
-    glm::dvec3 gradient_at(const glm::dvec3& world, const Intersection& entry) const;
+    /// The gradient of the opacity field; by default central differences of
+    /// value_at, which a volume may replace by its interpolant's own.
+    virtual glm::dvec3 gradient_at(const glm::dvec3& world, const Intersection& entry) const;
 
 private:
     void add_isosurface_crossings(const Ray& ray, const Intersection& entry, const VolumeRayState& state, double t,
