@@ -158,6 +158,7 @@ std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const T
     CurvilinearVolumeSettings settings = read_settings(object);
     const Transform placement = read_transform(object);
     std::vector<std::unique_ptr<Renderable>> volumes;
+    std::size_t usable_cells = 0;
     for (std::size_t b = 0; b < loaded.blocks.size(); ++b) {
         if (only >= 0 && static_cast<std::size_t>(only) != b) continue;
         CurvilinearGrid& grid = loaded.blocks[b];
@@ -168,8 +169,17 @@ std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const T
         provide_field(object, "color_field", settings.color_field, grid, solution, gas);
         const auto [lo, hi] = valid_range(grid, grid.field(settings.field));
         auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement));
-        volumes.push_back(std::make_unique<CurvilinearVolume>(shared, settings, read_volume_style(object, lo, hi, scene_folder)));
+        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, read_volume_style(object, lo, hi, scene_folder));
+        usable_cells += volume->usable_cell_count();
+        volumes.push_back(std::move(volume));
     }
+    // A block may be blanked whole (overset grids do that); a grid with
+    // nothing left to draw is a mistake worth stopping for.
+    if (usable_cells == 0)
+        object.fail(object.has("grid") ? "grid" : "source",
+                    "has no cell to draw: every cell touches a blanked node, a non-finite coordinate or a "
+                    "non-finite value of '" + settings.field + "'",
+                    "at least one cell whose 8 corners are valid");
     return volumes;
 }
 

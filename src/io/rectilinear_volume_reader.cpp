@@ -1,6 +1,7 @@
 // [[object]] type = "rectilinear_volume": a volume file or a generated field.
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -66,7 +67,7 @@ RectilinearGrid load_grid(const TomlTable& object, const std::filesystem::path& 
 std::pair<double, double> valid_range(const RectilinearGrid& grid, const NamedField& field) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t n = 0; n < field.values.size(); ++n) {
-        if (!grid.is_valid(n)) continue;
+        if (!grid.is_valid(n) || !std::isfinite(field.values[n])) continue;
         lo = std::min(lo, static_cast<double>(field.values[n]));
         hi = std::max(hi, static_cast<double>(field.values[n]));
     }

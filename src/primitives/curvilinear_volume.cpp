@@ -90,7 +90,7 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
     zero_area_.assign(cells, 0);
     for (std::uint32_t c = 0; c < cells; ++c) {
         const auto nodes = cell_corner_nodes(*grid_, cell_index(c));
-        usable_[c] = std::all_of(nodes.begin(), nodes.end(), [&](std::size_t n) { return grid_->is_valid(n); });
+        usable_[c] = std::all_of(nodes.begin(), nodes.end(), [&](std::size_t n) { return node_usable(n); });
         if (!usable_[c]) continue;
         const auto triangles = cell_triangles(*grid_, cell_index(c));
         for (std::size_t t = 0; t < 12; ++t)
@@ -105,6 +105,18 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
     }
     find_boundary_faces();
     for (auto& f : fits_) f.reset(new LazyFit[cells]);
+}
+
+// The one place a field meets the grid's validity: a node whose value (of
+// either field) is NaN or infinite is empty, like a blanked one, so the cells
+// touching it are transparent and never sampled.
+bool CurvilinearVolume::node_usable(std::size_t node) const {
+    return grid_->is_valid(node) && std::isfinite(field_->values[node]) && std::isfinite(color_field_->values[node]);
+}
+
+std::size_t CurvilinearVolume::table_bytes_per_cell() {
+    return sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + 2 * sizeof(LazyFit) +
+           2 * sizeof(BoundaryFace);
 }
 
 std::size_t CurvilinearVolume::usable_cell_count() const {

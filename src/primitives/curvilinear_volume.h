@@ -13,8 +13,9 @@
 //    boundary entry, so rays that leave and re-enter a non-convex grid are
 //    followed.
 //
-// Cells touching an invalid node (iblank 0, non-finite coordinates) are
-// holes: never rendered, never sampled.
+// Cells touching an invalid node (iblank 0, non-finite coordinates) or a
+// NaN or infinite value of the field or colour field are holes: never
+// rendered, never sampled.
 
 #include <atomic>
 #include <memory>
@@ -63,7 +64,14 @@ public:
 
     const CurvilinearGrid& grid() const { return *grid_; }
     const InterpolationCounters& counters() const { return counters_; }
+    /// Cells with 8 valid corners (not blanked, finite coordinates) whose
+    /// field and colour field values are finite: the cells that are drawn.
     std::size_t usable_cell_count() const;
+    /// The bytes of per-cell tables a volume holds (validity, zero-area
+    /// triangles, cell steps, both lazy trilinear fits, and two boundary
+    /// faces a cell, more than any grid without many holes has), for
+    /// estimating memory before a grid is loaded.
+    static std::size_t table_bytes_per_cell();
 
 protected:
     std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const override;
@@ -86,6 +94,7 @@ private:
     std::uint32_t cell_id(const CellIndex& c) const;
     std::optional<std::uint32_t> neighbour(std::uint32_t cell, int face) const;
     bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
+    bool node_usable(std::size_t node) const;
     /// The ray's hits with the cell's non-degenerate triangles, by depth.
     void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits) const;
     void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) const;

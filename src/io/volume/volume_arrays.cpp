@@ -77,7 +77,7 @@ RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes, std::ve
     if (grid.fields().empty()) throw InputError(where, "the file holds no scalar field");
     for (const auto& f : grid.fields()) {
         for (std::size_t i = 0; i < f.values.size(); ++i) {
-            if (std::isnan(f.values[i])) mask[i] = 0;
+            if (!std::isfinite(f.values[i])) mask[i] = 0;  // NaN or infinite: an empty node
         }
     }
     grid.set_validity(std::move(mask));

@@ -2,7 +2,7 @@
 // The meeting point of a grid and the arrays of a volume file, shared by
 // every format: readers hand over named arrays and get a grid, writers get
 // the arrays to write. This is where the rules for empty nodes live: the
-// uint8 array `valid` is the mask (1 = valid), NaN in any field empties its
+// uint8 array `valid` is the mask (1 = valid), NaN or infinity in any field empties its
 // node, and an empty node is written as NaN in float output.
 
 #include <array>
@@ -30,7 +30,7 @@ struct VolumeArray {
 std::vector<double> uniform_planes(std::size_t count, double origin, double spacing);
 
 /// Builds the grid from its planes and arrays. An array named `valid` becomes
-/// the mask (non-zero = valid); a NaN in any field marks its node empty. Bad
+/// the mask (non-zero = valid); a NaN or infinity in any field marks its node empty. Bad
 /// planes or arrays of the wrong length throw InputError at `where`.
 RectilinearGrid assemble_grid(std::array<std::vector<double>, 3> planes, std::vector<VolumeArray> arrays,
                               const SourceLocation& where);
