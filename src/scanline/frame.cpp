@@ -51,6 +51,9 @@ public:
         return tests_;
     }
 
+    /// Samples replaced by add_sample since this band renderer was made.
+    std::uint64_t nonfinite_samples() const { return nonfinite_; }
+
 private:
     glm::vec4 render_pixel(int column, int row) {
         glm::dvec3 color_sum(0.0);
@@ -68,11 +71,22 @@ private:
             list_.sort();
             Pixel pixel(in_.render.opacity_threshold);
             walk_intersections(ray, list_, in_.objects, in_.context, pixel);
-            color_sum += pixel.over_background(in_.image.background);
-            alpha_sum += pixel.alpha();
+            add_sample(pixel.over_background(in_.image.background), pixel.alpha(), color_sum, alpha_sum);
         }
         const double n = in_.sampler.count();
         return glm::vec4(glm::vec3(color_sum / n), static_cast<float>(alpha_sum / n));
+    }
+
+    // The last guard before the image: a sample that is not finite counts as
+    // the bare background, so one bad sample cannot make the pixel NaN.
+    void add_sample(const glm::dvec3& color, double alpha, glm::dvec3& color_sum, double& alpha_sum) {
+        if (!std::isfinite(alpha) || !std::isfinite(color.x) || !std::isfinite(color.y) || !std::isfinite(color.z)) {
+            ++nonfinite_;
+            color_sum += in_.image.background;
+            return;
+        }
+        color_sum += color;
+        alpha_sum += alpha;
     }
 
     const FrameInputs& in_;
@@ -80,6 +94,7 @@ private:
     std::vector<PixelCandidates> candidates_;
     IntersectionList list_;
     std::uint64_t tests_ = 0;
+    std::uint64_t nonfinite_ = 0;
 };
 
 }  // namespace
@@ -116,6 +131,7 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
     Image image(settings.width, settings.height);
     const int bands = (settings.height + kBandRows - 1) / kBandRows;
     std::atomic<std::uint64_t> tests{0};
+    std::atomic<std::uint64_t> nonfinite{0};
     std::atomic<int> rows_done{0};
     std::mutex progress_mutex;
     tbb::parallel_for(tbb::blocked_range<int>(0, bands, 1), [&](const tbb::blocked_range<int>& range) {
@@ -130,6 +146,7 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
                 progress(done, settings.height);
             }
         }
+        nonfinite += band.nonfinite_samples();
     });
 
     if (stats) {
@@ -137,6 +154,7 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
         stats->render_ms = milliseconds_since(render_start);
         stats->rays = static_cast<std::uint64_t>(settings.width) * settings.height * settings.samples_per_pixel;
         stats->element_tests = tests;
+        stats->nonfinite_samples = nonfinite;
     }
     return image;
 }

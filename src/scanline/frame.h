@@ -16,6 +16,10 @@ struct FrameStats {
     double render_ms = 0.0;      // the scanline loop
     std::uint64_t rays = 0;
     std::uint64_t element_tests = 0;  // ray–element intersection tests
+    // Samples whose colour or alpha came out NaN or infinite (a bug or data
+    // no reader caught); each is replaced by the background, fully
+    // transparent, so no image ever holds a NaN pixel.
+    std::uint64_t nonfinite_samples = 0;
 };
 
 /// Called after each band with the rows finished so far; from any thread, one
