@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "grid/curvilinear_generators.h"
+#include "io/atomic_file.h"
 #include "io/plot3d_writer.h"
 
 namespace hexray {
@@ -105,6 +106,9 @@ int run_generate(const GenerateOptions& options, std::ostream& out) {
     check_request(options, info);
     const Plot3dWriteOptions write = write_options(options);
 
+    // Both folders before either file, so a bad --solution leaves no grid behind.
+    check_output_folder(*options.output);
+    if (options.solution) check_output_folder(*options.solution);
     const GeneratedCurvilinear generated = generate(options);
     write_plot3d_grid(*options.output, std::span(&generated.grid, 1), write);
     out << "wrote " << options.output->string() << ": " << options.name << ", "

@@ -1,8 +1,11 @@
 #include "io/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 
 #include "core/error.h"
@@ -26,29 +29,52 @@ void remove_quietly(const std::filesystem::path& tmp) {
     std::filesystem::remove(tmp, ignored);
 }
 
-}  // namespace
-
-void write_file_atomically(const std::filesystem::path& path,
-                           std::function<void(const std::filesystem::path& tmp)> write) {
+// The folder must exist and take a new file: checked by creating the
+// temporary file itself, so every writer reports an unwritable folder (a
+// read-only mount, /proc, a path through a regular file) the same way, and
+// before it has done any work.
+void create_temporary(const std::filesystem::path& path, const std::filesystem::path& tmp) {
     const std::filesystem::path folder =
         path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
-        throw InputError(SourceLocation{path, {}, {}, {}},
-                         "cannot write: folder '" + folder.string() + "' does not exist",
+        const bool exists = std::filesystem::exists(folder, ec);
+        throw InputError(SourceLocation(path),
+                         "cannot write: '" + folder.string() + (exists ? "' is not a folder" : "' does not exist"),
                          "an existing folder");
     }
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        const std::string reason = std::strerror(errno);
+        throw InputError(SourceLocation(path), "cannot create a file in '" + folder.string() + "': " + reason,
+                         "a folder that can be written to");
+    }
+    ::close(fd);
+}
+
+}  // namespace
+
+void check_output_folder(const std::filesystem::path& path) {
+    const std::filesystem::path probe = temporary_beside(path);
+    create_temporary(path, probe);
+    remove_quietly(probe);
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           std::function<void(const std::filesystem::path& tmp)> write) {
     const std::filesystem::path tmp = temporary_beside(path);
+    create_temporary(path, tmp);
     try {
         write(tmp);
     } catch (...) {
         remove_quietly(tmp);
         throw;
     }
+    std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
         remove_quietly(tmp);
-        throw InputError(SourceLocation{path, {}, {}, {}}, "cannot replace the file: " + ec.message());
+        throw InputError(SourceLocation(path), "cannot replace the file: " + ec.message());
     }
 }
 

@@ -8,10 +8,16 @@
 
 namespace hexray {
 
+/// Throws the InputError write_file_atomically would give for `path`'s
+/// folder (missing, not a folder, not writable), so a command can fail
+/// before it does any work.
+void check_output_folder(const std::filesystem::path& path);
+
 /// Calls `write(tmp)` with a fresh path in the target's folder, then renames
 /// `tmp` to `path`. If `write` throws, the temporary file is removed and the
 /// exception propagates; `path` is left untouched. Throws InputError when the
-/// folder does not exist or the rename fails.
+/// folder does not exist, is not a folder or takes no new file, or the
+/// rename fails.
 void write_file_atomically(const std::filesystem::path& path,
                            std::function<void(const std::filesystem::path& tmp)> write);
 
