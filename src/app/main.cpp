@@ -31,6 +31,8 @@ void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
         ->check(CLI::Range(1, 1024));
     render->add_flag("--stats", options.stats, "Print timings and counts as one JSON line on stdout");
     render->add_flag("-q,--quiet", options.quiet, "No progress bar and no messages");
+    render->add_option("--max-memory", options.max_memory,
+                       "Refuse work estimated to need more memory: 512M, 2G or bytes (default: the memory available)");
     render->add_option("--set", options.overrides,
                        "Override a scene key, KEY=VALUE, e.g. object.0.grid=/data/bluntfinxyz.bin (repeatable)");
 }
@@ -50,6 +52,20 @@ void add_info_command(CLI::App& app, hexray::InfoOptions& options) {
     info->add_option("--precision", options.precision, "PLOT3D layout override: float32 or float64");
     info->add_option("--iblank", options.iblank, "PLOT3D layout override: yes or no");
     info->add_option("--multi-block", options.multi_block, "PLOT3D layout override: yes or no");
+    info->add_option("--max-memory", options.max_memory,
+                     "Refuse work estimated to need more memory: 512M, 2G or bytes (default: the memory available)");
+}
+
+// CLI11's own report takes two lines; ours is the one line every other
+// mistake gets, pointing at the help of the subcommand that was being read.
+void report_command_line_error(const CLI::App& app, const CLI::ParseError& e) {
+    std::string help = "hexray --help";
+    for (const CLI::App* sub : app.get_subcommands())
+        if (sub->parsed()) help = "hexray " + sub->get_name() + " --help";
+    std::string what = e.what();
+    for (char& c : what)
+        if (c == '\n') c = ' ';
+    std::fprintf(stderr, "hexray: %s (see %s)\n", what.c_str(), help.c_str());
 }
 
 }  // namespace
@@ -74,7 +90,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        report_command_line_error(app, e);
         return kExitInputError;
     }
 

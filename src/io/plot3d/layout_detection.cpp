@@ -243,9 +243,11 @@ Plot3dFormat detect_layout(std::string_view bytes, const std::filesystem::path& 
         if (trial.fits() && (!best || (best->padding > 0 && trial.padding == 0))) best = &trial;
     }
     if (best) return best->format;
-    throw_no_layout(
-        trials, bytes, kind,
-        text ? " (it begins like ASCII text, but the overrides ask for binary)" : prose_note(bytes));
+    // Text read as binary only because an override asked for it: say so.
+    const std::string note = ascii ? ""
+                             : text ? " (it begins like ASCII text, but the overrides ask for binary)"
+                                    : prose_note(bytes);
+    throw_no_layout(trials, bytes, kind, note);
 }
 
 }  // namespace hexray::plot3d
