@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/memory_budget.h"
 #include "core/error.h"
 
 namespace hexray {
@@ -166,7 +167,28 @@ std::string info_table(const std::filesystem::path& grid, const Plot3dFormat& fo
     return out.str();
 }
 
+namespace {
+
+// Every cell touching a blanked or non-finite node leaves nothing to report
+// on but the nodes themselves: almost surely the wrong file or layout.
+void check_some_cell_usable(const std::filesystem::path& grid, std::span<const BlockReport> reports) {
+    std::size_t cells = 0, unusable = 0;
+    for (const BlockReport& r : reports) {
+        cells += r.cells.total;
+        unusable += r.cells.touches_invalid;
+    }
+    if (cells > 0 && unusable == cells)
+        throw InputError(SourceLocation(grid),
+                         "no usable cell: each of its " + std::to_string(cells) +
+                             " cells touches a blanked node or a non-finite coordinate",
+                         "at least one cell whose 8 corners are valid");
+}
+
+}  // namespace
+
 std::string info_report(const InfoOptions& options) {
+    check_memory_budget(estimate_info_memory(options.grid, options.solution, options.fields.size()),
+                        memory_limit(options.max_memory), options.grid);
     const Plot3dOverrides overrides = plot3d_overrides(options);
     const Plot3dGridFile grid = read_plot3d_grid(options.grid, overrides);
     std::optional<Plot3dSolutionFile> solution;
@@ -183,6 +205,7 @@ std::string info_report(const InfoOptions& options) {
     for (std::size_t b = 0; b < grid.blocks.size(); ++b)
         reports.push_back(make_block_report(grid.blocks[b], solution ? &solution->blocks[b] : nullptr,
                                             options.fields, options.gas));
+    check_some_cell_usable(options.grid, reports);
     return options.json ? info_json(grid.format, reports) : info_table(options.grid, grid.format, reports);
 }
 

@@ -27,6 +27,7 @@ struct InfoOptions {
     std::optional<std::string> precision;       // float32 | float64
     std::optional<std::string> iblank;          // yes | no
     std::optional<std::string> multi_block;     // yes | no
+    std::optional<std::string> max_memory;      // --max-memory SIZE; default: the memory available
 };
 
 /// The overrides the options name. A value outside its list is an InputError.

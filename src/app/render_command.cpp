@@ -7,13 +7,16 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "app/memory_budget.h"
 #include "app/progress_bar.h"
 #include "app/stats_json.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/image_file.h"
 #include "io/legend.h"
 #include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
+#include "io/scene_inputs.h"
 #include "scanline/frame.h"
 
 namespace hexray {
@@ -24,22 +27,26 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+struct RenderTimes {
+    Clock::time_point start, loaded, write_start, end;
+};
+
 std::filesystem::path output_path(const RenderOptions& options) {
     if (options.output) return *options.output;
     return std::filesystem::path("out") / (options.scene.stem().string() + ".png");
 }
 
 // The default folder is made when the image is ready; a folder the user
-// named must already exist, and is checked before anything is rendered.
+// named must already exist and take a new file, and is checked before
+// anything is rendered.
 void ensure_output_folder(const std::filesystem::path& out, bool may_create) {
     const std::filesystem::path folder = out.has_parent_path() ? out.parent_path() : ".";
     std::error_code ec;
-    if (std::filesystem::is_directory(folder, ec)) return;
-    if (!may_create)
-        throw InputError(SourceLocation(out), "cannot write: folder '" + folder.string() + "' does not exist",
-                         "an existing folder");
-    std::filesystem::create_directories(folder, ec);
-    if (ec) throw InputError(SourceLocation(folder), "cannot create the output folder: " + ec.message());
+    if (may_create && !std::filesystem::exists(folder, ec)) {
+        std::filesystem::create_directories(folder, ec);
+        if (ec) throw InputError(SourceLocation(folder), "cannot create the output folder: " + ec.message());
+    }
+    check_output_folder(out);
 }
 
 // M §6's colour legend: the transfer function of the scene's first volume.
@@ -51,6 +58,35 @@ void draw_scene_legend(const Scene& scene, Image& image) {
             draw_legend(image, volume->style().transfer, options);
             return;
         }
+}
+
+// Sized from the files the scene names before any of them is loaded.
+void check_render_memory(const RenderOptions& options, const std::vector<SceneOverride>& overrides) {
+    const std::uint64_t limit = memory_limit(options.max_memory);
+    const SceneInputs inputs = read_scene_inputs(options.scene, overrides);
+    const int width = options.width.value_or(inputs.width), height = options.height.value_or(inputs.height);
+    check_memory_budget(estimate_render_memory(inputs, width, height), limit, options.scene);
+}
+
+void print_stats(const RenderOptions& options, const Scene& scene, const std::filesystem::path& out,
+                 const FrameStats& frame, const RenderTimes& times) {
+    StatsJson json;
+    json.add("scene", options.scene.string());
+    json.add("output", out.string());
+    json.add("width", scene.image.width);
+    json.add("height", scene.image.height);
+    json.add("samples_per_pixel", scene.image.samples_per_pixel);
+    json.add("threads", static_cast<long long>(options.threads.value_or(tbb::info::default_concurrency())));
+    json.add("objects", static_cast<long long>(scene.objects.size()));
+    json.add("rays", static_cast<long long>(frame.rays));
+    json.add("element_tests", static_cast<long long>(frame.element_tests));
+    json.add("nonfinite_samples", static_cast<long long>(frame.nonfinite_samples));
+    json.add("load_ms", ms_between(times.start, times.loaded));
+    json.add("prepare_ms", frame.prepare_ms);
+    json.add("render_ms", frame.render_ms);
+    json.add("write_ms", ms_between(times.write_start, times.end));
+    json.add("total_ms", ms_between(times.start, times.end));
+    std::printf("%s\n", json.str().c_str());
 }
 
 }  // namespace
@@ -72,6 +108,7 @@ int run_render(const RenderOptions& options) {
 
     std::vector<SceneOverride> overrides;
     for (const std::string& o : options.overrides) overrides.push_back(parse_scene_override(o));
+    check_render_memory(options, overrides);
     Scene scene = read_scene(options.scene, overrides);
     if (options.width) scene.image.width = *options.width;
     if (options.height) scene.image.height = *options.height;
@@ -89,24 +126,7 @@ int run_render(const RenderOptions& options) {
     const auto end = Clock::now();
 
     if (!options.quiet && !options.stats) std::printf("wrote %s\n", out.string().c_str());
-    if (options.stats) {
-        StatsJson json;
-        json.add("scene", options.scene.string());
-        json.add("output", out.string());
-        json.add("width", scene.image.width);
-        json.add("height", scene.image.height);
-        json.add("samples_per_pixel", scene.image.samples_per_pixel);
-        json.add("threads", static_cast<long long>(options.threads.value_or(tbb::info::default_concurrency())));
-        json.add("objects", static_cast<long long>(scene.objects.size()));
-        json.add("rays", static_cast<long long>(frame.rays));
-        json.add("element_tests", static_cast<long long>(frame.element_tests));
-        json.add("load_ms", ms_between(start, loaded));
-        json.add("prepare_ms", frame.prepare_ms);
-        json.add("render_ms", frame.render_ms);
-        json.add("write_ms", ms_between(write_start, end));
-        json.add("total_ms", ms_between(start, end));
-        std::printf("%s\n", json.str().c_str());
-    }
+    if (options.stats) print_stats(options, scene, out, frame, {start, loaded, write_start, end});
     return 0;
 }
 

@@ -14,6 +14,7 @@ struct RenderOptions {
     bool stats = false;
     bool quiet = false;
     std::vector<std::string> overrides;  // --set KEY=VALUE
+    std::optional<std::string> max_memory;  // --max-memory SIZE; default: the memory available
 };
 
 /// `hexray render`: loads the scene, renders it and writes the image. User
