@@ -165,8 +165,15 @@ NrrdGeometry space_geometry(const NrrdHeader& header, const HeaderField& directi
     }
     for (int axis = 0; axis < dims; ++axis) {
         const auto v = parse_vector(vectors[axis], header.at(directions));
-        for (int c = 0; c < int(v.size()); ++c) {
-            if ((c == axis) != (v[c] != 0.0) || v.size() != 3 || (c == axis && v[c] < 0.0)) {
+        // Checked first: "()" or "(1)" would leave v[axis] past the end.
+        if (v.size() != 3) {
+            throw InputError(header.at(directions),
+                             "space direction " + std::to_string(axis + 1) + " has " + std::to_string(v.size()) +
+                                 " components",
+                             "(x,y,z) vectors");
+        }
+        for (int c = 0; c < 3; ++c) {
+            if ((c == axis) != (v[c] != 0.0) || (c == axis && v[c] < 0.0)) {
                 throw InputError(header.at(directions), "the axes are rotated, flipped or skewed",
                                  "diagonal space directions with positive steps");
             }

@@ -1,0 +1,76 @@
+// Inputs the fuzzers in tests/fuzz/ found that crashed, hung or exhausted
+// memory in a reader, each kept as the smallest file that did it. Every one
+// must now be an InputError naming the file and what was wrong.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "core/error.h"
+#include "io/mesh_file.h"
+#include "io/plot3d_file.h"
+#include "io/scene_file.h"
+#include "io/structured_grid_file.h"
+#include "io/volume_file.h"
+
+namespace hexray {
+namespace {
+
+struct FuzzCase {
+    const char* name;      // what broke, for the test's name
+    const char* file;      // the name the harness gave the input
+    std::string bytes;     // the input, as the fuzzer left it (minimised)
+    std::function<void(const std::filesystem::path&)> read;
+    const char* message;   // a fragment of the InputError now raised
+};
+
+void read_volume_file(const std::filesystem::path& p) { read_volume(p); }
+
+const std::vector<FuzzCase>& fuzz_cases() {
+    static const std::vector<FuzzCase> cases = {
+        // fuzz_nrrd_metaimage: an empty space direction "()" was indexed
+        // before its length was checked (UBSan: reference to null in
+        // space_geometry).
+        {"nrrd_empty_space_direction", "input.nhdr",
+         "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nspace origin: (0,0,0)\n"
+         "space directions: () (0,1,0) (0,0,1)\nencoding: raw\n\n" + std::string(8, '\x01'),
+         read_volume_file, "space direction 1 has 0 components (expected (x,y,z) vectors)"},
+        {"nrrd_short_space_direction", "input.nhdr",
+         "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
+         "space directions: (1,0,0) (0) (0,0,1)\nencoding: raw\n\n" + std::string(8, '\x01'),
+         read_volume_file, "space direction 2 has 1 components"},
+    };
+    return cases;
+}
+
+class FuzzRegression : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(FuzzRegression, IsAnInputErrorNamingTheFile) {
+    const FuzzCase& c = fuzz_cases()[GetParam()];
+    const auto dir = std::filesystem::path(::testing::TempDir()) / ("hexray_fuzz_regression_" + std::string(c.name));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto path = dir / c.file;
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << c.bytes;
+    }
+    try {
+        c.read(path);
+        FAIL() << c.name << ": read without an error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+        EXPECT_NE(what.find(c.message), std::string::npos) << what;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, FuzzRegression, ::testing::Range<std::size_t>(0, fuzz_cases().size()),
+                         [](const auto& info) { return std::string(fuzz_cases()[info.param].name); });
+
+}  // namespace
+}  // namespace hexray
