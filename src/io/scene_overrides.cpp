@@ -60,7 +60,10 @@ void apply(toml::table& document, const SceneOverride& o) {
     toml::table* parent = node->as_table();
     if (!parent) fail(o, "the key's parent is not a table");
     toml::table holder = value_holder(o.value);
-    parent->insert_or_assign(parts.back(), std::move(*holder.get("v")));
+    // A copy, not a move: a copied node carries no source region, so a
+    // mistake in it is reported at the key it replaced (or its table), not
+    // at the line and column of the "v = VALUE" text it was parsed from.
+    parent->insert_or_assign(parts.back(), *holder.get("v"));
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ std::string quoted(std::string_view token) { return "'" + std::string(token) + "
 std::uintmax_t file_size_of(const std::filesystem::path& path) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
-    if (ec) throw InputError(in_file(path), "cannot read the file: " + ec.message());
+    if (ec) throw InputError(in_file(path), "cannot read the file: " + ec.message(), "an existing, readable file");
     return size;
 }
 
