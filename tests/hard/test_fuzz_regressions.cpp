@@ -42,6 +42,22 @@ const std::vector<FuzzCase>& fuzz_cases() {
          "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
          "space directions: (1,0,0) (0) (0,0,1)\nencoding: raw\n\n" + std::string(8, '\x01'),
          read_volume_file, "space direction 2 has 1 components"},
+        // fuzz_nrrd_metaimage: DimSize 8 333333333334 2 allocated 2.6 TB of
+        // plane positions before the data was found missing (ASan:
+        // allocation-size-too-big in uniform_planes); NRRD's sizes likewise.
+        {"metaimage_huge_dimsize", "input.mhd",
+         "ObjectType = Image\nNDims = 3\nDimSize = 8 333333333334 2\nElementType = MET_SHORT\n"
+         "HeaderSize = -1\nElementDataFile = LOCAL\n\x01\x02",
+         read_volume_file, "needs 10666666666688 bytes"},
+        {"nrrd_huge_sizes", "input.nrrd",
+         "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 444444444444 2\nencoding: raw\n\n\x01\x02",
+         read_volume_file, "needs 1777777777776 bytes"},
+        {"nrrd_huge_sizes_text", "input.nrrd",
+         "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 444444444444 2\nencoding: text\n\n1 2 3",
+         read_volume_file, "1777777777776 text values"},
+        {"nrrd_huge_sizes_gzip", "input.nrrd",
+         "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 444444444444 2\nencoding: gzip\n\n\x1f\x8b",
+         read_volume_file, "compressed bytes cannot hold"},
     };
     return cases;
 }

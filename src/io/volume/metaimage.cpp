@@ -123,7 +123,11 @@ void check_no_rotation(const MetaHeader& header) {
     }
 }
 
-std::array<std::vector<double>, 3> meta_planes(const MetaHeader& header, const NodeCounts& n, int dims) {
+struct MetaGeometry {
+    std::vector<double> origin, spacing;
+};
+
+MetaGeometry meta_geometry(const MetaHeader& header, int dims) {
     check_no_rotation(header);
     std::vector<double> origin(3, 0.0), spacing(3, 1.0);
     for (const char* key : {"offset", "origin", "position"}) {
@@ -133,14 +137,19 @@ std::array<std::vector<double>, 3> meta_planes(const MetaHeader& header, const N
     for (const char* key : {"elementsize", "elementspacing"}) {
         if (const auto* v = header.find(key)) spacing = axis_values(header, *v, dims, 1.0);
     }
-    std::array<std::vector<double>, 3> planes;
     for (int axis = 0; axis < 3; ++axis) {
         if (!(spacing[axis] > 0.0)) {
             throw InputError(at_line(header.file, header.end_line), "ElementSpacing must be positive",
                              "steps > 0");
         }
-        planes[axis] = uniform_planes(n.n[axis], origin[axis], spacing[axis]);
     }
+    return {origin, spacing};
+}
+
+// Allocated only once the data has shown that DimSize fits the file.
+std::array<std::vector<double>, 3> meta_planes(const MetaGeometry& g, const NodeCounts& n) {
+    std::array<std::vector<double>, 3> planes;
+    for (int axis = 0; axis < 3; ++axis) planes[axis] = uniform_planes(n.n[axis], g.origin[axis], g.spacing[axis]);
     return planes;
 }
 
@@ -186,7 +195,7 @@ RectilinearGrid read_metaimage(const std::filesystem::path& path) {
     const bool msb = header.flag("elementbyteordermsb") || header.flag("binarydatabyteordermsb");
     const bool compressed = header.flag("compresseddata");
     const bool binary = !header.find("binarydata") || header.flag("binarydata");
-    auto planes = meta_planes(header, counts, dims);
+    const MetaGeometry geometry = meta_geometry(header, dims);
     const std::string stored =
         meta_stored_data(header, text, counts.node_count * value_size(type), compressed);
     const BlockEncoding encoding = compressed ? BlockEncoding::Compressed
@@ -196,7 +205,7 @@ RectilinearGrid read_metaimage(const std::filesystem::path& path) {
     arrays.push_back({std::string(kDefaultFieldName),
                       decode_block(stored, counts.node_count, type, msb ? ByteOrder::Big : ByteOrder::Little,
                                    encoding, header.at(header.require("elementdatafile", "")))});
-    return assemble_grid(std::move(planes), std::move(arrays), in_file(path));
+    return assemble_grid(meta_planes(geometry, counts), std::move(arrays), in_file(path));
 }
 
 }  // namespace hexray

@@ -213,18 +213,23 @@ NrrdGeometry per_axis_geometry(const NrrdHeader& header, int dims) {
     return geometry;
 }
 
-std::array<std::vector<double>, 3> nrrd_planes(const NrrdHeader& header, const NodeCounts& n, int dims) {
+NrrdGeometry nrrd_geometry(const NrrdHeader& header, int dims) {
     const auto* directions = header.find("space directions");
     const NrrdGeometry g =
         directions ? space_geometry(header, *directions, dims) : per_axis_geometry(header, dims);
-    std::array<std::vector<double>, 3> planes;
     for (int axis = 0; axis < 3; ++axis) {
         if (!(g.spacing[axis] > 0.0)) {
             throw InputError(at_line(header.file, header.end_line), "a spacing is not positive",
                              "steps > 0 along every axis");
         }
-        planes[axis] = uniform_planes(n.n[axis], g.origin[axis], g.spacing[axis]);
     }
+    return g;
+}
+
+// Allocated only once the data has shown that the sizes fit the file.
+std::array<std::vector<double>, 3> nrrd_planes(const NrrdGeometry& g, const NodeCounts& n) {
+    std::array<std::vector<double>, 3> planes;
+    for (int axis = 0; axis < 3; ++axis) planes[axis] = uniform_planes(n.n[axis], g.origin[axis], g.spacing[axis]);
     return planes;
 }
 
@@ -306,7 +311,7 @@ RectilinearGrid read_nrrd(const std::filesystem::path& path) {
     const NodeCounts counts = nrrd_sizes(header, dims);
     const BlockEncoding encoding = nrrd_encoding(header);
     const ByteOrder order = nrrd_byte_order(header, type, encoding);
-    auto planes = nrrd_planes(header, counts, dims);
+    const NrrdGeometry geometry = nrrd_geometry(header, dims);
     const std::uint64_t raw_size = counts.node_count * value_size(type);
     const std::string stored = nrrd_stored_data(header, text, raw_size, encoding);
     const auto* content = header.find("content");
@@ -315,7 +320,7 @@ RectilinearGrid read_nrrd(const std::filesystem::path& path) {
     std::vector<VolumeArray> arrays;
     arrays.push_back({content && !content->value.empty() ? content->value : std::string(kDefaultFieldName),
                       decode_block(stored, counts.node_count, type, order, encoding, data_where)});
-    return assemble_grid(std::move(planes), std::move(arrays), in_file(path));
+    return assemble_grid(nrrd_planes(geometry, counts), std::move(arrays), in_file(path));
 }
 
 }  // namespace hexray
