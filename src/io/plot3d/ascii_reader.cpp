@@ -10,8 +10,10 @@ namespace hexray::plot3d {
 
 namespace {
 
+// Numbers as Fortran writes them, NaN and Infinity included: a grid whose
+// first coordinate is NaN is still a text file.
 bool is_text_byte(char c) {
-    static constexpr std::string_view kAllowed = "0123456789.+-eEdD \t\r\n";
+    static constexpr std::string_view kAllowed = "0123456789.+-eEdD \t\r\nnNaAiIfFtTyY";
     return kAllowed.find(c) != std::string_view::npos;
 }
 
