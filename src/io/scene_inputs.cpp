@@ -21,7 +21,8 @@ std::optional<GridDims> positive_dims(const toml::table& object) {
     std::size_t n[3] = {};
     for (std::size_t a = 0; a < 3; ++a) {
         const auto d = (*array)[a].value<double>();
-        if (!d || !(*d >= 1.0 && *d <= 1e9)) return std::nullopt;
+        // The readers take 2 to 1024 nodes an axis; anything else is theirs to report.
+        if (!d || !(*d >= 2.0 && *d <= 1024.0)) return std::nullopt;
         n[a] = static_cast<std::size_t>(*d);
     }
     return GridDims{n[0], n[1], n[2]};
