@@ -4,7 +4,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <fstream>
 #include <map>
+#include <string>
 #include <tuple>
 
 #include "core/error.h"
@@ -64,12 +66,29 @@ void weld_equal_positions(MeshData& mesh) {
     mesh.positions = std::move(welded);
 }
 
+// assimp 5.2's PLY parser never returns from a header that lacks its
+// end_header line (it keeps asking for the next line at the end of the
+// file), so such a file is refused before assimp sees it. Files that do not
+// start with "ply" are left to assimp.
+void check_ply_header(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || !line.starts_with("ply")) return;
+    while (std::getline(in, line)) {
+        if (line.ends_with('\r')) line.pop_back();
+        if (line == "end_header") return;
+    }
+    throw InputError(SourceLocation(path), "the PLY header has no end_header line",
+                     "a header that ends with 'end_header'");
+}
+
 }  // namespace
 
 MeshData read_mesh(const std::filesystem::path& path) {
     const SourceLocation where{path};
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where, "no such file", "an OBJ or PLY file");
+    check_ply_header(path);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(
         path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);

@@ -58,6 +58,12 @@ const std::vector<FuzzCase>& fuzz_cases() {
         {"nrrd_huge_sizes_gzip", "input.nrrd",
          "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 444444444444 2\nencoding: gzip\n\n\x1f\x8b",
          read_volume_file, "compressed bytes cannot hold"},
+        // fuzz_mesh: a PLY header without end_header ('end_heider') made
+        // assimp's PLY parser loop for ever at the end of the file.
+        {"ply_header_without_end", "input.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "end_heider\n0 0 0\n1 0 0\n0 1 0\n",
+         [](const std::filesystem::path& p) { read_mesh(p); }, "the PLY header has no end_header line"},
     };
     return cases;
 }
