@@ -66,17 +66,38 @@ void weld_equal_positions(MeshData& mesh) {
     mesh.positions = std::move(welded);
 }
 
-// assimp 5.2's PLY parser never returns from a header that lacks its
-// end_header line (it keeps asking for the next line at the end of the
-// file), so such a file is refused before assimp sees it. Files that do not
-// start with "ply" are left to assimp.
+// assimp 5.2's PLY parser trusts the header: a header that lacks its
+// end_header line makes it read for ever at the end of the file, and a line
+// it does not know (a misspelt "property") makes its triangulation fail an
+// assertion and abort. So hexray reads the header of a file that starts with
+// "ply" itself, as the PLY format defines it, and refuses what assimp would
+// trip over. Files that do not start with "ply" are left to assimp.
 void check_ply_header(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
     if (!std::getline(in, line) || !line.starts_with("ply")) return;
+    std::uint32_t line_number = 1;
+    int formats = 0;
     while (std::getline(in, line)) {
+        ++line_number;
         if (line.ends_with('\r')) line.pop_back();
-        if (line == "end_header") return;
+        if (line == "end_header") {
+            if (formats != 1)
+                throw InputError(SourceLocation(path, line_number), "the PLY header has " + std::to_string(formats) +
+                                 " format lines", "one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+            return;
+        }
+        const std::string word = line.substr(0, line.find(' '));
+        if (word == "format") {
+            ++formats;
+            if (line != "format ascii 1.0" && line != "format binary_little_endian 1.0" &&
+                line != "format binary_big_endian 1.0")
+                throw InputError(SourceLocation(path, line_number), "unknown PLY format '" + line + "'",
+                                 "format ascii|binary_little_endian|binary_big_endian 1.0");
+        } else if (word != "comment" && word != "obj_info" && word != "element" && word != "property") {
+            throw InputError(SourceLocation(path, line_number), "'" + word + "' is not a PLY header keyword",
+                             "format, element, property, comment, obj_info or end_header");
+        }
     }
     throw InputError(SourceLocation(path), "the PLY header has no end_header line",
                      "a header that ends with 'end_header'");

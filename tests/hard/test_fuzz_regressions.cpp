@@ -63,7 +63,17 @@ const std::vector<FuzzCase>& fuzz_cases() {
         {"ply_header_without_end", "input.ply",
          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
          "end_heider\n0 0 0\n1 0 0\n0 1 0\n",
+         [](const std::filesystem::path& p) { read_mesh(p); }, ":7: 'end_heider' is not a PLY header keyword"},
+        {"ply_header_cut_short", "input.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n",
          [](const std::filesystem::path& p) { read_mesh(p); }, "the PLY header has no end_header line"},
+        // fuzz_mesh: a binary PLY whose header held 'prty float y' made
+        // assimp's triangulation fail an assertion (abort).
+        {"ply_unknown_header_line", "input.ply",
+         "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nprty float y\n"
+         "property float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n" +
+             std::string(14, '\0') + "\x80\x3f" + std::string(14, '\0') + "\x80\x3f" + std::string(4, '\0') +
+             "\x03" + std::string("\0\0\0\0\x01\0\0\0\x02\0\0\0", 12),
+         [](const std::filesystem::path& p) { read_mesh(p); }, ":5: 'prty' is not a PLY header keyword"},
     };
     return cases;
 }
