@@ -19,16 +19,30 @@ std::array<NodeTriangle, 2> split_quad(const std::array<std::size_t, 4>& q) {
     return {{{q[1], q[2], q[3]}, {q[1], q[3], q[0]}}};                         // diagonal q1–q3
 }
 
+const std::array<CornerTriangle, 12>& cell_corner_triangles() {
+    static const std::array<CornerTriangle, 12> table = [] {
+        std::array<CornerTriangle, 12> t{};
+        for (std::size_t f = 0; f < 6; ++f) {
+            std::array<std::size_t, 4> quad{};
+            for (std::size_t v = 0; v < 4; ++v) quad[v] = static_cast<std::size_t>(kHexFaceCorners[f][v]);
+            const auto halves = split_quad(quad);  // the same rule, on corner numbers
+            for (std::size_t h = 0; h < 2; ++h) {
+                CornerTriangle c{static_cast<int>(halves[h][0]), static_cast<int>(halves[h][1]), static_cast<int>(halves[h][2])};
+                std::sort(c.begin(), c.end());
+                t[2 * f + h] = c;
+            }
+        }
+        return t;
+    }();
+    return table;
+}
+
 std::array<NodeTriangle, 12> cell_triangles(const CurvilinearGrid& grid, const CellIndex& cell) {
     const auto nodes = cell_corner_nodes(grid, cell);
     std::array<NodeTriangle, 12> triangles{};
-    for (std::size_t f = 0; f < 6; ++f) {
-        std::array<std::size_t, 4> quad{};
-        for (std::size_t v = 0; v < 4; ++v) quad[v] = nodes[static_cast<std::size_t>(kHexFaceCorners[f][v])];
-        const auto halves = split_quad(quad);
-        triangles[2 * f] = halves[0];
-        triangles[2 * f + 1] = halves[1];
-    }
+    const auto& local = cell_corner_triangles();
+    for (std::size_t t = 0; t < 12; ++t)
+        for (std::size_t v = 0; v < 3; ++v) triangles[t][v] = nodes[static_cast<std::size_t>(local[t][v])];
     return triangles;
 }
 

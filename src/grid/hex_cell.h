@@ -24,6 +24,13 @@ inline constexpr std::array<std::array<int, 4>, 6> kHexFaceCorners{{
 
 using NodeTriangle = std::array<std::size_t, 3>;
 
+/// The 12 triangles as corner numbers, each triple ascending. Node indices
+/// grow with (dk, dj, di) as corner numbers do, so the smallest corner number
+/// of a face is its smallest node index in every cell: one table serves all
+/// cells, and sorted corner numbers are sorted node indices.
+using CornerTriangle = std::array<int, 3>;
+const std::array<CornerTriangle, 12>& cell_corner_triangles();
+
 /// The global node indices of a cell's 8 corners.
 std::array<std::size_t, 8> cell_corner_nodes(const CurvilinearGrid& grid, const CellIndex& cell);
 

@@ -50,17 +50,20 @@ glm::dvec3 trilinear_map(const CellCorners& p, const glm::dvec3& l) {
 }
 
 double cell_size(const CellCorners& p) {
-    double size = 0.0;
-    for (std::size_t a = 0; a < 8; ++a)
-        for (std::size_t b = a + 1; b < 8; ++b) size = std::max(size, glm::length(p[a] - p[b]));
-    return size;
+    glm::dvec3 lo = p[0], hi = p[0];
+    for (const auto& q : p) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    }
+    return glm::length(hi - lo);
 }
 
-std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p) {
+std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
+                                               const glm::dvec3& start) {
     constexpr int kMaxIterations = 30;
     const double size = cell_size(corners);
     if (!(size > 0.0)) return std::nullopt;
-    glm::dvec3 local(0.5);
+    glm::dvec3 local = start;
     for (int i = 0; i < kMaxIterations; ++i) {
         const glm::dvec3 residual = p - trilinear_map(corners, local);
         if (glm::length(residual) <= 1e-10 * size) return local;

@@ -24,12 +24,14 @@ using CornerValues = std::array<double, 8>;
 /// X(r, s, t) for local coordinates in [0, 1]³.
 glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local);
 
-/// The local coordinates of `p` in the cell: Newton's method from the centre,
+/// The local coordinates of `p` in the cell: Newton's method from `start`,
 /// stopping when the step is below 1e-12 in local units or the residual below
 /// 1e-10 of the cell's size. nullopt where it does not converge within 30
 /// iterations or the Jacobian is singular relative to the cell's size
 /// (|det J| < 1e-12 · size³) — a collapsed or badly tangled cell.
-std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p);
+/// `start` is the first guess (a nearby point's local coordinates).
+std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
+                                               const glm::dvec3& start = glm::dvec3(0.5));
 
 /// The physical-space gradient of the field interpolated trilinearly in the
 /// cell's local coordinates: J⁻ᵀ ∇_local f, at `local`. Zero where the
@@ -53,7 +55,7 @@ private:
     std::array<double, 8> coefficients_{};
 };
 
-/// The cell's size: its longest corner-to-corner extent.
+/// The cell's size: the diagonal of its corners' bounding box.
 double cell_size(const CellCorners& corners);
 
 }  // namespace hexray

@@ -181,17 +181,27 @@ std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
     return footprints;
 }
 
-void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits) const {
+void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
+                                 int only_face) const {
     hits.clear();
-    const auto triangles = cell_triangles(*grid_, cell_index(cell));
-    for (int t = 0; t < 12; ++t) {
+    const auto corners = cell_corner_nodes(*grid_, cell_index(cell));
+    // Each corner projected once for the cell's triangles; a corner's
+    // projection depends only on the corner, so neighbours agree bit for bit,
+    // and each triangle's corners come in ascending node order in both cells
+    // of a face (cell_corner_triangles).
+    std::array<ProjectedVertex, 8> projected;
+    for (std::size_t c = 0; c < 8; ++c) projected[c] = project_vertex(frame, grid_->point(corners[c]));
+    const auto& triangles = cell_corner_triangles();
+    for (std::size_t t = 0; t < 12; ++t) {
+        const int face = static_cast<int>(t / 2);
+        if (only_face >= 0 && face != only_face) continue;
         if (zero_area_[cell] & (1u << t)) continue;  // decided exactly, once
-        std::array<std::size_t, 3> nodes = triangles[static_cast<std::size_t>(t)];
-        std::sort(nodes.begin(), nodes.end());  // bit-identical results in both cells of a face
-        const auto hit = intersect_triangle(frame, grid_->point(nodes[0]), grid_->point(nodes[1]), grid_->point(nodes[2]));
-        if (hit) hits.push_back({hit->t, t, nodes});
+        const CornerTriangle& c = triangles[t];
+        const auto a = static_cast<std::size_t>(c[0]), b = static_cast<std::size_t>(c[1]), d = static_cast<std::size_t>(c[2]);
+        const auto hit = intersect_projected(frame, projected[a], projected[b], projected[d]);
+        if (hit) hits.push_back({hit->t, static_cast<int>(t), {corners[a], corners[b], corners[d]}});
     }
-    std::sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) { return a.t < b.t; });
+    std::sort(hits.begin(), hits.end(), [](const CellHit& x, const CellHit& y) { return x.t < y.t; });
 }
 
 void CurvilinearVolume::intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
@@ -222,12 +232,16 @@ double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, std::uint32_
     thread_local std::vector<CellHit> hits;
     CellHit at = entry;
     for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
+        // The exit is the first hit past the entry other than the entry
+        // triangle itself; it may lie on the entry's face where a non-planar
+        // face folds, so the face is not left out.
         hit_cell(frame, cell, hits);
         const auto exit = std::find_if(hits.begin(), hits.end(),
                                        [&](const CellHit& h) { return h.t >= at.t && h.nodes != at.nodes; });
         if (exit == hits.end()) return at.t;  // entered through an exit face: nothing to walk
         add_span(at.t, exit->t, self, cell, list);
-        const auto next = neighbour(cell, exit->triangle / 2);
+        const int exit_face = exit->triangle / 2;
+        const auto next = neighbour(cell, exit_face);
         if (!next) return exit->t;  // out through a boundary face
         at = *exit;
         cell = *next;
@@ -247,9 +261,8 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     entries.clear();
     for (ElementId f : faces) {
         const BoundaryFace& face = boundary_faces_[f];
-        hit_cell(frame, face.cell, hits);
-        for (const CellHit& h : hits)
-            if (h.triangle / 2 == face.face) entries.push_back({h, face.cell});
+        hit_cell(frame, face.cell, hits, face.face);
+        for (const CellHit& h : hits) entries.push_back({h, face.cell});
     }
     std::sort(entries.begin(), entries.end(), [](const BoundaryHit& a, const BoundaryHit& b) {
         return std::tie(a.hit.t, a.cell) < std::tie(b.hit.t, b.cell);
@@ -272,7 +285,8 @@ const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, co
     return lazy.fit ? &*lazy.fit : nullptr;
 }
 
-double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field) const {
+double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field,
+                                     VolumeRayState* state) const {
     const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
     const CellCorners corners = corners_of(*grid_, nodes);
     const CornerValues values = values_of(field, nodes);
@@ -282,7 +296,15 @@ double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, co
         method = Interpolation::isoparametric;  // singular or ill-conditioned: the documented fallback
     }
     if (method == Interpolation::isoparametric) {
-        if (const auto local = invert_trilinear_map(corners, p)) return weighted_sum(trilinear_weights(*local), values);
+        // Consecutive samples in one cell lie close: start Newton from the last.
+        const bool hinted = state && state->hint_element == cell;
+        if (const auto local = invert_trilinear_map(corners, p, hinted ? state->hint_local : glm::dvec3(0.5))) {
+            if (state) {
+                state->hint_element = cell;
+                state->hint_local = *local;
+            }
+            return weighted_sum(trilinear_weights(*local), values);
+        }
         ++counters_.failed_inversions;
         method = Interpolation::inverse_distance;
     }
@@ -309,8 +331,8 @@ glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Interse
 }
 
 std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
-                                                  FieldRole role) const {
-    return cell_value(entry.element, world, role == FieldRole::color ? *color_field_ : *field_);
+                                                  FieldRole role, VolumeRayState* state) const {
+    return cell_value(entry.element, world, role == FieldRole::color ? *color_field_ : *field_, state);
 }
 
 }  // namespace hexray

@@ -74,7 +74,8 @@ public:
     static std::size_t table_bytes_per_cell();
 
 protected:
-    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const override;
+    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role,
+                                   VolumeRayState* state) const override;
     /// The interpolant's own gradient (isoparametric, physical trilinear);
     /// central differences for nearest and inverse distance.
     glm::dvec3 gradient_at(const glm::dvec3& world, const Intersection& entry) const override;
@@ -95,8 +96,10 @@ private:
     std::optional<std::uint32_t> neighbour(std::uint32_t cell, int face) const;
     bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
     bool node_usable(std::size_t node) const;
-    /// The ray's hits with the cell's non-degenerate triangles, by depth.
-    void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits) const;
+    /// The ray's hits with the cell's non-degenerate triangles, by depth;
+    /// only face `only_face`'s when it is 0..5.
+    void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
+                  int only_face = -1) const;
     void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) const;
     void intersect_cells(const Ray& ray, std::span<const ElementId> cells, std::uint32_t self,
                          IntersectionList& list) const;
@@ -105,7 +108,7 @@ private:
     double walk_cells(const RayTriangleFrame& frame, std::uint32_t cell, const CellHit& entry, std::uint32_t self,
                       IntersectionList& list) const;
     void find_boundary_faces();
-    double cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field) const;
+    double cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field, VolumeRayState* state) const;
     const PhysicalTrilinear* trilinear_fit(std::uint32_t cell, const NamedField& field) const;
 
     std::shared_ptr<const CurvilinearGrid> grid_;

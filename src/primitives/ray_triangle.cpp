@@ -6,9 +6,7 @@
 namespace hexray {
 namespace {
 
-struct Projected {
-    double x, y, z;
-};
+using Projected = ProjectedVertex;
 
 // Sign of the edge function E = q.x·p.y − q.y·p.x of edge p→q at the origin,
 // after moving the origin by (ε, ε²): E + ε(q.y − p.y) + ε²(p.x − q.x).
@@ -34,14 +32,18 @@ RayTriangleFrame::RayTriangleFrame(const Ray& ray) : origin(ray.origin), t_min(r
     shear_z = 1.0 / d[kz];
 }
 
+ProjectedVertex project_vertex(const RayTriangleFrame& f, const glm::dvec3& v) {
+    const glm::dvec3 r = v - f.origin;
+    return {r[f.kx] - f.shear_x * r[f.kz], r[f.ky] - f.shear_y * r[f.kz], f.shear_z * r[f.kz]};
+}
+
 std::optional<TriangleHit> intersect_triangle(const RayTriangleFrame& f, const glm::dvec3& a,
                                               const glm::dvec3& b, const glm::dvec3& c) {
-    auto project = [&](const glm::dvec3& v) {
-        const glm::dvec3 r = v - f.origin;
-        return Projected{r[f.kx] - f.shear_x * r[f.kz], r[f.ky] - f.shear_y * r[f.kz], f.shear_z * r[f.kz]};
-    };
-    const Projected A = project(a), B = project(b), C = project(c);
+    return intersect_projected(f, project_vertex(f, a), project_vertex(f, b), project_vertex(f, c));
+}
 
+std::optional<TriangleHit> intersect_projected(const RayTriangleFrame& f, const ProjectedVertex& A,
+                                               const ProjectedVertex& B, const ProjectedVertex& C) {
     const double u = C.x * B.y - C.y * B.x;  // edge b→c
     const double v = A.x * C.y - A.y * C.x;  // edge c→a
     const double w = B.x * A.y - B.y * A.x;  // edge a→b

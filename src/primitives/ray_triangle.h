@@ -33,6 +33,18 @@ struct TriangleHit {
     double b0 = 0.0, b1 = 0.0, b2 = 0.0;  // barycentric weights of a, b, c
 };
 
+/// A vertex moved into the ray's frame (the ray is the +z axis there).
+struct ProjectedVertex {
+    double x = 0.0, y = 0.0, z = 0.0;
+};
+ProjectedVertex project_vertex(const RayTriangleFrame& frame, const glm::dvec3& v);
+
+/// The test on vertices already projected, for shapes whose triangles share
+/// vertices (a cell's 8 corners serve its 12 triangles). Watertight as long
+/// as a shared vertex is projected once, or identically each time.
+std::optional<TriangleHit> intersect_projected(const RayTriangleFrame& frame, const ProjectedVertex& a,
+                                               const ProjectedVertex& b, const ProjectedVertex& c);
+
 /// The hit of the frame's ray with triangle (a, b, c), if t lies in (t_min, t_max).
 /// A triangle seen edge-on, or one that is degenerate in the ray's projection,
 /// is never hit.

@@ -93,7 +93,8 @@ void RectilinearVolume::intersect(const Ray& ray, std::span<const ElementId>, st
     list.add(Intersection{t_exit, self, 0, IntersectionKind::volume_exit, 0.0, 0.0});
 }
 
-std::optional<double> RectilinearVolume::value_at(const glm::dvec3& world, const Intersection&, FieldRole role) const {
+std::optional<double> RectilinearVolume::value_at(const glm::dvec3& world, const Intersection&, FieldRole role,
+                                                  VolumeRayState*) const {
     const NamedField& field = role == FieldRole::color ? *color_field_ : *field_;
     return sampler_.value(field, placement_.inverse_point(world), interpolation_);
 }

@@ -34,7 +34,8 @@ public:
     const RectilinearGrid& grid() const { return *grid_; }
 
 protected:
-    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const override;
+    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role,
+                                   VolumeRayState* state) const override;
     bool is_empty_space(const glm::dvec3& world, const Intersection& entry, double& representative) const override;
 
 private:

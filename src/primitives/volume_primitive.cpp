@@ -14,9 +14,9 @@ glm::dvec3 VolumePrimitive::gradient_at(const glm::dvec3& world, const Intersect
     for (int a = 0; a < 3; ++a) {
         glm::dvec3 offset(0.0);
         offset[a] = gradient_step_;
-        const auto plus = value_at(world + offset, entry, FieldRole::opacity);
-        const auto minus = value_at(world - offset, entry, FieldRole::opacity);
-        const auto centre = (!plus || !minus) ? value_at(world, entry, FieldRole::opacity) : std::nullopt;
+        const auto plus = value_at(world + offset, entry, FieldRole::opacity, nullptr);
+        const auto minus = value_at(world - offset, entry, FieldRole::opacity, nullptr);
+        const auto centre = (!plus || !minus) ? value_at(world, entry, FieldRole::opacity, nullptr) : std::nullopt;
         // One-sided where a neighbour is empty; zero where both are.
         if (plus && minus) g[a] = (*plus - *minus) / (2.0 * gradient_step_);
         else if (plus && centre) g[a] = (*plus - *centre) / gradient_step_;
@@ -37,7 +37,7 @@ void VolumePrimitive::add_isosurface_crossings(const Ray& ray, const Intersectio
                                                double t, double value, const ShadeContext& context,
                                                SampleMix& mix) const {
     const auto along_ray = [&](double s) {
-        const auto v = value_at(ray.at(s), entry, FieldRole::opacity);
+        const auto v = value_at(ray.at(s), entry, FieldRole::opacity, nullptr);
         return v ? *v : value;  // an empty cell between the samples: keep the bracket's end
     };
     const double tolerance = 1e-6 * std::max(context.samples.dt, 1e-300);
@@ -62,7 +62,7 @@ void VolumePrimitive::sample(const Ray& ray, const Intersection& entry, double t
     double value = 0.0;
     const bool skipped = is_empty_space(world, entry, value);
     if (!skipped) {
-        const auto v = value_at(world, entry, FieldRole::opacity);
+        const auto v = value_at(world, entry, FieldRole::opacity, &state);
         if (!v) {  // an empty cell: transparent, and no crossing spans it
             state.has_previous = false;
             return;
@@ -71,14 +71,16 @@ void VolumePrimitive::sample(const Ray& ray, const Intersection& entry, double t
     }
     if (state.has_previous && !style_.isosurfaces.empty())
         add_isosurface_crossings(ray, entry, state, t, value, context, mix);
-    state = VolumeRayState{true, t, value};
+    state.has_previous = true;
+    state.previous_t = t;
+    state.previous_value = value;
     if (skipped) return;
 
     const double alpha = style_.transfer.opacity_for_length(value, length);
     if (alpha <= 0.0) return;
     double color_value = value;
     if (has_color_field_) {
-        const auto c = value_at(world, entry, FieldRole::color);
+        const auto c = value_at(world, entry, FieldRole::color, nullptr);
         if (!c) return;
         color_value = *c;
     }

@@ -27,8 +27,10 @@ protected:
     VolumePrimitive(VolumeStyle style, bool has_color_field, double gradient_step);
 
     /// The field at a world point inside the span `entry` opened, or nullopt
-    /// where the point's cell touches an empty node.
-    virtual std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role) const = 0;
+    /// where the point's cell touches an empty node. `state`, when given, is
+    /// the ray's state, whose hint a volume may read and update.
+    virtual std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role,
+                                           VolumeRayState* state) const = 0;
 
     /// True when the object knows, without interpolating, that the sample at
     /// `world` is invisible and crosses no isosurface; `representative` then
