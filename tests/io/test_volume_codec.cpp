@@ -13,7 +13,7 @@ namespace {
 
 std::vector<std::byte> bytes_of(std::string_view s) {
     std::vector<std::byte> out(s.size());
-    std::memcpy(out.data(), s.data(), s.size());
+    if (!s.empty()) std::memcpy(out.data(), s.data(), s.size());  // memcpy from null is undefined, even for 0 bytes
     return out;
 }
 
