@@ -291,3 +291,41 @@ TEST(RectilinearVolume, FootprintCoversTheProjectedBox) {
 
 }  // namespace
 }  // namespace hexray
+
+namespace hexray {
+namespace {
+
+TEST(RectilinearVolume, ColorFieldSetsColourWhileFieldSetsOpacity) {
+    // Opacity from a constant field, colour from a field rising along x (R §7's
+    // solid texturing): each column of pixels shows its own colour.
+    auto grid = std::make_shared<RectilinearGrid>(RectilinearGrid::uniform({2, 2, 2}, glm::dvec3(0.0), glm::dvec3(1.0)));
+    grid->add_field("density", std::vector<float>(8, 0.5f));
+    std::vector<float> x_values(8);
+    for (std::size_t n = 0; n < 8; ++n) x_values[n] = static_cast<float>(n % 2);  // 0 at x = 0, 1 at x = 1
+    grid->add_field("temperature", x_values);
+    VolumeStyle style;
+    style.transfer = TransferFunction({{0.0, glm::dvec3(0, 0, 1)}, {1.0, glm::dvec3(1, 0, 0)}}, {{0.0, 0.5}, {1.0, 0.5}});
+    RectilinearVolumeSettings s;
+    s.field = "density";
+    s.color_field = "temperature";
+    s.step = 0.01;
+    Scene scene;
+    scene.image.width = 10;
+    scene.image.height = 2;
+    scene.camera.projection = Projection::orthographic;
+    scene.camera.eye = {0.5, 0.5, 5.0};
+    scene.camera.look_at = {0.5, 0.5, 0.0};
+    scene.camera.view_height = 0.2;  // 10 × 2 pixels over x ∈ [0, 1]
+    scene.objects.push_back(std::make_unique<RectilinearVolume>(grid, s, Transform(), style));
+    const Image image = render_frame(scene);
+    for (int x = 0; x < 10; ++x) {
+        const double t = (x + 0.5) / 10.0;  // the colour field's value in that column
+        const glm::vec4 p = image.at(x, 0);
+        EXPECT_NEAR(p.w, 0.5, 1e-6);  // one unit of opacity 0.5
+        EXPECT_NEAR(p.x / p.w, t, 1e-3) << x;
+        EXPECT_NEAR(p.z / p.w, 1.0 - t, 1e-3) << x;
+    }
+}
+
+}  // namespace
+}  // namespace hexray
