@@ -6,8 +6,11 @@
 
 #include <fstream>
 #include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "core/error.h"
 
@@ -72,6 +75,26 @@ void weld_equal_positions(MeshData& mesh) {
 // assertion and abort. So hexray reads the header of a file that starts with
 // "ply" itself, as the PLY format defines it, and refuses what assimp would
 // trip over. Files that do not start with "ply" are left to assimp.
+// "element NAME COUNT", "property TYPE NAME" or "property list TYPE TYPE NAME".
+void check_ply_declaration(const std::string& line, const SourceLocation& where) {
+    static const std::set<std::string> kTypes = {"char",  "uchar",  "short", "ushort", "int",    "uint",
+                                                 "float", "double", "int8",  "uint8",  "int16",  "uint16",
+                                                 "int32", "uint32", "float32", "float64"};
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    const bool ok =
+        w[0] == "element"
+            ? w.size() == 3 && !w[2].empty() && w[2].find_first_not_of("0123456789") == std::string::npos
+            : (w.size() == 3 && kTypes.count(w[1])) ||
+                  (w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) && kTypes.count(w[3]));
+    if (!ok) {
+        throw InputError(where, "'" + line + "' is not a PLY declaration",
+                         w[0] == "element" ? "element NAME COUNT"
+                                           : "property TYPE NAME or property list TYPE TYPE NAME");
+    }
+}
+
 void check_ply_header(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
@@ -94,7 +117,9 @@ void check_ply_header(const std::filesystem::path& path) {
                 line != "format binary_big_endian 1.0")
                 throw InputError(SourceLocation(path, line_number), "unknown PLY format '" + line + "'",
                                  "format ascii|binary_little_endian|binary_big_endian 1.0");
-        } else if (word != "comment" && word != "obj_info" && word != "element" && word != "property") {
+        } else if (word == "element" || word == "property") {
+            check_ply_declaration(line, SourceLocation(path, line_number));
+        } else if (word != "comment" && word != "obj_info") {
             throw InputError(SourceLocation(path, line_number), "'" + word + "' is not a PLY header keyword",
                              "format, element, property, comment, obj_info or end_header");
         }

@@ -74,6 +74,17 @@ const std::vector<FuzzCase>& fuzz_cases() {
              std::string(14, '\0') + "\x80\x3f" + std::string(14, '\0') + "\x80\x3f" + std::string(4, '\0') +
              "\x03" + std::string("\0\0\0\0\x01\0\0\0\x02\0\0\0", 12),
          [](const std::filesystem::path& p) { read_mesh(p); }, ":5: 'prty' is not a PLY header keyword"},
+        // fuzz_mesh: 'property fl<bytes>operty float z', a property of no
+        // PLY type, made the same assertion fail.
+        {"ply_property_of_no_type", "input.ply",
+         "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+         "property fl\x91\x9e\x8b\xdf\x86\xf5\x8f\x8eoperty float z\nelement face 1\n"
+         "property list uchar uint vertex_indices\nend_header\n" + std::string(24, '\0') + "\x03" +
+             std::string("\0\0\0\0\x01\0\0\0\x02\0\0\0", 12),
+         [](const std::filesystem::path& p) { read_mesh(p); }, ":5: 'property fl"},
+        {"ply_element_without_count", "input.ply",
+         "ply\nformat ascii 1.0\nelement vertex\nproperty float x\nend_header\n",
+         [](const std::filesystem::path& p) { read_mesh(p); }, ":3: 'element vertex' is not a PLY declaration"},
     };
     return cases;
 }
