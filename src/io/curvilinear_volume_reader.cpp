@@ -54,13 +54,7 @@ LoadedGrids generate(const TomlTable& object) {
     if (!source.starts_with(kGeneratePrefix))
         object.fail("source", "is '" + source + "'", "\"generate:NAME\", NAME a curvilinear generator");
     CurvilinearRequest request{source.substr(kGeneratePrefix.size()), std::nullopt};
-    if (object.has("dims")) {
-        const auto v = object.numbers_of(*object.node("dims"), "dims", 3);
-        for (double d : v)
-            if (!(d >= 2 && d <= 1024 && d == static_cast<double>(static_cast<long>(d))))
-                object.fail("dims", "has " + std::to_string(d), "three integers from 2 to 1024");
-        request.dims = GridDims{static_cast<std::size_t>(v[0]), static_cast<std::size_t>(v[1]), static_cast<std::size_t>(v[2])};
-    }
+    if (object.has("dims")) request.dims = read_grid_dims(object, "dims");
     try {
         GeneratedCurvilinear made = make_curvilinear(request);
         LoadedGrids out;

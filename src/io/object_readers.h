@@ -8,6 +8,7 @@
 
 #include "composite/volume_style.h"
 #include "core/transform.h"
+#include "grid/rectilinear_grid.h"
 #include "io/toml_table.h"
 #include "primitives/renderable.h"
 
@@ -38,6 +39,9 @@ VolumeStyle read_volume_style(const TomlTable& object, double field_min, double 
 /// { scale, rotate = { axis, angle }, translate } applied in that order, or an
 /// array of one-key tables applied in the order written.
 Transform read_transform(const TomlTable& object);
+
+/// Three node counts from 2 to 1024 under `key`, which must be present.
+GridDims read_grid_dims(const TomlTable& object, std::string_view key);
 
 /// The file named by `key`, resolved against the scene's folder; an error at
 /// the key when it does not exist.

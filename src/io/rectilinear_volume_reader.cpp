@@ -23,20 +23,10 @@ std::vector<std::string_view> allowed_keys() {
     return keys;
 }
 
-GridDims read_dims(const TomlTable& object) {
-    const toml::node* node = object.node("dims");
-    if (!node) return GridDims{64, 64, 64};
-    const auto v = object.numbers_of(*node, "dims", 3);
-    for (double d : v)
-        if (!(d >= 2 && d <= 1024 && d == static_cast<double>(static_cast<long>(d))))
-            object.fail("dims", "has " + std::to_string(d), "three integers from 2 to 1024");
-    return GridDims{static_cast<std::size_t>(v[0]), static_cast<std::size_t>(v[1]), static_cast<std::size_t>(v[2])};
-}
-
 RectilinearGrid generate(const TomlTable& object, const std::string& source) {
     AnalyticVolumeRequest request;
     request.name = source.substr(kGeneratePrefix.size());
-    request.dims = read_dims(object);
+    if (object.has("dims")) request.dims = read_grid_dims(object, "dims");
     request.min = object.vec3("min", request.min);
     request.max = object.vec3("max", request.max);
     request.stretched = object.boolean("stretched", false);

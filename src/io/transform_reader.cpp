@@ -72,14 +72,4 @@ Transform read_transform(const TomlTable& object) {
     object.fail_at(*node, kTransformKey, "is " + describe_type(*node), "a table or an array of steps");
 }
 
-std::filesystem::path resolve_existing_file(const TomlTable& object, std::string_view key,
-                                            const std::filesystem::path& scene_folder) {
-    const std::filesystem::path named = object.string(key);
-    const std::filesystem::path resolved = named.is_absolute() ? named : scene_folder / named;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(resolved, ec))
-        object.fail(key, "no such file '" + resolved.string() + "'", "an existing file");
-    return resolved;
-}
-
 }  // namespace hexray
