@@ -35,10 +35,17 @@ void append_mesh(const aiMesh& mesh, const glm::dmat4& to_world, MeshData& out, 
         out.positions.push_back(glm::dvec3(to_world * glm::dvec4(to_glm(mesh.mVertices[i]), 1.0)));
         out.normals.push_back(mesh.HasNormals() ? normal_matrix * to_glm(mesh.mNormals[i]) : glm::dvec3(0.0));
     }
+    // Polygons are split here as fans rather than by assimp's triangulation,
+    // which aborts on some malformed binary PLY files (found by fuzzing). A fan
+    // splits a convex polygon exactly; a concave one may be split wrongly.
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
-        if (face.mNumIndices != 3) continue;  // points and lines are not surfaces
-        out.triangles.push_back({first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
+        if (face.mNumIndices < 3) continue;  // points and lines are not surfaces
+        bool in_range = true;
+        for (unsigned v = 0; v < face.mNumIndices; ++v) in_range = in_range && face.mIndices[v] < mesh.mNumVertices;
+        if (!in_range) continue;
+        for (unsigned v = 1; v + 1 < face.mNumIndices; ++v)
+            out.triangles.push_back({first + face.mIndices[0], first + face.mIndices[v], first + face.mIndices[v + 1]});
     }
 }
 
@@ -137,7 +144,7 @@ MeshData read_mesh(const std::filesystem::path& path) {
     check_ply_header(path);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(
-        path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+        path.string(), aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
         throw InputError(where, std::string("cannot read mesh: ") + importer.GetErrorString(), "an OBJ or PLY file");
     MeshData mesh;

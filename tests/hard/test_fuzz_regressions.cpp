@@ -117,3 +117,32 @@ INSTANTIATE_TEST_SUITE_P(Inputs, FuzzRegression, ::testing::Range<std::size_t>(0
 
 }  // namespace
 }  // namespace hexray
+
+namespace hexray {
+namespace {
+
+// fuzz_mesh: a binary PLY body whose face list is garbage made assimp's
+// triangulation fail an assertion and abort (assimp 5.2). read_mesh no longer
+// asks assimp to triangulate: it splits polygons itself and skips faces whose
+// indices name no vertex, so the file reads, or is refused, without a crash.
+TEST(FuzzRegressionMesh, GarbageBinaryPlyFacesNeverAbort) {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "hexray_fuzz_regression_ply_faces";
+    std::filesystem::create_directories(dir);
+    const auto path = dir / "input.ply";
+    const std::string body("\x00\x00\x00\x00\x74\x20\x79\x0a\x70\x65\x72\x74\x79\x20\x66\x6c\x6f\x61\x74\x00\x00\x00\x00\x00\x00\x00\x00\x00\x80\x3f\x00\x00\x00\x00\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 47);
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n" << body;
+    }
+    try {
+        const MeshData mesh = read_mesh(path);
+        for (const auto& t : mesh.triangles)
+            for (auto v : t) EXPECT_LT(v, mesh.positions.size());
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hexray
