@@ -18,8 +18,12 @@
 #include "gtest/gtest.h"
 #include "io/image_file.h"
 
+#include "support/test_files.h"
+
 namespace hexray {
 namespace {
+
+using test::write_file;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -35,14 +39,6 @@ fs::path fresh_test_dir() {
     return dir;
 }
 
-fs::path write_file(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.close();
-    EXPECT_TRUE(out) << "cannot write " << path;
-    return path;
-}
 
 std::string read_text(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -15,7 +15,7 @@
 #include "primitives/curvilinear_volume.h"
 #include "scanline/frame.h"
 #include "support/run_hexray.h"
-#include "support/warped_box.h"
+#include "support/curvilinear_scenes.h"
 
 namespace hexray {
 namespace {

@@ -8,21 +8,17 @@
 #include "core/error.h"
 #include "io/colormap_file.h"
 
+#include "support/test_files.h"
+
 namespace hexray {
 namespace {
+
+using test::fresh_test_dir;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-fs::path fresh_test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(::testing::TempDir()) /
-                         ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 fs::path write_file(const std::string& name, const std::string& contents) {
     const fs::path path = fresh_test_dir() / name;

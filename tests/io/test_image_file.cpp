@@ -13,21 +13,17 @@
 #include "gtest/gtest.h"
 #include "io/image_file.h"
 
+#include "support/test_files.h"
+
 namespace hexray {
 namespace {
+
+using test::fresh_test_dir;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-fs::path fresh_test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(::testing::TempDir()) /
-                         ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 std::vector<std::string> names_in(const fs::path& dir) {
     std::vector<std::string> names;

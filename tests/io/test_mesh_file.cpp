@@ -16,29 +16,19 @@
 #include "gtest/gtest.h"
 #include "io/mesh_file.h"
 
+#include "support/test_files.h"
+
 namespace hexray {
 namespace {
+
+using test::fresh_test_dir;
+using test::write_file;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-fs::path fresh_test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(::testing::TempDir()) /
-                         ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
-fs::path write_file(const fs::path& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary);
-    out << bytes;
-    out.close();
-    EXPECT_TRUE(out) << "cannot write " << path;
-    return path;
-}
 
 using Corners = std::array<glm::dvec3, 3>;
 

@@ -12,31 +12,20 @@
 #include "io/scene_file.h"
 #include "primitives/triangle_mesh.h"
 
+#include "support/test_files.h"
+
 namespace hexray {
 namespace {
+
+using test::fresh_test_dir;
+using test::write_file;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
 
-fs::path fresh_test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(::testing::TempDir()) /
-                         ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
-fs::path write_file(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.close();
-    EXPECT_TRUE(out) << "cannot write " << path;
-    return path;
-}
 
 // "FILE:LINE:COL: " for the `occurrence`-th appearance of `needle` in `text`
 // (1-based line and column, as an editor shows them).

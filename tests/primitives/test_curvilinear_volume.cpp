@@ -9,46 +9,20 @@
 #include <numbers>
 
 #include "primitives/curvilinear_volume.h"
-#include "support/warped_box.h"
+#include "support/curvilinear_scenes.h"
 #include "scanline/frame.h"
 #include "scanline/ray_walk.h"
 
 namespace hexray {
 namespace {
 
-using test::warped_box;
+using namespace test;
 
-double constant(const glm::dvec3&) { return 0.5; }
 double linear(const glm::dvec3& p) { return 0.25 + 0.25 * p.x + 0.125 * p.y + 0.0625 * p.z; }
 
-VolumeStyle constant_style(double unit_opacity) {
-    VolumeStyle style;
-    style.transfer = TransferFunction({{0.0, glm::dvec3(1.0, 0.6, 0.2)}}, {{0.0, unit_opacity}});
-    return style;
-}
 
-CurvilinearVolumeSettings settings(CellStrategy strategy, Interpolation method = Interpolation::isoparametric,
-                                   double step = 0.0) {
-    CurvilinearVolumeSettings s;
-    s.field = "value";
-    s.strategy = strategy;
-    s.interpolation = method;
-    s.step = step;
-    return s;
-}
 
-Scene orthographic_down_z(int size, double view = 0.9) {
-    Scene s;
-    s.image.width = s.image.height = size;
-    s.camera.projection = Projection::orthographic;
-    s.camera.eye = {0.5, 0.5, 5.0};
-    s.camera.look_at = {0.5, 0.5, 0.0};
-    s.camera.view_height = view;
-    s.render.opacity_threshold = 1.0;
-    return s;
-}
 
-Image render(Scene& s) { return render_frame(s); }
 
 TEST(CurvilinearVolume, ConstantFieldOnAWarpedBoxGivesTheSamePixelForEveryRay) {
     // A leak between cells (a missed triangle) or a double count shows as a

@@ -1,11 +1,13 @@
 #pragma once
-// Test grids shared by the curvilinear tests.
+// Grids, styles and cameras shared by the curvilinear tests.
 
 #include <cmath>
 #include <memory>
 #include <numbers>
 
 #include "grid/curvilinear_grid.h"
+#include "primitives/curvilinear_volume.h"
+#include "scanline/frame.h"
 
 namespace hexray::test {
 
@@ -29,5 +31,36 @@ inline std::shared_ptr<CurvilinearGrid> warped_box(std::size_t n, double amplitu
     grid->add_field("value", std::move(values));
     return grid;
 }
+
+inline double constant(const glm::dvec3&) { return 0.5; }
+
+inline VolumeStyle constant_style(double unit_opacity) {
+    VolumeStyle style;
+    style.transfer = TransferFunction({{0.0, glm::dvec3(1.0, 0.6, 0.2)}}, {{0.0, unit_opacity}});
+    return style;
+}
+
+inline CurvilinearVolumeSettings settings(CellStrategy strategy, Interpolation method = Interpolation::isoparametric,
+                                   double step = 0.0) {
+    CurvilinearVolumeSettings s;
+    s.field = "value";
+    s.strategy = strategy;
+    s.interpolation = method;
+    s.step = step;
+    return s;
+}
+
+inline Scene orthographic_down_z(int size, double view = 0.9) {
+    Scene s;
+    s.image.width = s.image.height = size;
+    s.camera.projection = Projection::orthographic;
+    s.camera.eye = {0.5, 0.5, 5.0};
+    s.camera.look_at = {0.5, 0.5, 0.0};
+    s.camera.view_height = view;
+    s.render.opacity_threshold = 1.0;
+    return s;
+}
+
+inline Image render(Scene& s) { return render_frame(s); }
 
 }  // namespace hexray::test

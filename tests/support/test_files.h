@@ -1,0 +1,32 @@
+#pragma once
+// Temporary files for tests: a fresh folder per test, and files written into it.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace hexray::test {
+
+/// An empty folder named after the running test, under GoogleTest's TempDir.
+inline std::filesystem::path fresh_test_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                      ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// Writes `bytes` to `path` (making its folders) and returns the path.
+inline std::filesystem::path write_file(const std::filesystem::path& path, const std::string& bytes) {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+    out.close();
+    EXPECT_TRUE(out) << "cannot write " << path;
+    return path;
+}
+
+}  // namespace hexray::test
