@@ -16,6 +16,7 @@
 #include "gtest/gtest.h"
 #include "io/mesh_file.h"
 
+#include "support/input_errors.h"
 #include "support/test_files.h"
 
 namespace hexray {
@@ -61,16 +62,7 @@ void expect_valid_indices(const MeshData& mesh) {
 }
 
 std::string mesh_error(const fs::path& path) {
-    try {
-        read_mesh(path);
-    } catch (const InputError& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "not an InputError: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "read_mesh(" << path << ") did not throw";
-    return {};
+    return test::input_error_of([&] { read_mesh(path); }, "read_mesh(" + path.string() + ")");
 }
 
 TEST(MeshFile, ObjTriangleWithoutNormalsHasExactPositionsAndNoNormals) {

@@ -12,6 +12,7 @@
 #include "io/scene_file.h"
 #include "primitives/triangle_mesh.h"
 
+#include "support/input_errors.h"
 #include "support/test_files.h"
 
 namespace hexray {
@@ -51,16 +52,7 @@ std::string at(const fs::path& file, const std::string& text, const std::string&
 // The message of the InputError read_scene throws (and a test failure when it
 // throws nothing or something else).
 std::string scene_error(const fs::path& scene) {
-    try {
-        read_scene(scene);
-    } catch (const InputError& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "not an InputError: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "read_scene(" << scene << ") accepted the scene";
-    return {};
+    return test::input_error_of([&] { read_scene(scene); }, "read_scene(" + scene.string() + ")");
 }
 
 // A scene holding `text`, and the error it gives.

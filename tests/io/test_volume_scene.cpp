@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "io/scene_file.h"
 #include "primitives/rectilinear_volume.h"
+#include "support/input_errors.h"
 
 namespace hexray {
 namespace {
@@ -39,12 +40,7 @@ const RectilinearVolume& only_volume(const Scene& scene) {
 }
 
 std::string error_of(const fs::path& scene) {
-    try {
-        read_scene(scene);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::input_error_of([&] { read_scene(scene); }, "read_scene(" + scene.string() + ")");
 }
 
 TEST(VolumeScene, GeneratedVolumeWithDefaults) {
