@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/test_files.h"
 #include "app/info_command.h"
 #include "core/error.h"
 #include "gmock/gmock.h"
@@ -150,8 +151,7 @@ std::string slurp(const fs::path& path) {
 }
 
 RunResult run_hexray(const std::string& args) {
-    const fs::path dir = fs::path(::testing::TempDir()) / "hexray_info_command";
-    fs::create_directories(dir);
+    const fs::path dir = test::test_folder("hexray_info_command");
     const std::string command = std::string("'") + HEXRAY_EXECUTABLE + "' " + args + " >'" +
                                 (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
     const int raw = std::system(command.c_str());

@@ -9,6 +9,16 @@
 
 namespace hexray::test {
 
+/// A folder of the running test's own (made if missing, kept as it is), so
+/// tests that ctest runs side by side never share a file.
+inline std::filesystem::path test_folder(const std::string& prefix) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                      (prefix + "_" + std::string(info->test_suite_name()) + "_" + info->name());
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
 /// An empty folder named after the running test, under GoogleTest's TempDir.
 inline std::filesystem::path fresh_test_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

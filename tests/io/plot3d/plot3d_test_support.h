@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/test_files.h"
 #include "io/plot3d_file.h"
 #include "io/volume/text_header.h"
 #include "io/volume/volume_test_support.h"  // expect_input_error
@@ -164,9 +165,7 @@ inline std::string function_file_bytes(const std::vector<SampleBlock>& blocks, c
 }
 
 inline std::filesystem::path plot3d_temp_path(const std::string& name) {
-    const auto folder = std::filesystem::path(::testing::TempDir()) / "hexray_plot3d_tests";
-    std::filesystem::create_directories(folder);
-    return folder / name;
+    return test::test_folder("hexray_plot3d") / name;
 }
 
 inline std::filesystem::path write_temp(const std::string& name, const std::string& bytes) {

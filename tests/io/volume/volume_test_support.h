@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/test_files.h"
 #include "core/error.h"
 #include "grid/rectilinear_grid.h"
 #include "io/volume/value_codec.h"
@@ -68,9 +69,7 @@ inline RectilinearGrid sample_rectilinear_grid(ValueType type) {
 }
 
 inline std::filesystem::path temp_path(const std::string& name) {
-    const auto folder = std::filesystem::path(::testing::TempDir()) / "hexray_volume_tests";
-    std::filesystem::create_directories(folder);
-    return folder / name;
+    return test::test_folder("hexray_volume") / name;
 }
 
 inline void write_text(const std::filesystem::path& path, const std::string& text) {
