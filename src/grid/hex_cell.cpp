@@ -37,6 +37,23 @@ const std::array<CornerTriangle, 12>& cell_corner_triangles() {
     return table;
 }
 
+const std::array<int, 12>& triangles_across_faces() {
+    static const std::array<int, 12> table = [] {
+        const auto& triangles = cell_corner_triangles();
+        std::array<int, 12> across{};
+        for (std::size_t t = 0; t < 12; ++t) {
+            const std::size_t face = t / 2, axis_bit = std::size_t{1} << (face / 2);
+            CornerTriangle seen{};
+            for (std::size_t v = 0; v < 3; ++v) seen[v] = triangles[t][v] ^ static_cast<int>(axis_bit);
+            std::sort(seen.begin(), seen.end());
+            const std::size_t other_face = face ^ 1;
+            across[t] = static_cast<int>(triangles[2 * other_face] == seen ? 2 * other_face : 2 * other_face + 1);
+        }
+        return across;
+    }();
+    return table;
+}
+
 std::array<NodeTriangle, 12> cell_triangles(const CurvilinearGrid& grid, const CellIndex& cell) {
     const auto nodes = cell_corner_nodes(grid, cell);
     std::array<NodeTriangle, 12> triangles{};

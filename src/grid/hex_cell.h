@@ -31,6 +31,11 @@ using NodeTriangle = std::array<std::size_t, 3>;
 using CornerTriangle = std::array<int, 3>;
 const std::array<CornerTriangle, 12>& cell_corner_triangles();
 
+/// For each of the 12 triangles, the same triangle as the neighbour across
+/// its face numbers it (corner c there is corner c with the face's axis bit
+/// flipped): where a ray walking from cell to cell enters the next one.
+const std::array<int, 12>& triangles_across_faces();
+
 /// The global node indices of a cell's 8 corners.
 std::array<std::size_t, 8> cell_corner_nodes(const CurvilinearGrid& grid, const CellIndex& cell);
 

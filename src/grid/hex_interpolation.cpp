@@ -6,28 +6,88 @@
 namespace hexray {
 namespace {
 
-// ∂X/∂(r, s, t) at `local`: the columns of the Jacobian.
-glm::dmat3 jacobian(const CellCorners& p, const glm::dvec3& l) {
-    glm::dvec3 dr(0.0), ds(0.0), dt(0.0);
-    for (int c = 0; c < 8; ++c) {
-        const double wr = (c & 1) ? l.x : 1.0 - l.x, sr = (c & 1) ? 1.0 : -1.0;
-        const double ws = (c & 2) ? l.y : 1.0 - l.y, ss = (c & 2) ? 1.0 : -1.0;
-        const double wt = (c & 4) ? l.z : 1.0 - l.z, st = (c & 4) ? 1.0 : -1.0;
-        const glm::dvec3& q = p[static_cast<std::size_t>(c)];
-        dr += sr * ws * wt * q;
-        ds += wr * ss * wt * q;
-        dt += wr * ws * st * q;
-    }
-    return glm::dmat3(dr, ds, dt);
-}
-
 std::array<double, 8> monomials(const glm::dvec3& q) {
     return {1.0, q.x, q.y, q.z, q.x * q.y, q.x * q.z, q.y * q.z, q.x * q.y * q.z};
 }
 
+constexpr int kMaxNewtonIterations = 30;
+
 }  // namespace
 
-glm::dvec3 isoparametric_gradient(const CellCorners& corners, const CornerValues& values, const glm::dvec3& l) {
+TrilinearMap::TrilinearMap(const CellCorners& p) : size_(cell_size(p)) {
+    monomial_[0] = p[0];
+    monomial_[1] = p[1] - p[0];
+    monomial_[2] = p[2] - p[0];
+    monomial_[3] = p[4] - p[0];
+    monomial_[4] = (p[3] - p[2]) - (p[1] - p[0]);
+    monomial_[5] = (p[5] - p[4]) - (p[1] - p[0]);
+    monomial_[6] = (p[6] - p[4]) - (p[2] - p[0]);
+    monomial_[7] = ((p[7] - p[6]) - (p[5] - p[4])) - ((p[3] - p[2]) - (p[1] - p[0]));
+}
+
+glm::dvec3 TrilinearMap::operator()(const glm::dvec3& l) const {
+    const auto& m = monomial_;
+    return m[0] + l.x * (m[1] + l.y * (m[4] + l.z * m[7]) + l.z * m[5]) + l.y * (m[2] + l.z * m[6]) + l.z * m[3];
+}
+
+glm::dmat3 TrilinearMap::jacobian(const glm::dvec3& l) const {
+    const auto& m = monomial_;
+    return glm::dmat3(m[1] + l.y * (m[4] + l.z * m[7]) + l.z * m[5],
+                      m[2] + l.x * (m[4] + l.z * m[7]) + l.z * m[6],
+                      m[3] + l.x * (m[5] + l.y * m[7]) + l.y * m[6]);
+}
+
+std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 local,
+                                               glm::dmat3& inverse_jacobian) const {
+    const double tolerance = 1e-10 * size_;
+    const double smallest_determinant = 1e-12 * size_ * size_ * size_;  // relative, not VTK's absolute 1e-20
+    for (int i = 0; i < kMaxNewtonIterations; ++i) {
+        // The Jacobian first, even where the guess is already close enough:
+        // a point of a collapsed cell has no unique local coordinates, and the
+        // hint needs J⁻¹ at its point for the next guess.
+        const glm::dmat3 j = jacobian(local);
+        // J⁻¹ from cross products: its rows are (J₁ × J₂, J₂ × J₀, J₀ × J₁) / det.
+        const glm::dvec3 r0 = glm::cross(j[1], j[2]);
+        const double det = glm::dot(j[0], r0);
+        if (!(std::abs(det) > smallest_determinant)) return std::nullopt;
+        inverse_jacobian = glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) / det;
+        const glm::dvec3 residual = p - (*this)(local);
+        if (glm::dot(residual, residual) <= tolerance * tolerance) return local;
+        const glm::dvec3 step = inverse_jacobian * residual;
+        local += step;
+        if (glm::dot(step, step) <= 1e-24) return local;
+        if (!std::isfinite(local.x + local.y + local.z)) return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::optional<glm::dvec3> TrilinearMap::invert(const glm::dvec3& p, InversionHint& hint) const {
+    if (!(size_ > 0.0)) return std::nullopt;
+    glm::dmat3 inverse_jacobian = hint.inverse_jacobian;
+    // The guess from the hint's point; should a strongly curved cell throw it
+    // off, the hint's own coordinates, then the centre.
+    const std::array<glm::dvec3, 3> starts{hint.local + inverse_jacobian * (p - hint.world), hint.local,
+                                           glm::dvec3(0.5)};
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+        if (s > 0 && starts[s] == starts[s - 1]) continue;
+        if (const auto local = newton(p, starts[s], inverse_jacobian)) {
+            hint = {*local, p, inverse_jacobian};
+            return local;
+        }
+    }
+    return std::nullopt;
+}
+
+glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local) { return TrilinearMap(corners)(local); }
+
+std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
+                                               const glm::dvec3& start) {
+    InversionHint hint;
+    hint.local = start;
+    return TrilinearMap(corners).invert(p, hint);
+}
+
+glm::dvec3 isoparametric_gradient(const TrilinearMap& map, const CornerValues& values, const glm::dvec3& l) {
     glm::dvec3 local_gradient(0.0);
     for (int c = 0; c < 8; ++c) {
         const double wr = (c & 1) ? l.x : 1.0 - l.x, sr = (c & 1) ? 1.0 : -1.0;
@@ -35,18 +95,9 @@ glm::dvec3 isoparametric_gradient(const CellCorners& corners, const CornerValues
         const double wt = (c & 4) ? l.z : 1.0 - l.z, st = (c & 4) ? 1.0 : -1.0;
         local_gradient += values[static_cast<std::size_t>(c)] * glm::dvec3(sr * ws * wt, wr * ss * wt, wr * ws * st);
     }
-    const glm::dmat3 j = jacobian(corners, l);
+    const glm::dmat3 j = map.jacobian(l);
     if (glm::determinant(j) == 0.0) return glm::dvec3(0.0);
     return glm::transpose(glm::inverse(j)) * local_gradient;
-}
-
-glm::dvec3 trilinear_map(const CellCorners& p, const glm::dvec3& l) {
-    glm::dvec3 x(0.0);
-    for (int c = 0; c < 8; ++c) {
-        const double w = ((c & 1) ? l.x : 1.0 - l.x) * ((c & 2) ? l.y : 1.0 - l.y) * ((c & 4) ? l.z : 1.0 - l.z);
-        x += w * p[static_cast<std::size_t>(c)];
-    }
-    return x;
 }
 
 double cell_size(const CellCorners& p) {
@@ -56,26 +107,6 @@ double cell_size(const CellCorners& p) {
         hi = glm::max(hi, q);
     }
     return glm::length(hi - lo);
-}
-
-std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
-                                               const glm::dvec3& start) {
-    constexpr int kMaxIterations = 30;
-    const double size = cell_size(corners);
-    if (!(size > 0.0)) return std::nullopt;
-    glm::dvec3 local = start;
-    for (int i = 0; i < kMaxIterations; ++i) {
-        const glm::dvec3 residual = p - trilinear_map(corners, local);
-        if (glm::length(residual) <= 1e-10 * size) return local;
-        const glm::dmat3 j = jacobian(corners, local);
-        // Relative to the cell's scale, not VTK's absolute 1e-20.
-        if (!(std::abs(glm::determinant(j)) > 1e-12 * size * size * size)) return std::nullopt;
-        const glm::dvec3 step = glm::inverse(j) * residual;
-        local += step;
-        if (glm::length(step) <= 1e-12) return local;
-        if (!std::isfinite(local.x + local.y + local.z)) return std::nullopt;
-    }
-    return std::nullopt;
 }
 
 std::optional<PhysicalTrilinear> PhysicalTrilinear::fit(const CellCorners& corners, const CornerValues& values) {

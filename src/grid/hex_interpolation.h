@@ -21,22 +21,58 @@ namespace hexray {
 using CellCorners = std::array<glm::dvec3, 8>;
 using CornerValues = std::array<double, 8>;
 
+/// Where Newton's method starts and what it leaves for the next point: a
+/// nearby point's local coordinates, the point itself and the inverse
+/// Jacobian there. Consecutive samples along a ray lie close, so the first
+/// guess local + J⁻¹ (p − world) is usually within the tolerance already.
+struct InversionHint {
+    glm::dvec3 local{0.5};
+    glm::dvec3 world{0.0};
+    glm::dmat3 inverse_jacobian{0.0};  // zero: no point yet; start from `local`
+};
+
+/// A cell's trilinear map X(r, s, t) = Σ N_c(r, s, t) P_c for local
+/// coordinates in [0, 1]³, kept in monomial form
+/// a + b r + c s + d t + e rs + f rt + g st + h rst, so the map and its
+/// Jacobian cost a few multiply-adds each. Made once per cell a ray samples.
+class TrilinearMap {
+public:
+    TrilinearMap() = default;
+    explicit TrilinearMap(const CellCorners& corners);
+
+    glm::dvec3 operator()(const glm::dvec3& local) const;
+    /// ∂X/∂(r, s, t) at `local`: the columns of the Jacobian.
+    glm::dmat3 jacobian(const glm::dvec3& local) const;
+    /// The diagonal of the corners' bounding box: the scale of every tolerance.
+    double size() const { return size_; }
+
+    /// The local coordinates of `p`: Newton's method from the hint's guess,
+    /// stopping when the residual is below 1e-10 of the cell's size or the
+    /// step below 1e-12 in local units. nullopt where it does not converge
+    /// within 30 iterations or the Jacobian is singular relative to the
+    /// cell's size (|det J| < 1e-12 · size³): a collapsed or badly tangled
+    /// cell. On success the hint is moved to `p`.
+    std::optional<glm::dvec3> invert(const glm::dvec3& p, InversionHint& hint) const;
+
+private:
+    std::optional<glm::dvec3> newton(const glm::dvec3& p, glm::dvec3 local, glm::dmat3& inverse_jacobian) const;
+
+    std::array<glm::dvec3, 8> monomial_;  // a, b, c, d, e, f, g, h
+    double size_ = 0.0;
+};
+
 /// X(r, s, t) for local coordinates in [0, 1]³.
 glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local);
 
-/// The local coordinates of `p` in the cell: Newton's method from `start`,
-/// stopping when the step is below 1e-12 in local units or the residual below
-/// 1e-10 of the cell's size. nullopt where it does not converge within 30
-/// iterations or the Jacobian is singular relative to the cell's size
-/// (|det J| < 1e-12 · size³) — a collapsed or badly tangled cell.
-/// `start` is the first guess (a nearby point's local coordinates).
+/// TrilinearMap::invert from the first guess `start` (a nearby point's local
+/// coordinates), for one point.
 std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
                                                const glm::dvec3& start = glm::dvec3(0.5));
 
 /// The physical-space gradient of the field interpolated trilinearly in the
 /// cell's local coordinates: J⁻ᵀ ∇_local f, at `local`. Zero where the
 /// Jacobian is singular.
-glm::dvec3 isoparametric_gradient(const CellCorners& corners, const CornerValues& values, const glm::dvec3& local);
+glm::dvec3 isoparametric_gradient(const TrilinearMap& map, const CornerValues& values, const glm::dvec3& local);
 
 /// R's physical-space trilinear polynomial for one cell, in coordinates
 /// centred on the cell and scaled by its size, so conditioning reflects the
