@@ -85,6 +85,13 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
       interpolation_(settings.interpolation),
       strategy_(settings.strategy),
       step_(settings.step > 0.0 ? settings.step : 0.0) {
+    static std::atomic<std::uint64_t> volumes_made{0};
+    serial_ = ++volumes_made;
+    const GridDims d = grid_->dims();
+    cell_stride_ = {1, cells_along(d.nx), cells_along(d.nx) * cells_along(d.ny)};
+    node_stride_ = {1, d.nx, d.nx * d.ny};
+    for (std::size_t c = 0; c < 8; ++c)
+        corner_offset_[c] = (c & 1) * node_stride_[0] + ((c >> 1) & 1) * node_stride_[1] + ((c >> 2) & 1) * node_stride_[2];
     const std::size_t cells = grid_->cell_count();
     usable_.assign(cells, 0);
     zero_area_.assign(cells, 0);
@@ -115,7 +122,7 @@ bool CurvilinearVolume::node_usable(std::size_t node) const {
 }
 
 std::size_t CurvilinearVolume::table_bytes_per_cell() {
-    return sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + 2 * sizeof(LazyFit) +
+    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + 2 * sizeof(LazyFit) +
            2 * sizeof(BoundaryFace);
 }
 
@@ -149,10 +156,13 @@ std::optional<std::uint32_t> CurvilinearVolume::neighbour(std::uint32_t cell, in
 }
 
 void CurvilinearVolume::find_boundary_faces() {
+    open_faces_.assign(usable_.size(), 0);
     for (std::uint32_t c = 0; c < usable_.size(); ++c) {
         if (!cell_usable(c)) continue;
-        for (int f = 0; f < 6; ++f)
-            if (!neighbour(c, f)) boundary_faces_.push_back({c, static_cast<std::uint8_t>(f)});
+        for (int f = 0; f < 6; ++f) {
+            if (neighbour(c, f)) open_faces_[c] = static_cast<std::uint8_t>(open_faces_[c] | (1u << f));
+            else boundary_faces_.push_back({c, static_cast<std::uint8_t>(f)});
+        }
     }
 }
 
@@ -227,26 +237,69 @@ void CurvilinearVolume::intersect_cells(const Ray& ray, std::span<const ElementI
     }
 }
 
-double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, std::uint32_t cell, const CellHit& entry,
-                                     std::uint32_t self, IntersectionList& list) const {
-    thread_local std::vector<CellHit> hits;
-    CellHit at = entry;
-    for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
-        // The exit is the first hit past the entry other than the entry
-        // triangle itself; it may lie on the entry's face where a non-planar
-        // face folds, so the face is not left out.
-        hit_cell(frame, cell, hits);
-        const auto exit = std::find_if(hits.begin(), hits.end(),
-                                       [&](const CellHit& h) { return h.t >= at.t && h.nodes != at.nodes; });
-        if (exit == hits.end()) return at.t;  // entered through an exit face: nothing to walk
-        add_span(at.t, exit->t, self, cell, list);
-        const int exit_face = exit->triangle / 2;
-        const auto next = neighbour(cell, exit_face);
-        if (!next) return exit->t;  // out through a boundary face
-        at = *exit;
-        cell = *next;
+CurvilinearVolume::WalkedCell CurvilinearVolume::walked_cell(const RayTriangleFrame& frame, std::uint32_t cell) const {
+    const CellIndex c = cell_index(cell);
+    WalkedCell walked{cell, grid_->node_index(c.i, c.j, c.k), {}};
+    for (std::size_t k = 0; k < 8; ++k)
+        walked.corners[k] = project_vertex(frame, grid_->point(walked.first_node + corner_offset_[k]));
+    return walked;
+}
+
+// The exit may lie on the entry's face where a non-planar face folds, so
+// only the entry triangle itself is left out. A non-convex cell may be hit
+// more than twice: the nearest hit past the entry is where the ray leaves.
+std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const RayTriangleFrame& frame,
+                                                                       const WalkedCell& cell, int entry_triangle,
+                                                                       double t_entry) const {
+    const auto& triangles = cell_corner_triangles();
+    const unsigned skipped = zero_area_[cell.id] | (1u << entry_triangle);  // zero area: decided exactly, once
+    std::optional<ExitHit> exit;
+    for (int t = 0; t < 12; ++t) {
+        if (skipped & (1u << t)) continue;
+        const CornerTriangle& c = triangles[static_cast<std::size_t>(t)];
+        const auto hit = intersect_projected(frame, cell.corners[static_cast<std::size_t>(c[0])],
+                                             cell.corners[static_cast<std::size_t>(c[1])],
+                                             cell.corners[static_cast<std::size_t>(c[2])]);
+        if (hit && hit->t >= t_entry && (!exit || hit->t < exit->t)) exit = ExitHit{hit->t, t};
     }
-    return at.t;
+    return exit;
+}
+
+// Into the neighbour across `face`: the 4 corners of the shared face keep
+// their projections (bit for bit the ones the neighbour would compute), the
+// other 4 are projected.
+void CurvilinearVolume::step_across(const RayTriangleFrame& frame, int face, WalkedCell& cell) const {
+    const auto axis = static_cast<std::size_t>(face / 2);
+    const std::size_t bit = std::size_t{1} << axis;
+    const bool up = (face & 1) != 0;
+    if (up) {
+        cell.id += static_cast<std::uint32_t>(cell_stride_[axis]);
+        cell.first_node += node_stride_[axis];
+    } else {
+        cell.id -= static_cast<std::uint32_t>(cell_stride_[axis]);
+        cell.first_node -= node_stride_[axis];
+    }
+    std::array<ProjectedVertex, 8> corners;
+    for (std::size_t c = 0; c < 8; ++c)
+        corners[c] = ((c & bit) != 0) != up ? cell.corners[c ^ bit]
+                                            : project_vertex(frame, grid_->point(cell.first_node + corner_offset_[c]));
+    cell.corners = corners;
+}
+
+double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle,
+                                     double t_entry, std::uint32_t self, IntersectionList& list) const {
+    const auto& across = triangles_across_faces();
+    for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
+        const auto exit = find_exit(frame, cell, entry_triangle, t_entry);
+        if (!exit) return t_entry;  // entered through an exit face: nothing to walk
+        add_span(t_entry, exit->t, self, cell.id, list);
+        const int face = exit->triangle / 2;
+        if (!(open_faces_[cell.id] & (1u << face))) return exit->t;  // out through a boundary face
+        step_across(frame, face, cell);
+        entry_triangle = across[static_cast<std::size_t>(exit->triangle)];
+        t_entry = exit->t;
+    }
+    return t_entry;
 }
 
 void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
@@ -270,12 +323,72 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     double done = -std::numeric_limits<double>::infinity();
     for (const BoundaryHit& e : entries) {
         if (e.hit.t < done) continue;  // passed while walking (equal: across a seam, the other side)
-        done = std::max(done, walk_cells(frame, e.cell, e.hit, self, list));
+        done = std::max(done, walk_cells(frame, walked_cell(frame, e.cell), e.hit.triangle, e.hit.t, self, list));
     }
 }
 
-const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, const NamedField& field) const {
-    LazyFit& lazy = fits_[&field == field_ ? 0 : 1][cell];
+// What sampling needs of one cell, gathered once for all the samples, colour
+// lookups and gradients a ray takes in it rather than once for each: every
+// thread keeps the last cell it sampled, and the last point it inverted
+// there (the colour field and the gradient ask for the sample's point again).
+struct CurvilinearVolume::SampledCell {
+    std::uint64_t volume = 0;  // the owner's serial_; 0: none yet
+    std::uint32_t cell = 0;
+    CellCorners corners{};
+    TrilinearMap map;
+    std::array<CornerValues, 2> values{};  // by FieldRole: opacity, colour
+    bool has_inverted = false;
+    glm::dvec3 inverted_point{0.0};
+    glm::dvec3 inverted_local{0.0};
+
+    std::optional<glm::dvec3> local_coordinates(const glm::dvec3& p, InversionHint& hint) {
+        if (has_inverted && p == inverted_point) return inverted_local;
+        const auto local = map.invert(p, hint);
+        has_inverted = local.has_value();
+        if (local) {
+            inverted_point = p;
+            inverted_local = *local;
+        }
+        return local;
+    }
+};
+
+CurvilinearVolume::SampledCell& CurvilinearVolume::sampled_cell(std::uint32_t cell) const {
+    thread_local SampledCell last;
+    if (last.volume == serial_ && last.cell == cell) return last;
+    const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
+    last.volume = serial_;
+    last.cell = cell;
+    last.corners = corners_of(*grid_, nodes);
+    last.map = TrilinearMap(last.corners);
+    last.values = {values_of(*field_, nodes), values_of(*color_field_, nodes)};
+    last.has_inverted = false;
+    return last;
+}
+
+// The ray's Newton hint, moved to `cell`: from a face neighbour the last
+// point's local coordinates carry over shifted by one cell along the axis
+// crossed; from elsewhere the hint starts afresh.
+void CurvilinearVolume::carry_hint(VolumeRayState& state, std::uint32_t cell) const {
+    if (state.hint_element == cell) return;
+    const std::uint32_t previous = state.hint_element;
+    state.hint_element = cell;
+    if (previous != ~0u) {
+        const CellIndex from = cell_index(previous), to = cell_index(cell);
+        const glm::dvec3 shift(static_cast<double>(from.i) - static_cast<double>(to.i),
+                               static_cast<double>(from.j) - static_cast<double>(to.j),
+                               static_cast<double>(from.k) - static_cast<double>(to.k));
+        if (std::abs(shift.x) + std::abs(shift.y) + std::abs(shift.z) == 1.0) {
+            state.hint.local += shift;
+            return;
+        }
+    }
+    state.hint = InversionHint{};
+}
+
+const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, FieldRole role) const {
+    const NamedField& field = role == FieldRole::color ? *color_field_ : *field_;
+    LazyFit& lazy = fits_[role == FieldRole::color ? 1 : 0][cell];
     std::call_once(lazy.once, [&] {
         const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
         lazy.fit = PhysicalTrilinear::fit(corners_of(*grid_, nodes), values_of(field, nodes));
@@ -285,29 +398,24 @@ const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, co
     return lazy.fit ? &*lazy.fit : nullptr;
 }
 
-double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field,
+double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, FieldRole role,
                                      VolumeRayState* state) const {
-    const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
-    const CellCorners corners = corners_of(*grid_, nodes);
-    const CornerValues values = values_of(field, nodes);
     Interpolation method = interpolation_;
     if (method == Interpolation::trilinear) {
-        if (const PhysicalTrilinear* fit = trilinear_fit(cell, field)) return (*fit)(p);
+        if (const PhysicalTrilinear* fit = trilinear_fit(cell, role)) return (*fit)(p);
         method = Interpolation::isoparametric;  // singular or ill-conditioned: the documented fallback
     }
+    SampledCell& sampled = sampled_cell(cell);
+    const CornerValues& values = sampled.values[role == FieldRole::color ? 1 : 0];
     if (method == Interpolation::isoparametric) {
-        // Consecutive samples in one cell lie close: start Newton from the last.
-        const bool hinted = state && state->hint_element == cell;
-        if (const auto local = invert_trilinear_map(corners, p, hinted ? state->hint_local : glm::dvec3(0.5))) {
-            if (state) {
-                state->hint_element = cell;
-                state->hint_local = *local;
-            }
+        InversionHint fresh;
+        if (state) carry_hint(*state, cell);
+        if (const auto local = sampled.local_coordinates(p, state ? state->hint : fresh))
             return weighted_sum(trilinear_weights(*local), values);
-        }
         ++counters_.failed_inversions;
         method = Interpolation::inverse_distance;
     }
+    const CellCorners& corners = sampled.corners;
     if (method == Interpolation::nearest) {
         std::size_t best = 0;
         for (std::size_t c = 1; c < 8; ++c)
@@ -320,19 +428,19 @@ double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, co
 glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Intersection& entry) const {
     const std::uint32_t cell = entry.element;
     if (interpolation_ == Interpolation::trilinear)
-        if (const PhysicalTrilinear* fit = trilinear_fit(cell, *field_)) return fit->gradient(world);
+        if (const PhysicalTrilinear* fit = trilinear_fit(cell, FieldRole::opacity)) return fit->gradient(world);
     if (interpolation_ == Interpolation::trilinear || interpolation_ == Interpolation::isoparametric) {
-        const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
-        const CellCorners corners = corners_of(*grid_, nodes);
-        if (const auto local = invert_trilinear_map(corners, world))
-            return isoparametric_gradient(corners, values_of(*field_, nodes), *local);
+        SampledCell& sampled = sampled_cell(cell);
+        InversionHint fresh;
+        if (const auto local = sampled.local_coordinates(world, fresh))
+            return isoparametric_gradient(sampled.map, sampled.values[0], *local);
     }
     return VolumePrimitive::gradient_at(world, entry);
 }
 
 std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
                                                   FieldRole role, VolumeRayState* state) const {
-    return cell_value(entry.element, world, role == FieldRole::color ? *color_field_ : *field_, state);
+    return cell_value(entry.element, world, role, state);
 }
 
 }  // namespace hexray

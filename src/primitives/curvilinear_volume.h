@@ -90,6 +90,17 @@ private:
         std::uint32_t cell;
         std::uint8_t face;  // 0..5, kHexFaceCorners order
     };
+    /// The cell a walking ray is in: its first node and its corners moved
+    /// into the ray's frame (4 of them carried over from the previous cell).
+    struct WalkedCell {
+        std::uint32_t id;
+        std::size_t first_node;  // corner 0's node; corner c's is first_node + corner_offset_[c]
+        std::array<ProjectedVertex, 8> corners;
+    };
+    struct ExitHit {
+        double t;
+        int triangle;
+    };
 
     CellIndex cell_index(std::uint32_t cell) const;
     std::uint32_t cell_id(const CellIndex& c) const;
@@ -105,11 +116,19 @@ private:
                          IntersectionList& list) const;
     void walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
                             IntersectionList& list) const;
-    double walk_cells(const RayTriangleFrame& frame, std::uint32_t cell, const CellHit& entry, std::uint32_t self,
-                      IntersectionList& list) const;
+    WalkedCell walked_cell(const RayTriangleFrame& frame, std::uint32_t cell) const;
+    /// The first hit at or past `t_entry` other than the entry triangle.
+    std::optional<ExitHit> find_exit(const RayTriangleFrame& frame, const WalkedCell& cell, int entry_triangle,
+                                     double t_entry) const;
+    void step_across(const RayTriangleFrame& frame, int face, WalkedCell& cell) const;
+    double walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle, double t_entry,
+                      std::uint32_t self, IntersectionList& list) const;
     void find_boundary_faces();
-    double cell_value(std::uint32_t cell, const glm::dvec3& p, const NamedField& field, VolumeRayState* state) const;
-    const PhysicalTrilinear* trilinear_fit(std::uint32_t cell, const NamedField& field) const;
+    struct SampledCell;
+    SampledCell& sampled_cell(std::uint32_t cell) const;
+    void carry_hint(VolumeRayState& state, std::uint32_t cell) const;
+    double cell_value(std::uint32_t cell, const glm::dvec3& p, FieldRole role, VolumeRayState* state) const;
+    const PhysicalTrilinear* trilinear_fit(std::uint32_t cell, FieldRole role) const;
 
     std::shared_ptr<const CurvilinearGrid> grid_;
     const NamedField* field_;
@@ -117,7 +136,12 @@ private:
     Interpolation interpolation_;
     CellStrategy strategy_;
     double step_;
+    std::uint64_t serial_;                      // this volume among all made, for per-thread caches
     std::vector<std::uint8_t> usable_;          // per cell: all 8 corners valid
+    std::vector<std::uint8_t> open_faces_;      // per cell: bit f set where the neighbour across face f is usable
+    std::array<std::size_t, 3> cell_stride_{};  // cell id steps along i, j, k
+    std::array<std::size_t, 3> node_stride_{};  // node index steps along i, j, k
+    std::array<std::size_t, 8> corner_offset_{};
     std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
     std::vector<float> cell_step_;              // per cell; empty when `step` was given
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements

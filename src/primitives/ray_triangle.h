@@ -37,13 +37,44 @@ struct TriangleHit {
 struct ProjectedVertex {
     double x = 0.0, y = 0.0, z = 0.0;
 };
-ProjectedVertex project_vertex(const RayTriangleFrame& frame, const glm::dvec3& v);
+/// Inline, like intersect_projected: a curvilinear walk calls both for every
+/// cell a ray crosses.
+inline ProjectedVertex project_vertex(const RayTriangleFrame& f, const glm::dvec3& v) {
+    const glm::dvec3 r = v - f.origin;
+    return {r[f.kx] - f.shear_x * r[f.kz], r[f.ky] - f.shear_y * r[f.kz], f.shear_z * r[f.kz]};
+}
+
+namespace detail {
+// Sign of the edge function E = q.x·p.y − q.y·p.x of edge p→q at the origin,
+// after moving the origin by (ε, ε²): E + ε(q.y − p.y) + ε²(p.x − q.x).
+inline int perturbed_sign(double e, const ProjectedVertex& p, const ProjectedVertex& q) {
+    if (e > 0.0) return 1;
+    if (e < 0.0) return -1;
+    if (q.y != p.y) return q.y > p.y ? 1 : -1;
+    if (p.x != q.x) return p.x > q.x ? 1 : -1;
+    return 0;  // the edge is a point in projection
+}
+}  // namespace detail
 
 /// The test on vertices already projected, for shapes whose triangles share
 /// vertices (a cell's 8 corners serve its 12 triangles). Watertight as long
 /// as a shared vertex is projected once, or identically each time.
-std::optional<TriangleHit> intersect_projected(const RayTriangleFrame& frame, const ProjectedVertex& a,
-                                               const ProjectedVertex& b, const ProjectedVertex& c);
+inline std::optional<TriangleHit> intersect_projected(const RayTriangleFrame& f, const ProjectedVertex& A,
+                                                      const ProjectedVertex& B, const ProjectedVertex& C) {
+    const double u = C.x * B.y - C.y * B.x;  // edge b→c
+    const double v = A.x * C.y - A.y * C.x;  // edge c→a
+    const double w = B.x * A.y - B.y * A.x;  // edge a→b
+    const int su = detail::perturbed_sign(u, B, C);
+    const int sv = detail::perturbed_sign(v, C, A);
+    const int sw = detail::perturbed_sign(w, A, B);
+    if (su == 0 || su != sv || su != sw) return std::nullopt;
+
+    const double det = u + v + w;
+    if (det == 0.0 || (det > 0.0) != (su > 0)) return std::nullopt;  // seen edge-on
+    const double t = (u * A.z + v * B.z + w * C.z) / det;
+    if (!(t > f.t_min && t < f.t_max)) return std::nullopt;
+    return TriangleHit{t, u / det, v / det, w / det};
+}
 
 /// The hit of the frame's ray with triangle (a, b, c), if t lies in (t_min, t_max).
 /// A triangle seen edge-on, or one that is degenerate in the ray's projection,

@@ -22,6 +22,7 @@
 #include "core/camera.h"
 #include "core/light.h"
 #include "core/ray.h"
+#include "grid/hex_interpolation.h"
 #include "scanline/intersection_list.h"
 #include "scanline/scanline_list.h"
 
@@ -45,10 +46,10 @@ struct VolumeRayState {
     bool has_previous = false;
     double previous_t = 0.0;
     double previous_value = 0.0;
-    // Where the last sample lay inside its element, for the next one to start
-    // from (a curvilinear cell's Newton iteration); element ~0u: none.
+    // Where the last sample lay inside its element, for the next one's Newton
+    // iteration to start from (a curvilinear cell's); element ~0u: none.
     std::uint32_t hint_element = ~0u;
-    glm::dvec3 hint_local{0.5};
+    InversionHint hint;
 };
 
 class SampleMix;
