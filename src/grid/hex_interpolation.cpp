@@ -25,34 +25,25 @@ TrilinearMap::TrilinearMap(const CellCorners& p) : size_(cell_size(p)) {
     monomial_[7] = ((p[7] - p[6]) - (p[5] - p[4])) - ((p[3] - p[2]) - (p[1] - p[0]));
 }
 
-glm::dvec3 TrilinearMap::operator()(const glm::dvec3& l) const {
-    const auto& m = monomial_;
-    return m[0] + l.x * (m[1] + l.y * (m[4] + l.z * m[7]) + l.z * m[5]) + l.y * (m[2] + l.z * m[6]) + l.z * m[3];
-}
-
-glm::dmat3 TrilinearMap::jacobian(const glm::dvec3& l) const {
-    const auto& m = monomial_;
-    return glm::dmat3(m[1] + l.y * (m[4] + l.z * m[7]) + l.z * m[5],
-                      m[2] + l.x * (m[4] + l.z * m[7]) + l.z * m[6],
-                      m[3] + l.x * (m[5] + l.y * m[7]) + l.y * m[6]);
-}
-
 std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 local,
                                                glm::dmat3& inverse_jacobian) const {
     const double tolerance = 1e-10 * size_;
     const double smallest_determinant = 1e-12 * size_ * size_ * size_;  // relative, not VTK's absolute 1e-20
     for (int i = 0; i < kMaxNewtonIterations; ++i) {
-        // The Jacobian first, even where the guess is already close enough:
-        // a point of a collapsed cell has no unique local coordinates, and the
-        // hint needs J⁻¹ at its point for the next guess.
+        const glm::dvec3 residual = p - (*this)(local);
+        const bool converged = glm::dot(residual, residual) <= tolerance * tolerance;
+        // After a step, the previous iterate's J⁻¹ (checked non-singular)
+        // serves the hint. Before any, the Jacobian is still needed: a point
+        // of a collapsed cell has no unique local coordinates, and the hint
+        // needs a J⁻¹ for the next guess.
+        if (converged && i > 0) return local;
         const glm::dmat3 j = jacobian(local);
         // J⁻¹ from cross products: its rows are (J₁ × J₂, J₂ × J₀, J₀ × J₁) / det.
         const glm::dvec3 r0 = glm::cross(j[1], j[2]);
         const double det = glm::dot(j[0], r0);
         if (!(std::abs(det) > smallest_determinant)) return std::nullopt;
         inverse_jacobian = glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) / det;
-        const glm::dvec3 residual = p - (*this)(local);
-        if (glm::dot(residual, residual) <= tolerance * tolerance) return local;
+        if (converged) return local;
         const glm::dvec3 step = inverse_jacobian * residual;
         local += step;
         if (glm::dot(step, step) <= 1e-24) return local;

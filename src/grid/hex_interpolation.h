@@ -40,9 +40,16 @@ public:
     TrilinearMap() = default;
     explicit TrilinearMap(const CellCorners& corners);
 
-    glm::dvec3 operator()(const glm::dvec3& local) const;
-    /// ∂X/∂(r, s, t) at `local`: the columns of the Jacobian.
-    glm::dmat3 jacobian(const glm::dvec3& local) const;
+    glm::dvec3 operator()(const glm::dvec3& l) const {
+        const auto& m = monomial_;
+        return m[0] + l.x * (m[1] + l.y * (m[4] + l.z * m[7]) + l.z * m[5]) + l.y * (m[2] + l.z * m[6]) + l.z * m[3];
+    }
+    /// ∂X/∂(r, s, t) at `l`: the columns of the Jacobian.
+    glm::dmat3 jacobian(const glm::dvec3& l) const {
+        const auto& m = monomial_;
+        return glm::dmat3(m[1] + l.y * (m[4] + l.z * m[7]) + l.z * m[5], m[2] + l.x * (m[4] + l.z * m[7]) + l.z * m[6],
+                          m[3] + l.x * (m[5] + l.y * m[7]) + l.y * m[6]);
+    }
     /// The diagonal of the corners' bounding box: the scale of every tolerance.
     double size() const { return size_; }
 

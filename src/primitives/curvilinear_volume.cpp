@@ -374,13 +374,16 @@ void CurvilinearVolume::carry_hint(VolumeRayState& state, std::uint32_t cell) co
     const std::uint32_t previous = state.hint_element;
     state.hint_element = cell;
     if (previous != ~0u) {
-        const CellIndex from = cell_index(previous), to = cell_index(cell);
-        const glm::dvec3 shift(static_cast<double>(from.i) - static_cast<double>(to.i),
-                               static_cast<double>(from.j) - static_cast<double>(to.j),
-                               static_cast<double>(from.k) - static_cast<double>(to.k));
-        if (std::abs(shift.x) + std::abs(shift.y) + std::abs(shift.z) == 1.0) {
-            state.hint.local += shift;
-            return;
+        // A face neighbour's id differs by one stride (a jump of one stride
+        // that wraps to the next row is no neighbour, but then the guess is
+        // merely poor: Newton falls back to the centre).
+        const std::int64_t step = std::int64_t{previous} - std::int64_t{cell};
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+            const auto stride = static_cast<std::int64_t>(cell_stride_[axis]);
+            if (step == stride || step == -stride) {
+                state.hint.local[static_cast<glm::length_t>(axis)] += step > 0 ? 1.0 : -1.0;
+                return;
+            }
         }
     }
     state.hint = InversionHint{};
