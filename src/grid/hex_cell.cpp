@@ -54,6 +54,38 @@ const std::array<int, 12>& triangles_across_faces() {
     return table;
 }
 
+namespace {
+
+struct EdgeTables {
+    std::array<CornerEdge, kCellEdgeCount> edges{};
+    std::array<std::array<std::uint8_t, 3>, 12> of_triangle{};
+};
+
+const EdgeTables& edge_tables() {
+    static const EdgeTables tables = [] {
+        EdgeTables e;
+        std::size_t count = 0;
+        const auto index_of = [&](int lo, int hi) {
+            for (std::size_t i = 0; i < count; ++i)
+                if (e.edges[i] == CornerEdge{lo, hi}) return static_cast<std::uint8_t>(i);
+            e.edges[count] = {lo, hi};
+            return static_cast<std::uint8_t>(count++);
+        };
+        const auto& triangles = cell_corner_triangles();
+        for (std::size_t t = 0; t < 12; ++t) {
+            const auto [a, b, c] = triangles[t];
+            e.of_triangle[t] = {index_of(a, b), index_of(a, c), index_of(b, c)};
+        }
+        return e;
+    }();
+    return tables;
+}
+
+}  // namespace
+
+const std::array<CornerEdge, kCellEdgeCount>& cell_corner_edges() { return edge_tables().edges; }
+const std::array<std::array<std::uint8_t, 3>, 12>& triangle_edges() { return edge_tables().of_triangle; }
+
 std::array<NodeTriangle, 12> cell_triangles(const CurvilinearGrid& grid, const CellIndex& cell) {
     const auto nodes = cell_corner_nodes(grid, cell);
     std::array<NodeTriangle, 12> triangles{};

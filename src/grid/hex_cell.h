@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "grid/curvilinear_grid.h"
 
@@ -35,6 +36,16 @@ const std::array<CornerTriangle, 12>& cell_corner_triangles();
 /// its face numbers it (corner c there is corner c with the face's axis bit
 /// flipped): where a ray walking from cell to cell enters the next one.
 const std::array<int, 12>& triangles_across_faces();
+
+/// The 18 edges of the 12 triangles (the cell's 12 edges and the 6 face
+/// diagonals), each as (lower corner, higher corner), and for each triangle
+/// (a, b, c) the indices of its edges ab, ac and bc. A test that evaluates
+/// something once per edge, with a fixed orientation, shares it between the
+/// two triangles of a face and the three faces at an edge.
+using CornerEdge = std::array<int, 2>;
+inline constexpr std::size_t kCellEdgeCount = 18;
+const std::array<CornerEdge, kCellEdgeCount>& cell_corner_edges();
+const std::array<std::array<std::uint8_t, 3>, 12>& triangle_edges();
 
 /// The global node indices of a cell's 8 corners.
 std::array<std::size_t, 8> cell_corner_nodes(const CurvilinearGrid& grid, const CellIndex& cell);

@@ -248,19 +248,32 @@ CurvilinearVolume::WalkedCell CurvilinearVolume::walked_cell(const RayTriangleFr
 // The exit may lie on the entry's face where a non-planar face folds, so
 // only the entry triangle itself is left out. A non-convex cell may be hit
 // more than twice: the nearest hit past the entry is where the ray leaves.
+// Each of the 18 edges' functions is evaluated once, lower corner to higher;
+// a triangle takes them with the sign its own orientation gives, the same
+// values intersect_projected would compute.
 std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const RayTriangleFrame& frame,
                                                                        const WalkedCell& cell, int entry_triangle,
                                                                        double t_entry) const {
     const auto& triangles = cell_corner_triangles();
+    const auto& edges = cell_corner_edges();
+    const auto& of_triangle = triangle_edges();
+    std::array<EdgeFunction, kCellEdgeCount> e;
+    for (std::size_t i = 0; i < kCellEdgeCount; ++i)
+        e[i] = edge_function(cell.corners[static_cast<std::size_t>(edges[i][0])],
+                             cell.corners[static_cast<std::size_t>(edges[i][1])]);
     const unsigned skipped = zero_area_[cell.id] | (1u << entry_triangle);  // zero area: decided exactly, once
     std::optional<ExitHit> exit;
-    for (int t = 0; t < 12; ++t) {
+    for (std::size_t t = 0; t < 12; ++t) {
         if (skipped & (1u << t)) continue;
-        const CornerTriangle& c = triangles[static_cast<std::size_t>(t)];
-        const auto hit = intersect_projected(frame, cell.corners[static_cast<std::size_t>(c[0])],
-                                             cell.corners[static_cast<std::size_t>(c[1])],
-                                             cell.corners[static_cast<std::size_t>(c[2])]);
-        if (hit && hit->t >= t_entry && (!exit || hit->t < exit->t)) exit = ExitHit{hit->t, t};
+        const auto [ab, ac, bc] = of_triangle[t];
+        const int sign = e[bc].sign;  // u = E(b→c), v = E(c→a) = −E(a→c), w = E(a→b)
+        if (sign == 0 || -e[ac].sign != sign || e[ab].sign != sign) continue;
+        const CornerTriangle& c = triangles[t];
+        const auto hit = hit_from_edges(frame, cell.corners[static_cast<std::size_t>(c[0])],
+                                        cell.corners[static_cast<std::size_t>(c[1])],
+                                        cell.corners[static_cast<std::size_t>(c[2])], e[bc].value, -e[ac].value,
+                                        e[ab].value, sign);
+        if (hit && hit->t >= t_entry && (!exit || hit->t < exit->t)) exit = ExitHit{hit->t, static_cast<int>(t)};
     }
     return exit;
 }

@@ -47,33 +47,50 @@ inline ProjectedVertex project_vertex(const RayTriangleFrame& f, const glm::dvec
 namespace detail {
 // Sign of the edge function E = q.x·p.y − q.y·p.x of edge p→q at the origin,
 // after moving the origin by (ε, ε²): E + ε(q.y − p.y) + ε²(p.x − q.x).
+// Branch-free where E ≠ 0, which is nearly always.
 inline int perturbed_sign(double e, const ProjectedVertex& p, const ProjectedVertex& q) {
-    if (e > 0.0) return 1;
-    if (e < 0.0) return -1;
+    const int s = static_cast<int>(e > 0.0) - static_cast<int>(e < 0.0);
+    if (s != 0 || e != 0.0) return s;  // e is NaN: 0, never a hit
     if (q.y != p.y) return q.y > p.y ? 1 : -1;
     if (p.x != q.x) return p.x > q.x ? 1 : -1;
     return 0;  // the edge is a point in projection
 }
 }  // namespace detail
 
+/// An edge function of the test and its perturbed sign (never 0 unless the
+/// edge is a point in projection).
+struct EdgeFunction {
+    double value;
+    int sign;
+};
+
+/// The edge function of edge p→q. Reversing the edge negates both exactly,
+/// so a shape can evaluate each shared edge once, in a fixed direction.
+inline EdgeFunction edge_function(const ProjectedVertex& p, const ProjectedVertex& q) {
+    const double e = q.x * p.y - q.y * p.x;
+    return {e, detail::perturbed_sign(e, p, q)};
+}
+
+/// The rest of the test for triangle (A, B, C) once its edge functions u
+/// (b→c), v (c→a) and w (a→b) are known to share the non-zero sign `sign`.
+inline std::optional<TriangleHit> hit_from_edges(const RayTriangleFrame& f, const ProjectedVertex& A,
+                                                 const ProjectedVertex& B, const ProjectedVertex& C, double u,
+                                                 double v, double w, int sign) {
+    const double det = u + v + w;
+    if (det == 0.0 || (det > 0.0) != (sign > 0)) return std::nullopt;  // seen edge-on
+    const double t = (u * A.z + v * B.z + w * C.z) / det;
+    if (!(t > f.t_min && t < f.t_max)) return std::nullopt;
+    return TriangleHit{t, u / det, v / det, w / det};
+}
+
 /// The test on vertices already projected, for shapes whose triangles share
 /// vertices (a cell's 8 corners serve its 12 triangles). Watertight as long
 /// as a shared vertex is projected once, or identically each time.
 inline std::optional<TriangleHit> intersect_projected(const RayTriangleFrame& f, const ProjectedVertex& A,
                                                       const ProjectedVertex& B, const ProjectedVertex& C) {
-    const double u = C.x * B.y - C.y * B.x;  // edge b→c
-    const double v = A.x * C.y - A.y * C.x;  // edge c→a
-    const double w = B.x * A.y - B.y * A.x;  // edge a→b
-    const int su = detail::perturbed_sign(u, B, C);
-    const int sv = detail::perturbed_sign(v, C, A);
-    const int sw = detail::perturbed_sign(w, A, B);
-    if (su == 0 || su != sv || su != sw) return std::nullopt;
-
-    const double det = u + v + w;
-    if (det == 0.0 || (det > 0.0) != (su > 0)) return std::nullopt;  // seen edge-on
-    const double t = (u * A.z + v * B.z + w * C.z) / det;
-    if (!(t > f.t_min && t < f.t_max)) return std::nullopt;
-    return TriangleHit{t, u / det, v / det, w / det};
+    const EdgeFunction u = edge_function(B, C), v = edge_function(C, A), w = edge_function(A, B);
+    if (u.sign == 0 || u.sign != v.sign || u.sign != w.sign) return std::nullopt;
+    return hit_from_edges(f, A, B, C, u.value, v.value, w.value, u.sign);
 }
 
 /// The hit of the frame's ray with triangle (a, b, c), if t lies in (t_min, t_max).

@@ -61,5 +61,27 @@ TEST(HexCell, NeighboursAcrossAFaceNameItsTrianglesAlike) {
     }
 }
 
+TEST(HexCell, EighteenEdgesServeTheTwelveTriangles) {
+    const auto& edges = cell_corner_edges();
+    const auto& triangles = cell_corner_triangles();
+    const auto& of_triangle = triangle_edges();
+    std::set<CornerEdge> distinct(edges.begin(), edges.end());
+    EXPECT_EQ(distinct.size(), kCellEdgeCount);
+    int cell_edges = 0;
+    for (const auto& [lo, hi] : edges) {
+        EXPECT_LT(lo, hi);
+        const int differing_bits = __builtin_popcount(static_cast<unsigned>(lo ^ hi));
+        EXPECT_TRUE(differing_bits == 1 || differing_bits == 2) << lo << "-" << hi;  // an edge or a face diagonal
+        cell_edges += differing_bits == 1;
+    }
+    EXPECT_EQ(cell_edges, 12);
+    for (std::size_t t = 0; t < 12; ++t) {
+        const auto [a, b, c] = triangles[t];
+        EXPECT_EQ(edges[of_triangle[t][0]], (CornerEdge{a, b}));
+        EXPECT_EQ(edges[of_triangle[t][1]], (CornerEdge{a, c}));
+        EXPECT_EQ(edges[of_triangle[t][2]], (CornerEdge{b, c}));
+    }
+}
+
 }  // namespace
 }  // namespace hexray

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "primitives/ray_triangle.h"
 
 namespace hexray {
@@ -113,4 +115,25 @@ TEST(RayTriangle, SharedEdgeCountsOnceWhateverTheWindings) {
 }
 
 }  // namespace
+TEST(RayTriangle, AnEdgeFunctionReversedIsExactlyNegated) {
+    // Shapes evaluate a shared edge once, in one direction: that relies on
+    // the reverse edge giving exactly the negated value and sign, ties too.
+    const ProjectedVertex cases[][2] = {
+        {{0.3, -0.7, 1.0}, {-1.1, 0.9, 2.0}},  // an ordinary edge
+        {{1.0, 2.0, 0.0}, {-2.0, -4.0, 0.0}},  // through the origin: value exactly 0
+        {{0.0, 0.0, 0.0}, {0.0, 3.0, 0.0}},    // through the origin, vertical
+        {{2.0, 0.0, 0.0}, {-5.0, 0.0, 0.0}},   // through the origin, horizontal: the ε² term decides
+    };
+    for (const auto& [p, q] : cases) {
+        const EdgeFunction forward = edge_function(p, q), backward = edge_function(q, p);
+        EXPECT_EQ(forward.value, -backward.value);
+        EXPECT_EQ(forward.sign, -backward.sign);
+        EXPECT_NE(forward.sign, 0);
+    }
+    const ProjectedVertex point{1.0, 1.0, 0.0};
+    EXPECT_EQ(edge_function(point, point).sign, 0);  // a point in projection: no side
+    const ProjectedVertex nan{std::nan(""), 0.0, 0.0};
+    EXPECT_EQ(edge_function(nan, point).sign, 0);  // never a hit
+}
+
 }  // namespace hexray
