@@ -200,18 +200,23 @@ void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t ce
     // and each triangle's corners come in ascending node order in both cells
     // of a face (cell_corner_triangles).
     std::array<ProjectedVertex, 8> projected;
-    for (std::size_t c = 0; c < 8; ++c) projected[c] = project_vertex(frame, grid_->point(corners[c]));
+    if (only_face < 0)
+        for (std::size_t c = 0; c < 8; ++c) projected[c] = project_vertex(frame, grid_->point(corners[c]));
+    else  // a boundary face: its 4 corners are all its 2 triangles use
+        for (int c : kHexFaceCorners[static_cast<std::size_t>(only_face)])
+            projected[static_cast<std::size_t>(c)] = project_vertex(frame, grid_->point(corners[static_cast<std::size_t>(c)]));
     const auto& triangles = cell_corner_triangles();
-    for (std::size_t t = 0; t < 12; ++t) {
-        const int face = static_cast<int>(t / 2);
-        if (only_face >= 0 && face != only_face) continue;
+    const std::size_t first = only_face < 0 ? 0 : 2 * static_cast<std::size_t>(only_face);
+    const std::size_t end = only_face < 0 ? 12 : first + 2;
+    for (std::size_t t = first; t < end; ++t) {
         if (zero_area_[cell] & (1u << t)) continue;  // decided exactly, once
         const CornerTriangle& c = triangles[t];
         const auto a = static_cast<std::size_t>(c[0]), b = static_cast<std::size_t>(c[1]), d = static_cast<std::size_t>(c[2]);
         const auto hit = intersect_projected(frame, projected[a], projected[b], projected[d]);
         if (hit) hits.push_back({hit->t, static_cast<int>(t), {corners[a], corners[b], corners[d]}});
     }
-    std::sort(hits.begin(), hits.end(), [](const CellHit& x, const CellHit& y) { return x.t < y.t; });
+    if (hits.size() > 1)
+        std::sort(hits.begin(), hits.end(), [](const CellHit& x, const CellHit& y) { return x.t < y.t; });
 }
 
 void CurvilinearVolume::intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
@@ -374,7 +379,8 @@ CurvilinearVolume::SampledCell& CurvilinearVolume::sampled_cell(std::uint32_t ce
     last.cell = cell;
     last.corners = corners_of(*grid_, nodes);
     last.map = TrilinearMap(last.corners);
-    last.values = {values_of(*field_, nodes), values_of(*color_field_, nodes)};
+    last.values[0] = values_of(*field_, nodes);
+    last.values[1] = color_field_ == field_ ? last.values[0] : values_of(*color_field_, nodes);
     last.has_inverted = false;
     return last;
 }
