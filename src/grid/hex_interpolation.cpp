@@ -14,7 +14,9 @@ constexpr int kMaxNewtonIterations = 30;
 
 }  // namespace
 
-TrilinearMap::TrilinearMap(const CellCorners& p) : size_(cell_size(p)) {
+TrilinearMap::TrilinearMap(const CellCorners& corners) : TrilinearMap(corners, cell_size(corners)) {}
+
+TrilinearMap::TrilinearMap(const CellCorners& p, double size) : size_(size) {
     monomial_[0] = p[0];
     monomial_[1] = p[1] - p[0];
     monomial_[2] = p[2] - p[0];

@@ -39,6 +39,8 @@ class TrilinearMap {
 public:
     TrilinearMap() = default;
     explicit TrilinearMap(const CellCorners& corners);
+    /// With the cell's size (cell_size) already known, as a volume keeps it.
+    TrilinearMap(const CellCorners& corners, double size);
 
     glm::dvec3 operator()(const glm::dvec3& l) const {
         const auto& m = monomial_;

@@ -95,10 +95,12 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
     const std::size_t cells = grid_->cell_count();
     usable_.assign(cells, 0);
     zero_area_.assign(cells, 0);
+    cell_size_.assign(cells, 0.0f);
     for (std::uint32_t c = 0; c < cells; ++c) {
         const auto nodes = cell_corner_nodes(*grid_, cell_index(c));
         usable_[c] = std::all_of(nodes.begin(), nodes.end(), [&](std::size_t n) { return node_usable(n); });
         if (!usable_[c]) continue;
+        cell_size_[c] = static_cast<float>(cell_size(corners_of(*grid_, nodes)));
         const auto triangles = cell_triangles(*grid_, cell_index(c));
         for (std::size_t t = 0; t < 12; ++t)
             if (is_zero_area_triangle(grid_->point(triangles[t][0]), grid_->point(triangles[t][1]),
@@ -122,7 +124,7 @@ bool CurvilinearVolume::node_usable(std::size_t node) const {
 }
 
 std::size_t CurvilinearVolume::table_bytes_per_cell() {
-    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + 2 * sizeof(LazyFit) +
+    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + 2 * sizeof(float) + 2 * sizeof(LazyFit) +
            2 * sizeof(BoundaryFace);
 }
 
@@ -378,7 +380,7 @@ CurvilinearVolume::SampledCell& CurvilinearVolume::sampled_cell(std::uint32_t ce
     last.volume = serial_;
     last.cell = cell;
     last.corners = corners_of(*grid_, nodes);
-    last.map = TrilinearMap(last.corners);
+    last.map = TrilinearMap(last.corners, cell_size_[cell]);
     last.values[0] = values_of(*field_, nodes);
     last.values[1] = color_field_ == field_ ? last.values[0] : values_of(*color_field_, nodes);
     last.has_inverted = false;

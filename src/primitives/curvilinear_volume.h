@@ -67,8 +67,8 @@ public:
     /// Cells with 8 valid corners (not blanked, finite coordinates) whose
     /// field and colour field values are finite: the cells that are drawn.
     std::size_t usable_cell_count() const;
-    /// The bytes of per-cell tables a volume holds (validity, zero-area
-    /// triangles, cell steps, both lazy trilinear fits, and two boundary
+    /// The bytes of per-cell tables a volume holds (validity, open faces,
+    /// zero-area triangles, cell steps and sizes, both lazy trilinear fits, and two boundary
     /// faces a cell, more than any grid without many holes has), for
     /// estimating memory before a grid is loaded.
     static std::size_t table_bytes_per_cell();
@@ -144,6 +144,7 @@ private:
     std::array<std::size_t, 8> corner_offset_{};
     std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
     std::vector<float> cell_step_;              // per cell; empty when `step` was given
+    std::vector<float> cell_size_;              // per cell: cell_size, the scale of Newton's tolerance
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
     mutable InterpolationCounters counters_;
     // Physical trilinear fits, made on first use (per field: opacity, colour).
