@@ -44,7 +44,7 @@ std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 l
         const glm::dvec3 r0 = glm::cross(j[1], j[2]);
         const double det = glm::dot(j[0], r0);
         if (!(std::abs(det) > smallest_determinant)) return std::nullopt;
-        inverse_jacobian = glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) / det;
+        inverse_jacobian = glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) * (1.0 / det);
         if (converged) return local;
         const glm::dvec3 step = inverse_jacobian * residual;
         local += step;
