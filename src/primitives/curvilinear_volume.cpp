@@ -442,8 +442,12 @@ double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, Fi
     const CellCorners& corners = sampled.corners;
     if (method == Interpolation::nearest) {
         std::size_t best = 0;
+        double best_squared = glm::dot(corners[0] - p, corners[0] - p);
         for (std::size_t c = 1; c < 8; ++c)
-            if (glm::length(corners[c] - p) < glm::length(corners[best] - p)) best = c;
+            if (const double d = glm::dot(corners[c] - p, corners[c] - p); d < best_squared) {
+                best = c;
+                best_squared = d;
+            }
         return values[best];
     }
     return weighted_sum(inverse_distance_weights(corners, p), values);
