@@ -71,15 +71,6 @@ std::optional<glm::dvec3> TrilinearMap::invert(const glm::dvec3& p, InversionHin
     return std::nullopt;
 }
 
-glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local) { return TrilinearMap(corners)(local); }
-
-std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
-                                               const glm::dvec3& start) {
-    InversionHint hint;
-    hint.local = start;
-    return TrilinearMap(corners).invert(p, hint);
-}
-
 glm::dvec3 isoparametric_gradient(const TrilinearMap& map, const CornerValues& values, const glm::dvec3& l) {
     glm::dvec3 local_gradient(0.0);
     for (int c = 0; c < 8; ++c) {

@@ -70,14 +70,6 @@ private:
     double size_ = 0.0;
 };
 
-/// X(r, s, t) for local coordinates in [0, 1]³.
-glm::dvec3 trilinear_map(const CellCorners& corners, const glm::dvec3& local);
-
-/// TrilinearMap::invert from the first guess `start` (a nearby point's local
-/// coordinates), for one point.
-std::optional<glm::dvec3> invert_trilinear_map(const CellCorners& corners, const glm::dvec3& p,
-                                               const glm::dvec3& start = glm::dvec3(0.5));
-
 /// The physical-space gradient of the field interpolated trilinearly in the
 /// cell's local coordinates: J⁻ᵀ ∇_local f, at `local`. Zero where the
 /// Jacobian is singular.

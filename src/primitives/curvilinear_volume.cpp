@@ -63,6 +63,9 @@ double half_mean_edge(const CurvilinearGrid& grid, const std::array<std::size_t,
     return 0.5 * sum / 12.0;
 }
 
+// Where per-field tables keep a field: 0 the opacity field, 1 the colour field.
+std::size_t field_slot(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
+
 }  // namespace
 
 // A ray through a cell's edge or vertex may touch it over no length: such a
@@ -215,7 +218,7 @@ void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t ce
         const CornerTriangle& c = triangles[t];
         const auto a = static_cast<std::size_t>(c[0]), b = static_cast<std::size_t>(c[1]), d = static_cast<std::size_t>(c[2]);
         const auto hit = intersect_projected(frame, projected[a], projected[b], projected[d]);
-        if (hit) hits.push_back({hit->t, static_cast<int>(t), {corners[a], corners[b], corners[d]}});
+        if (hit) hits.push_back({hit->t, static_cast<int>(t)});
     }
     if (hits.size() > 1)
         std::sort(hits.begin(), hits.end(), [](const CellHit& x, const CellHit& y) { return x.t < y.t; });
@@ -356,7 +359,7 @@ struct CurvilinearVolume::SampledCell {
     std::uint32_t cell = 0;
     CellCorners corners{};
     TrilinearMap map;
-    std::array<CornerValues, 2> values{};  // by FieldRole: opacity, colour
+    std::array<CornerValues, 2> values{};  // by field_slot: opacity, colour
     bool has_inverted = false;
     glm::dvec3 inverted_point{0.0};
     glm::dvec3 inverted_local{0.0};
@@ -412,7 +415,7 @@ void CurvilinearVolume::carry_hint(VolumeRayState& state, std::uint32_t cell) co
 
 const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, FieldRole role) const {
     const NamedField& field = role == FieldRole::color ? *color_field_ : *field_;
-    LazyFit& lazy = fits_[role == FieldRole::color ? 1 : 0][cell];
+    LazyFit& lazy = fits_[field_slot(role)][cell];
     std::call_once(lazy.once, [&] {
         const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
         lazy.fit = PhysicalTrilinear::fit(corners_of(*grid_, nodes), values_of(field, nodes));
@@ -430,7 +433,7 @@ double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, Fi
         method = Interpolation::isoparametric;  // singular or ill-conditioned: the documented fallback
     }
     SampledCell& sampled = sampled_cell(cell);
-    const CornerValues& values = sampled.values[role == FieldRole::color ? 1 : 0];
+    const CornerValues& values = sampled.values[field_slot(role)];
     if (method == Interpolation::isoparametric) {
         InversionHint fresh;
         if (state) carry_hint(*state, cell);

@@ -83,8 +83,7 @@ protected:
 private:
     struct CellHit {
         double t;
-        int triangle;                       // 0..11 in the cell, two per face
-        std::array<std::size_t, 3> nodes;   // sorted: the same triangle in both cells of a face
+        int triangle;  // 0..11 in the cell, two per face
     };
     struct BoundaryFace {
         std::uint32_t cell;

@@ -102,15 +102,6 @@ TEST(TrilinearMap, ACollapsedCellIsRefusedNotGuessed) {
     const TrilinearMap map(c);
     InversionHint hint;
     EXPECT_FALSE(map.invert(glm::dvec3(0.5, 0.5, 0.0), hint).has_value());
-    EXPECT_FALSE(invert_trilinear_map(c, glm::dvec3(0.5, 0.5, 0.0)).has_value());
-}
-
-TEST(TrilinearMap, InvertTrilinearMapAgreesWithTheClass) {
-    const CellCorners c = warped_cube(5, 0.15);
-    const glm::dvec3 u(0.7, 0.25, 0.4);
-    const auto local = invert_trilinear_map(c, trilinear_map(c, u));
-    ASSERT_TRUE(local.has_value());
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR((*local)[a], u[a], 1e-9);
 }
 
 TEST(IsoparametricGradient, IsExactForALinearFieldOnAParallelepiped) {
