@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "core/exact_predicates.h"
 #include "grid/hex_cell.h"
@@ -96,6 +98,16 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
     for (std::size_t c = 0; c < 8; ++c)
         corner_offset_[c] = (c & 1) * node_stride_[0] + ((c >> 1) & 1) * node_stride_[1] + ((c >> 2) & 1) * node_stride_[2];
     const std::size_t cells = grid_->cell_count();
+    // Cell ids and first nodes are 32-bit (and ~0u means "no cell"): a grid
+    // past that is refused by name rather than wrapped around.
+    if (grid_->points().size() >= std::numeric_limits<std::uint32_t>::max())
+        throw std::length_error("a curvilinear volume holds at most 4294967294 nodes; this grid has " +
+                                std::to_string(grid_->points().size()));
+    first_node_.resize(cells);
+    for (std::uint32_t c = 0; c < cells; ++c) {
+        const CellIndex ci = cell_index(c);
+        first_node_[c] = static_cast<std::uint32_t>(grid_->node_index(ci.i, ci.j, ci.k));
+    }
     usable_.assign(cells, 0);
     zero_area_.assign(cells, 0);
     cell_size_.assign(cells, 0.0f);
@@ -127,7 +139,8 @@ bool CurvilinearVolume::node_usable(std::size_t node) const {
 }
 
 std::size_t CurvilinearVolume::table_bytes_per_cell() {
-    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + 2 * sizeof(float) + 2 * sizeof(LazyFit) +
+    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + 2 * sizeof(float) + sizeof(std::uint32_t) +
+           2 * sizeof(LazyFit) +
            2 * sizeof(BoundaryFace);
 }
 
@@ -139,6 +152,13 @@ CellIndex CurvilinearVolume::cell_index(std::uint32_t cell) const {
     const GridDims d = grid_->dims();
     const std::size_t cx = cells_along(d.nx), cy = cells_along(d.ny);
     return {cell % cx, (cell / cx) % cy, cell / (cx * cy)};
+}
+
+std::array<std::size_t, 8> CurvilinearVolume::corner_nodes(std::uint32_t cell) const {
+    std::array<std::size_t, 8> nodes;
+    const std::size_t first = first_node(cell);
+    for (std::size_t c = 0; c < 8; ++c) nodes[c] = first + corner_offset_[c];
+    return nodes;
 }
 
 std::uint32_t CurvilinearVolume::cell_id(const CellIndex& c) const {
@@ -199,7 +219,7 @@ std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
 void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
                                  int only_face) const {
     hits.clear();
-    const auto corners = cell_corner_nodes(*grid_, cell_index(cell));
+    const auto corners = corner_nodes(cell);
     // Each corner projected once for the cell's triangles; a corner's
     // projection depends only on the corner, so neighbours agree bit for bit,
     // and each triangle's corners come in ascending node order in both cells
@@ -248,8 +268,7 @@ void CurvilinearVolume::intersect_cells(const Ray& ray, std::span<const ElementI
 }
 
 CurvilinearVolume::WalkedCell CurvilinearVolume::walked_cell(const RayTriangleFrame& frame, std::uint32_t cell) const {
-    const CellIndex c = cell_index(cell);
-    WalkedCell walked{cell, grid_->node_index(c.i, c.j, c.k), {}};
+    WalkedCell walked{cell, first_node(cell), {}};
     for (std::size_t k = 0; k < 8; ++k)
         walked.corners[k] = project_vertex(frame, grid_->point(walked.first_node + corner_offset_[k]));
     return walked;
@@ -379,7 +398,7 @@ struct CurvilinearVolume::SampledCell {
 CurvilinearVolume::SampledCell& CurvilinearVolume::sampled_cell(std::uint32_t cell) const {
     thread_local SampledCell last;
     if (last.volume == serial_ && last.cell == cell) return last;
-    const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
+    const auto nodes = corner_nodes(cell);
     last.volume = serial_;
     last.cell = cell;
     last.corners = corners_of(*grid_, nodes);
@@ -417,7 +436,7 @@ const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, Fi
     const NamedField& field = role == FieldRole::color ? *color_field_ : *field_;
     LazyFit& lazy = fits_[field_slot(role)][cell];
     std::call_once(lazy.once, [&] {
-        const auto nodes = cell_corner_nodes(*grid_, cell_index(cell));
+        const auto nodes = corner_nodes(cell);
         lazy.fit = PhysicalTrilinear::fit(corners_of(*grid_, nodes), values_of(field, nodes));
         ++counters_.trilinear_fits;
         if (!lazy.fit) ++counters_.singular_fits;

@@ -68,7 +68,7 @@ public:
     /// field and colour field values are finite: the cells that are drawn.
     std::size_t usable_cell_count() const;
     /// The bytes of per-cell tables a volume holds (validity, open faces,
-    /// zero-area triangles, cell steps and sizes, both lazy trilinear fits, and two boundary
+    /// zero-area triangles, cell steps, sizes and first nodes, both lazy trilinear fits, and two boundary
     /// faces a cell, more than any grid without many holes has), for
     /// estimating memory before a grid is loaded.
     static std::size_t table_bytes_per_cell();
@@ -102,6 +102,11 @@ private:
     };
 
     CellIndex cell_index(std::uint32_t cell) const;
+    /// Corner 0's node; corner c's is that plus corner_offset_[c]. A table,
+    /// since the division cell_index needs costs more than the rest of a
+    /// sample's gather.
+    std::size_t first_node(std::uint32_t cell) const { return first_node_[cell]; }
+    std::array<std::size_t, 8> corner_nodes(std::uint32_t cell) const;
     std::uint32_t cell_id(const CellIndex& c) const;
     std::optional<std::uint32_t> neighbour(std::uint32_t cell, int face) const;
     bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
@@ -144,6 +149,7 @@ private:
     std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
     std::vector<float> cell_step_;              // per cell; empty when `step` was given
     std::vector<float> cell_size_;              // per cell: cell_size, the scale of Newton's tolerance
+    std::vector<std::uint32_t> first_node_;     // per cell: corner 0's node
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
     mutable InterpolationCounters counters_;
     // Physical trilinear fits, made on first use (per field: opacity, colour).
