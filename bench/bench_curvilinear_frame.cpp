@@ -60,14 +60,17 @@ bool data_present(benchmark::State& state) {
     return false;
 }
 
+// `adaptive`: the scene's default image-space refinement; false traces every pixel.
 hexray::Scene bluntfin_scene(const std::string& strategy, const std::string& interpolation,
-                             std::optional<double> step = std::nullopt, int samples_per_pixel = 1) {
+                             std::optional<double> step = std::nullopt, int samples_per_pixel = 1,
+                             bool adaptive = true) {
     std::vector<hexray::SceneOverride> set{
         {"object.0.grid", kGrid.string()}, {"object.0.solution", kSolution.string()},
         {"object.0.strategy", strategy},   {"object.0.interpolation", interpolation},
         {"image.legend", "false"},         {"image.width", "512"},
         {"image.height", "512"},
     };
+    if (!adaptive) set.push_back({"render.adaptive_tolerance", "0"});
     if (step) {
         char text[64];
         std::snprintf(text, sizeof text, "%.17g", *step);
@@ -104,7 +107,7 @@ const Reference& reference() {
                 std::count_if(steps.begin(), steps.end(), [&](double s) { return s < r.step; });
             r.coarser_cells_pct = 100.0 * static_cast<double>(coarser) / static_cast<double>(steps.size());
         }
-        hexray::Scene scene = bluntfin_scene("walk", "isoparametric", r.step, 4);
+        hexray::Scene scene = bluntfin_scene("walk", "isoparametric", r.step, 4, false);
         r.image = hexray::render_frame(scene, &r.stats);
         double sum = 0.0;
         const float* p = r.image.data();
@@ -143,15 +146,17 @@ void BM_BluntFinReference(benchmark::State& state) {
 BENCHMARK(BM_BluntFinReference)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Arguments: strategy (0 scanline = (a), 1 walk = (b)), interpolation (0
-// nearest, 1 inverse_distance, 2 trilinear, 3 isoparametric). Every setting
-// but these two is the scene's default (per-cell step, 1 sample per pixel).
+// nearest, 1 inverse_distance, 2 trilinear, 3 isoparametric), adaptive (1:
+// the default image-space refinement, 0: every pixel traced). Every other
+// setting is the scene's default (per-cell step, 1 sample per pixel).
 void BM_BluntFin(benchmark::State& state) {
     if (!data_present(state)) return;
     const std::string strategy = kStrategies[state.range(0)];
     const std::string interpolation = kInterpolations[state.range(1)];
-    state.SetLabel(strategy + "/" + interpolation);
+    const bool adaptive = state.range(2) != 0;
+    state.SetLabel(strategy + "/" + interpolation + (adaptive ? "/adaptive" : "/every_pixel"));
     const Reference& ref = reference();  // outside the timing
-    hexray::Scene scene = bluntfin_scene(strategy, interpolation);
+    hexray::Scene scene = bluntfin_scene(strategy, interpolation, std::nullopt, 1, adaptive);
     hexray::FrameStats stats;
     hexray::Image image;
     double render_ms = 0.0, prepare_ms = 0.0;
@@ -168,10 +173,11 @@ void BM_BluntFin(benchmark::State& state) {
     state.counters["rmse_pct"] = 100.0 * e;
     state.counters["rmse_rel_pct"] = ref.rms > 0.0 ? 100.0 * e / ref.rms : 0.0;
     state.counters["element_tests"] = static_cast<double>(stats.element_tests);
+    state.counters["pixels_traced"] = static_cast<double>(stats.pixels_traced);
 }
 BENCHMARK(BM_BluntFin)
-    ->ArgNames({"strategy", "interpolation"})
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}})
+    ->ArgNames({"strategy", "interpolation", "adaptive"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}, {1, 0}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 

@@ -78,6 +78,7 @@ void print_stats(const RenderOptions& options, const Scene& scene, const std::fi
     json.add("samples_per_pixel", scene.image.samples_per_pixel);
     json.add("threads", static_cast<long long>(options.threads.value_or(tbb::info::default_concurrency())));
     json.add("objects", static_cast<long long>(scene.objects.size()));
+    json.add("pixels_traced", static_cast<long long>(frame.pixels_traced));
     json.add("rays", static_cast<long long>(frame.rays));
     json.add("element_tests", static_cast<long long>(frame.element_tests));
     json.add("nonfinite_samples", static_cast<long long>(frame.nonfinite_samples));

@@ -60,13 +60,16 @@ CameraSettings read_camera(const TomlTable& t) {
 }
 
 RenderSettings read_render_settings(const TomlTable& t) {
-    t.allow_only({"opacity_threshold", "step"});
+    t.allow_only({"opacity_threshold", "step", "adaptive_tolerance"});
     RenderSettings r;
     r.opacity_threshold = t.number("opacity_threshold", r.opacity_threshold);
     if (!(r.opacity_threshold > 0.0 && r.opacity_threshold <= 1.0))
         t.fail("opacity_threshold", "is " + std::to_string(r.opacity_threshold), "a number in (0, 1]");
     r.step = t.number("step", r.step);
     if (t.has("step") && !(r.step > 0.0)) t.fail("step", "is not positive", "a positive length");
+    r.adaptive_tolerance = t.number("adaptive_tolerance", r.adaptive_tolerance);
+    if (!(r.adaptive_tolerance >= 0.0 && r.adaptive_tolerance <= 1.0))
+        t.fail("adaptive_tolerance", "is " + std::to_string(r.adaptive_tolerance), "a number in [0, 1] (0: every pixel traced)");
     return r;
 }
 

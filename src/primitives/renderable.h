@@ -83,6 +83,11 @@ public:
     /// The largest sample spacing (world units) this object wants; the frame
     /// samples every volume at the smallest request. Surfaces want none (0).
     virtual double preferred_step() const { return 0.0; }
+    /// True where the object's image may hold features thinner than the
+    /// pixels adaptive refinement traces (scanline/adaptive_refinement.h):
+    /// a surface's edges, an isosurface's silhouette. Wherever such an
+    /// object's footprint reaches, every pixel is traced.
+    virtual bool has_sharp_features() const { return true; }
 };
 
 }  // namespace hexray

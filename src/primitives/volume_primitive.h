@@ -21,6 +21,8 @@ public:
                 VolumeRayState& state, SampleMix& mix) const override;
 
     const VolumeStyle& style() const { return style_; }
+    /// A volume without isosurfaces blends smoothly across the image.
+    bool has_sharp_features() const override { return !style_.isosurfaces.empty(); }
 
 protected:
     /// `gradient_step`: the world distance for central differences.

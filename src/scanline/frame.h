@@ -14,6 +14,7 @@ namespace hexray {
 struct FrameStats {
     double prepare_ms = 0.0;     // projecting and filing the elements
     double render_ms = 0.0;      // the scanline loop
+    std::uint64_t pixels_traced = 0;  // the rest interpolated (RenderSettings::adaptive_tolerance)
     std::uint64_t rays = 0;
     std::uint64_t element_tests = 0;  // ray–element intersection tests
     // Samples whose colour or alpha came out NaN or infinite (a bug or data

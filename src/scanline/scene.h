@@ -22,6 +22,10 @@ struct ImageSettings {
 struct RenderSettings {
     double opacity_threshold = 0.99;  // a ray stops once its pixel is this opaque
     double step = 0.0;                // volume sample spacing; 0: the smallest any volume asks for
+    // Image-space adaptive refinement (scanline/adaptive_refinement.h): the
+    // largest difference in any channel for a block to be interpolated; 0
+    // traces every pixel. About 1.3 levels of an 8-bit image by default.
+    double adaptive_tolerance = 0.005;
 };
 
 /// Everything a frame needs, as a scene file describes it.

@@ -291,13 +291,18 @@ TEST(CommandLine, StatsPrintsOneJsonObjectAsTheLastLine) {
     EXPECT_EQ(json.back(), '}');
     EXPECT_EQ(std::count(json.begin(), json.end(), '{'), 1) << "one flat object";
     const auto fields = json_fields(json);
-    for (const char* key : {"load_ms", "prepare_ms", "render_ms", "total_ms", "rays", "width", "height"}) {
+    for (const char* key :
+         {"load_ms", "prepare_ms", "render_ms", "total_ms", "rays", "pixels_traced", "width", "height"}) {
         ASSERT_TRUE(fields.count(key)) << key << " missing from " << json;
         EXPECT_GE(std::stod(fields.at(key)), 0.0) << key;
     }
     EXPECT_EQ(fields.at("width"), "16");
     EXPECT_EQ(fields.at("height"), "12");
-    EXPECT_EQ(fields.at("rays"), std::to_string(16 * 12 * 3)) << "width · height · samples_per_pixel";
+    // Adaptive refinement (on by default) interpolates some pixels.
+    const int traced = std::stoi(fields.at("pixels_traced"));
+    EXPECT_GT(traced, 0);
+    EXPECT_LE(traced, 16 * 12);
+    EXPECT_EQ(fields.at("rays"), std::to_string(traced * 3)) << "pixels traced · samples_per_pixel";
     if (fields.count("samples_per_pixel")) {
         EXPECT_EQ(fields.at("samples_per_pixel"), "3");
     }

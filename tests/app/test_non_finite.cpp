@@ -50,6 +50,7 @@ Scene cube_with_corner_value(float value, std::size_t* usable_cells) {
     *usable_cells = volume->usable_cell_count();
     Scene s;
     s.image.width = s.image.height = 4;
+    s.render.adaptive_tolerance = 0.0;  // every pixel traced: each ray's samples are counted
     s.camera.projection = Projection::orthographic;
     s.camera.eye = {0.5, 0.5, 5.0};
     s.camera.look_at = {0.5, 0.5, 0.0};
@@ -94,6 +95,7 @@ TEST(NonFinite, TheFrameReplacesNonFiniteSamplesAndCountsThem) {
     Scene s;
     s.image.width = 5;
     s.image.height = 3;
+    s.render.adaptive_tolerance = 0.0;  // every pixel traced: each ray's samples are counted
     s.image.samples_per_pixel = 2;
     s.image.background = {0.25, 0.5, 0.75};
     s.objects.push_back(std::make_unique<PoisonedSurface>());

@@ -55,6 +55,7 @@ TEST(CurvilinearHard, CollapsedAndInvertedCellsNeverCrash) {
     for (CellStrategy strategy : {CellStrategy::scanline, CellStrategy::walk}) {
         Scene s;
         s.image.width = s.image.height = 16;
+        s.render.adaptive_tolerance = 0.0;  // every pixel traced: each ray is checked
         s.camera.eye = {1.8, 1.4, 2.2};
         s.camera.look_at = {0.5, 0.5, 0.5};
         s.objects.push_back(std::make_unique<CurvilinearVolume>(bent, settings(strategy), constant_style(0.5)));

@@ -605,6 +605,15 @@ TEST(SceneFileErrors, OpacityThresholdAboveOne) {
     EXPECT_THAT(c.message, HasSubstr("(0, 1]"));
 }
 
+TEST(SceneFileErrors, AdaptiveToleranceOutsideZeroToOne) {
+    for (const char* value : {"-0.01", "1.5"}) {
+        const std::string text = std::string("[render]\nadaptive_tolerance = ") + value + "\n";
+        const Case c = scene_case(text);
+        EXPECT_THAT(c.message, StartsWith(at(c.file, text, "adaptive_tolerance"))) << value;
+        EXPECT_THAT(c.message, HasSubstr("[0, 1]")) << value;
+    }
+}
+
 TEST(SceneFileErrors, OpacityThresholdZero) {
     const std::string text = "[render]\nopacity_threshold = 0.0\n";
     const Case c = scene_case(text);
@@ -708,6 +717,7 @@ TEST(SceneFile, EmptySceneHasTheDocumentedDefaults) {
     EXPECT_EQ(scene.camera.fov_degrees, 30.0);
     EXPECT_EQ(scene.camera.view_height, 10.0);
     EXPECT_EQ(scene.render.opacity_threshold, 0.99);
+    EXPECT_EQ(scene.render.adaptive_tolerance, 0.005);
     EXPECT_TRUE(scene.objects.empty());
 }
 
@@ -769,7 +779,8 @@ TEST(SceneFile, EveryDocumentedKeyIsRead) {
         "view_height = 12.5\n"
         "\n"
         "[render]\n"
-        "opacity_threshold = 0.5\n";
+        "opacity_threshold = 0.5\n"
+        "adaptive_tolerance = 0\n";
     const Scene scene = read_scene(write_file(fresh_test_dir() / "s.toml", text));
     EXPECT_EQ(scene.image.width, 320);
     EXPECT_EQ(scene.image.height, 200);
@@ -782,6 +793,7 @@ TEST(SceneFile, EveryDocumentedKeyIsRead) {
     EXPECT_EQ(scene.camera.fov_degrees, 45.0);
     EXPECT_EQ(scene.camera.view_height, 12.5);
     EXPECT_EQ(scene.render.opacity_threshold, 0.5);
+    EXPECT_EQ(scene.render.adaptive_tolerance, 0.0);
 }
 
 TEST(SceneFile, ImageWithoutCameraKeepsCameraDefaults) {

@@ -46,6 +46,7 @@ TEST(CurvilinearVolume, BothStrategiesGiveTheSameImage) {
         Scene s;
         s.image.width = 40;
         s.image.height = 30;
+        s.render.adaptive_tolerance = 0.0;  // every pixel traced: both strategies compared ray by ray
         s.camera.eye = {2.2, 1.6, 2.9};
         s.camera.look_at = {0.5, 0.5, 0.5};
         VolumeStyle style;
@@ -62,6 +63,39 @@ TEST(CurvilinearVolume, BothStrategiesGiveTheSameImage) {
             for (int c = 0; c < 4; ++c) ASSERT_NEAR(images[0].at(x, y)[c], images[1].at(x, y)[c], 1e-12) << x << "," << y;
         }
     EXPECT_GT(coverage, 100.0);
+}
+
+TEST(CurvilinearVolume, AdaptiveRefinementStaysCloseToEveryPixelTraced) {
+    // A smooth field without isosurfaces: by default most pixels are
+    // interpolated, and the frame stays within a fraction of a percent of
+    // the one that traces them all.
+    Image images[2];
+    FrameStats stats[2];
+    for (int adaptive : {0, 1}) {
+        Scene s;
+        s.image.width = 64;
+        s.image.height = 48;
+        s.camera.eye = {2.2, 1.6, 2.9};
+        s.camera.look_at = {0.5, 0.5, 0.5};
+        if (!adaptive) s.render.adaptive_tolerance = 0.0;
+        VolumeStyle style;
+        style.transfer = TransferFunction::paper(0.25, 0.7, 0.5);
+        s.objects.push_back(
+            std::make_unique<CurvilinearVolume>(warped_box(6, 0.35, linear), settings(CellStrategy::walk), style));
+        images[adaptive] = render_frame(s, &stats[adaptive]);
+    }
+    double squared = 0.0, coverage = 0.0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 4; ++c) {
+                const double d = images[1].at(x, y)[c] - images[0].at(x, y)[c];
+                squared += d * d;
+                coverage += c == 3 ? images[0].at(x, y).w : 0.0;
+            }
+    EXPECT_GT(coverage, 300.0) << "the box fills much of the view";
+    EXPECT_LT(std::sqrt(squared / (64.0 * 48.0 * 4.0)), 0.005) << "RMSE, of full scale";
+    EXPECT_EQ(stats[0].pixels_traced, 64u * 48u);
+    EXPECT_LT(stats[1].pixels_traced, 64u * 48u * 3u / 4u);
 }
 
 TEST(CurvilinearVolume, LinearFieldsAreReproducedInWarpedCells) {

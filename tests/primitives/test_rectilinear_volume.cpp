@@ -41,6 +41,7 @@ RectilinearVolumeSettings settings(double step = 0.0) {
 Scene looking_down(int size = 8) {
     Scene s;
     s.image.width = s.image.height = size;
+    s.render.adaptive_tolerance = 0.0;  // every pixel traced: the tests check each ray
     s.camera.projection = Projection::orthographic;
     s.camera.eye = {0.5, 0.5, 10.0};
     s.camera.look_at = {0.5, 0.5, 0.0};
@@ -256,6 +257,7 @@ TEST(RectilinearVolumeScene, EmptySpaceSkippingChangesNothing) {
     for (bool skip : {false, true}) {
         Scene s;
         s.image.width = s.image.height = 24;
+        s.render.adaptive_tolerance = 0.0;  // every pixel traced: compared ray by ray
         s.camera.eye = {2.0, 1.5, 3.0};
         RectilinearVolumeSettings set = settings();
         set.skip_empty_space = skip;
@@ -312,6 +314,7 @@ TEST(RectilinearVolume, ColorFieldSetsColourWhileFieldSetsOpacity) {
     Scene scene;
     scene.image.width = 10;
     scene.image.height = 2;
+    scene.render.adaptive_tolerance = 0.0;  // every pixel traced
     scene.camera.projection = Projection::orthographic;
     scene.camera.eye = {0.5, 0.5, 5.0};
     scene.camera.look_at = {0.5, 0.5, 0.0};

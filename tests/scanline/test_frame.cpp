@@ -198,12 +198,35 @@ TEST(Frame, StatsCountRaysAndOnlyTheCandidateTests) {
     small.positions = {{0, 0, 0}, {3, 0, 0}, {0, 3, 0}};
     small.triangles = {{0, 1, 2}};
     s.objects.push_back(std::make_unique<TriangleMesh>(small, Transform(), glm::dvec3(1.0)));
+    s.render.adaptive_tolerance = 0.0;  // every pixel traced
     FrameStats stats;
     render_frame(s, &stats);
     EXPECT_EQ(stats.rays, 3600u);
+    EXPECT_EQ(stats.pixels_traced, 3600u);
     // The footprint spans x, y in [30, 33] plus the margin: 5 × 5 pixels at most.
     EXPECT_GE(stats.element_tests, 9u);
     EXPECT_LE(stats.element_tests, 25u);
+}
+
+TEST(Frame, AdaptiveRefinementTracesEverySurfacePixelAndInterpolatesTheRest) {
+    Scene s = mixed_scene(1);
+    const Image exact = [&] {
+        Scene every_pixel = mixed_scene(1);
+        every_pixel.render.adaptive_tolerance = 0.0;
+        return render_frame(every_pixel);
+    }();
+    FrameStats stats;
+    const Image adaptive = render_frame(s, &stats);
+    EXPECT_TRUE(identical(exact, adaptive)) << "meshes have sharp features: every pixel they reach is traced";
+
+    // An empty scene is all background: a block's corners and centre are
+    // all the frame traces.
+    Scene empty = scene_looking_down_z(Projection::perspective, 33, 17);
+    FrameStats empty_stats;
+    const Image background = render_frame(empty, &empty_stats);
+    EXPECT_LT(empty_stats.pixels_traced, 33u * 17u / 4u);
+    for (int y = 0; y < 17; ++y)
+        for (int x = 0; x < 33; ++x) EXPECT_EQ(background.at(x, y), glm::vec4(0.0f)) << x << ", " << y;
 }
 
 TEST(Frame, ProgressReachesEveryRow) {

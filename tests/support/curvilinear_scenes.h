@@ -58,6 +58,7 @@ inline Scene orthographic_down_z(int size, double view = 0.9) {
     s.camera.look_at = {0.5, 0.5, 0.0};
     s.camera.view_height = view;
     s.render.opacity_threshold = 1.0;
+    s.render.adaptive_tolerance = 0.0;  // every pixel traced: the tests check each ray
     return s;
 }
 
