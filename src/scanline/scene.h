@@ -24,8 +24,8 @@ struct RenderSettings {
     double step = 0.0;                // volume sample spacing; 0: the smallest any volume asks for
     // Image-space adaptive refinement (scanline/adaptive_refinement.h): the
     // largest difference in any channel for a block to be interpolated; 0
-    // traces every pixel. About 1.3 levels of an 8-bit image by default.
-    double adaptive_tolerance = 0.005;
+    // traces every pixel. About 2.5 levels of an 8-bit image by default.
+    double adaptive_tolerance = 0.01;
 };
 
 /// Everything a frame needs, as a scene file describes it.

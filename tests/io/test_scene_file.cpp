@@ -717,7 +717,7 @@ TEST(SceneFile, EmptySceneHasTheDocumentedDefaults) {
     EXPECT_EQ(scene.camera.fov_degrees, 30.0);
     EXPECT_EQ(scene.camera.view_height, 10.0);
     EXPECT_EQ(scene.render.opacity_threshold, 0.99);
-    EXPECT_EQ(scene.render.adaptive_tolerance, 0.005);
+    EXPECT_EQ(scene.render.adaptive_tolerance, 0.01);
     EXPECT_TRUE(scene.objects.empty());
 }
 
