@@ -1,7 +1,9 @@
 #pragma once
 // One frame: prepare every renderable for the camera, then run the scanlines
-// in bands on oneTBB's threads. Bands have a fixed height and every pixel is
-// computed on its own, so the image is bit-identical for any thread count.
+// in bands on oneTBB's threads. Bands have a fixed height, every traced pixel
+// is computed on its own, and an interpolated one only from its own band's
+// traced pixels (scanline/adaptive_refinement.h), so the image is
+// bit-identical for any thread count.
 
 #include <cstdint>
 #include <functional>

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <numbers>
 
+#include <tbb/global_control.h>
+
 #include "primitives/curvilinear_volume.h"
 #include "support/curvilinear_scenes.h"
 #include "scanline/frame.h"
@@ -96,6 +98,32 @@ TEST(CurvilinearVolume, AdaptiveRefinementStaysCloseToEveryPixelTraced) {
     EXPECT_LT(std::sqrt(squared / (64.0 * 48.0 * 4.0)), 0.005) << "RMSE, of full scale";
     EXPECT_EQ(stats[0].pixels_traced, 64u * 48u);
     EXPECT_LT(stats[1].pixels_traced, 64u * 48u * 3u / 4u);
+}
+
+TEST(CurvilinearVolume, AdaptiveFrameIsBitIdenticalForAnyThreadCount) {
+    Scene s;
+    s.image.width = 61;  // neither a multiple of the block nor of the band
+    s.image.height = 45;
+    s.camera.eye = {2.2, 1.6, 2.9};
+    s.camera.look_at = {0.5, 0.5, 0.5};
+    VolumeStyle style;
+    style.transfer = TransferFunction::paper(0.25, 0.7, 0.5);
+    s.objects.push_back(
+        std::make_unique<CurvilinearVolume>(warped_box(6, 0.35, linear), settings(CellStrategy::walk), style));
+    ASSERT_GT(s.render.adaptive_tolerance, 0.0) << "the default refines adaptively";
+    Image one;
+    FrameStats one_stats;
+    {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+        one = render_frame(s, &one_stats);
+    }
+    for (std::size_t threads : {2u, 5u}) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+        FrameStats stats;
+        const Image many = render_frame(s, &stats);
+        EXPECT_EQ(std::memcmp(one.data(), many.data(), sizeof(float) * 4 * 61 * 45), 0) << threads << " threads";
+        EXPECT_EQ(stats.pixels_traced, one_stats.pixels_traced);
+    }
 }
 
 TEST(CurvilinearVolume, LinearFieldsAreReproducedInWarpedCells) {
