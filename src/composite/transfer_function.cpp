@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hexray {
@@ -102,6 +103,24 @@ double TransferFunction::opacity_for_length(double value, double length) const {
     if (a <= 0.0 || length <= 0.0) return 0.0;
     if (a >= 1.0) return 1.0;
     return 1.0 - std::pow(1.0 - a, length / opacity_unit_);
+}
+
+double TransferFunction::steepest_change() const {
+    const double domain = domain_max_ - domain_min_;
+    double steepest = 0.0;
+    const auto change = [&](double dv, double d) {
+        d = std::abs(d);
+        if (d == 0.0) return;
+        steepest = std::max(steepest, dv > 0.0 ? d * domain / dv : std::numeric_limits<double>::infinity());
+    };
+    for (std::size_t i = 1; i < opacity_points_.size(); ++i)
+        change(opacity_points_[i].value - opacity_points_[i - 1].value,
+               opacity_points_[i].opacity - opacity_points_[i - 1].opacity);
+    for (std::size_t i = 1; i < color_points_.size(); ++i) {
+        const glm::dvec3 d = color_points_[i].color - color_points_[i - 1].color;
+        change(color_points_[i].value - color_points_[i - 1].value, std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}));
+    }
+    return steepest;
 }
 
 double TransferFunction::max_opacity(double lo, double hi) const {

@@ -44,6 +44,12 @@ public:
     /// invisible (empty-space skipping).
     double max_opacity(double lo, double hi) const;
 
+    /// The steepest change, between consecutive control points, of the
+    /// opacity or of any colour channel, per unit of the domain scaled to
+    /// [0, 1]: about 1 for a map that sweeps its range once over the domain,
+    /// infinite for a step. A steep map draws thin bands in the image.
+    double steepest_change() const;
+
     double opacity_unit() const { return opacity_unit_; }
     double domain_min() const { return domain_min_; }
     double domain_max() const { return domain_max_; }

@@ -21,8 +21,13 @@ public:
                 VolumeRayState& state, SampleMix& mix) const override;
 
     const VolumeStyle& style() const { return style_; }
-    /// A volume without isosurfaces blends smoothly across the image.
-    bool has_sharp_features() const override { return !style_.isosurfaces.empty(); }
+    /// Isosurfaces and steep transfer functions (a full sweep of opacity or
+    /// colour within kSmoothTransferChange⁻¹ of the domain, as M's narrow
+    /// shells) draw thin features; otherwise a volume blends smoothly.
+    bool has_sharp_features() const override {
+        return !style_.isosurfaces.empty() || style_.transfer.steepest_change() > kSmoothTransferChange;
+    }
+    static constexpr double kSmoothTransferChange = 8.0;
 
 protected:
     /// `gradient_step`: the world distance for central differences.

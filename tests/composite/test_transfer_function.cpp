@@ -103,6 +103,22 @@ TEST(TransferFunction, LinearBetweenControlPoints) {
     EXPECT_NEAR(tf.color(2.0).z, 0.5, kRounding);
 }
 
+TEST(TransferFunction, SteepestChangeIsPerUnitOfTheDomain) {
+    // The paper preset sweeps each colour channel fully over half the domain.
+    EXPECT_DOUBLE_EQ(TransferFunction::paper(0.0, 10.0).steepest_change(), 2.0);
+    EXPECT_DOUBLE_EQ(TransferFunction::paper(-3.0, 500.0).steepest_change(), 2.0) << "independent of units";
+    const TransferFunction flat({{0.0, glm::dvec3(0.3)}, {1.0, glm::dvec3(0.3)}}, {{0.0, 0.5}, {1.0, 0.5}});
+    EXPECT_EQ(flat.steepest_change(), 0.0);
+    // Opacity 0 to 0.8 over a tenth of [0, 2].
+    const TransferFunction ramp({{0.0, glm::dvec3(1.0)}}, {{0.0, 0.0}, {1.0, 0.0}, {1.2, 0.8}, {2.0, 0.8}});
+    EXPECT_NEAR(ramp.steepest_change(), 0.8 * 2.0 / 0.2, 1e-12);
+    const TransferFunction step({{0.0, glm::dvec3(0.0)}, {1.0, glm::dvec3(0.0)}, {1.0, glm::dvec3(1.0)}}, {{0.0, 1.0}});
+    EXPECT_TRUE(std::isinf(step.steepest_change()));
+    // M's narrow shells: far steeper than any smooth map.
+    EXPECT_GT(make_shell_transfer({{3.8, 0.2, {0.0, 1.0, 0.0}, 1.0}, {1.0, 0.5, {1.0, 0.0, 0.0}, 0.5}}).steepest_change(),
+              8.0);
+}
+
 TEST(TransferFunction, ControlPointsAreSortedHere) {
     std::vector<ColorPoint> colors(kColors.rbegin(), kColors.rend());
     std::vector<OpacityPoint> opacities = {{4.0, 0.2}, {0.0, 0.0}, {2.0, 0.8}};

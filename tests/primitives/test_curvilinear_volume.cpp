@@ -100,6 +100,22 @@ TEST(CurvilinearVolume, AdaptiveRefinementStaysCloseToEveryPixelTraced) {
     EXPECT_LT(stats[1].pixels_traced, 64u * 48u * 3u / 4u);
 }
 
+TEST(CurvilinearVolume, IsosurfacesAndSteepTransferFunctionsAreSharpFeatures) {
+    const auto grid = warped_box(4, 0.2, linear);
+    const auto sharp = [&](VolumeStyle style) {
+        return CurvilinearVolume(grid, settings(CellStrategy::walk), std::move(style)).has_sharp_features();
+    };
+    VolumeStyle smooth;
+    smooth.transfer = TransferFunction::paper(0.25, 0.7);
+    EXPECT_FALSE(sharp(smooth)) << "interpolated by adaptive refinement";
+    VolumeStyle with_isosurface = smooth;
+    with_isosurface.isosurfaces = {Isosurface{0.5, glm::dvec3(1.0), 0.4}};
+    EXPECT_TRUE(sharp(with_isosurface));
+    VolumeStyle shells;
+    shells.transfer = make_shell_transfer({{0.4, 0.01, {1.0, 0.0, 0.0}, 1.0}, {0.6, 0.01, {0.0, 1.0, 0.0}, 1.0}});
+    EXPECT_TRUE(sharp(shells)) << "narrow shells draw thin rings";
+}
+
 TEST(CurvilinearVolume, AdaptiveFrameIsBitIdenticalForAnyThreadCount) {
     Scene s;
     s.image.width = 61;  // neither a multiple of the block nor of the band
