@@ -35,6 +35,17 @@ int AdaptiveRefinement::last_row(int row_begin, int row_end, int height) {
 
 std::vector<int> AdaptiveRefinement::corner_columns(int width) { return corner_positions(0, width - 1); }
 
+std::vector<int> AdaptiveRefinement::band_edge_columns(int width) {
+    const std::vector<int> corners = corner_columns(width);
+    std::vector<int> columns;
+    for (std::size_t c = 0; c + 1 < corners.size(); ++c) {
+        columns.push_back(corners[c]);
+        if (corners[c + 1] - corners[c] > kFinestTested) columns.push_back((corners[c] + corners[c + 1]) / 2);
+    }
+    columns.push_back(corners.back());
+    return columns;
+}
+
 std::size_t AdaptiveRefinement::index(int column, int row) const {
     return static_cast<std::size_t>(row - row_begin_) * static_cast<std::size_t>(width_) +
            static_cast<std::size_t>(column);

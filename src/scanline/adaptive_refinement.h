@@ -43,9 +43,12 @@ public:
     /// traces: its own and, below it, the next band's first.
     static int last_row(int row_begin, int row_end, int height);
     /// The columns of block corners in an image `width` pixels wide: 0,
-    /// kBlock, 2·kBlock, ... and the last column. Every band row a multiple
-    /// of kBlock past the band's first, and its last row, holds corners there.
+    /// kBlock, 2·kBlock, ... and the last column.
     static std::vector<int> corner_columns(int width);
+    /// The columns at which refinement traces a band's first and last rows
+    /// whatever the image holds: the corners and, where a block is wider
+    /// than kFinestTested, the midpoints between them.
+    static std::vector<int> band_edge_columns(int width);
 
     /// Fills `pixels` (rows row_begin .. last_row, `width` each, row by row)
     /// for the band [row_begin, row_end). A block holding a pixel that

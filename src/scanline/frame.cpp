@@ -25,12 +25,12 @@ double milliseconds_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Adaptive refinement traces, for each band, the block corners on its first
-// and last rows; the last is the next band's first. Traced once for the frame
-// before the bands run, so no ray is traced twice.
+// Adaptive refinement traces, for each band, the block corners and edge
+// midpoints on its first and last rows; the last is the next band's first.
+// Traced once for the frame before the bands run, so no ray is traced twice.
 struct BandEdgeCorners {
     std::vector<int> rows;     // ascending
-    std::vector<int> columns;  // AdaptiveRefinement::corner_columns
+    std::vector<int> columns;  // AdaptiveRefinement::band_edge_columns
     std::vector<glm::vec4> values;  // [row index][column index]
 
     const glm::vec4* find(int column, int row) const {
@@ -169,8 +169,8 @@ private:
     std::uint64_t nonfinite_ = 0;
 };
 
-// The first and last rows of every band, and the corner columns, with room
-// for their values.
+// The first and last rows of every band, and the columns traced there, with
+// room for their values.
 BandEdgeCorners band_edge_corners(const ImageSettings& image, int bands) {
     BandEdgeCorners corners;
     for (int b = 0; b < bands; ++b) {
@@ -181,7 +181,7 @@ BandEdgeCorners band_edge_corners(const ImageSettings& image, int bands) {
     }
     std::sort(corners.rows.begin(), corners.rows.end());
     corners.rows.erase(std::unique(corners.rows.begin(), corners.rows.end()), corners.rows.end());
-    corners.columns = AdaptiveRefinement::corner_columns(image.width);
+    corners.columns = AdaptiveRefinement::band_edge_columns(image.width);
     corners.values.resize(corners.rows.size() * corners.columns.size());
     return corners;
 }

@@ -126,6 +126,21 @@ TEST(AdaptiveRefinement, OddSizesLastBandsAndSingleRowsOrColumnsAreCovered) {
     }
 }
 
+TEST(AdaptiveRefinement, BandEdgesAreTracedAtCornersAndMidpointsOfWideBlocks) {
+    EXPECT_EQ(AdaptiveRefinement::corner_columns(20), (std::vector<int>{0, 8, 16, 19}));
+    EXPECT_EQ(AdaptiveRefinement::band_edge_columns(20), (std::vector<int>{0, 4, 8, 12, 16, 19}));
+    EXPECT_EQ(AdaptiveRefinement::band_edge_columns(23), (std::vector<int>{0, 4, 8, 12, 16, 19, 22}));
+    EXPECT_EQ(AdaptiveRefinement::band_edge_columns(1), (std::vector<int>{0}));
+    // What a band traces on its first row of a plane, where every block is
+    // interpolated: exactly those columns.
+    const int width = 23;
+    const BandRun run = refine(1e-4f, width, 0, 8, 16, plane);
+    std::vector<int> first_row;
+    for (const auto& [x, y] : run.traced)
+        if (y == 0) first_row.push_back(x);
+    EXPECT_EQ(first_row, AdaptiveRefinement::band_edge_columns(width));
+}
+
 TEST(AdaptiveRefinement, TheLastRowIsTheNextBandsFirstWhereThereIsOne) {
     EXPECT_EQ(AdaptiveRefinement::last_row(0, 8, 20), 8);
     EXPECT_EQ(AdaptiveRefinement::last_row(16, 20, 20), 19);
