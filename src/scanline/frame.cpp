@@ -90,7 +90,7 @@ public:
                                  static_cast<std::size_t>(column)];
     }
 
-    /// Traces the block corners of one row into `out`, one per column of `columns`.
+    /// Traces one row at `columns` (a band edge's corners and midpoints) into `out`.
     void trace_corners(int row, const std::vector<int>& columns, glm::vec4* out) {
         if (candidates_.empty()) candidates_.resize(1, std::vector<PixelCandidates>(in_.objects.size()));
         for (std::size_t o = 0; o < in_.objects.size(); ++o) {
