@@ -49,22 +49,50 @@ endif()
 # bit-identically (up to sign) in both triangles: no fused multiply-adds.
 add_compile_options(-ffp-contract=off)
 
-file(GLOB_RECURSE HEXRAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER HEXRAY_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 # For working on one part while another is half-written: a regex of sources to leave out.
 set(HEXRAY_EXCLUDE_SOURCES "" CACHE STRING "Regex of src/ and tests/ files to leave out of the build")
-if(HEXRAY_EXCLUDE_SOURCES)
-  list(FILTER HEXRAY_SOURCES EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
-endif()
-add_library(hexray_lib STATIC ${HEXRAY_SOURCES})
-target_include_directories(hexray_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(hexray_lib PUBLIC
-  HEXRAY_VERSION="${PROJECT_VERSION}"
-  GLM_FORCE_XYZW_ONLY)
-target_link_libraries(hexray_lib
-  PUBLIC glm::glm TBB::tbb
-  PRIVATE hexray_warnings CGAL::CGAL PkgConfig::OIIO tomlplusplus::tomlplusplus
-          CLI11::CLI11 assimp::assimp PkgConfig::PUGIXML ZLIB::ZLIB)
+
+# One static library per layer of ../shared/DESIGN.md, lowest first. A layer
+# sees only its own headers and those of the layers it links (each through a
+# folder holding one link, build/layers/NAME/NAME -> src/NAME), and links only
+# layers below it, PRIVATE: an include of a higher layer does not compile.
+set(HEXRAY_LAYERS core grid composite primitives scanline resample io app)
+set(HEXRAY_LAYER_LIBS_core glm::glm CGAL::CGAL)
+set(HEXRAY_LAYER_LIBS_grid glm::glm CGAL::CGAL TBB::tbb)
+set(HEXRAY_LAYER_LIBS_composite glm::glm)
+set(HEXRAY_LAYER_LIBS_primitives glm::glm TBB::tbb)
+set(HEXRAY_LAYER_LIBS_scanline glm::glm TBB::tbb)
+set(HEXRAY_LAYER_LIBS_resample glm::glm TBB::tbb)
+set(HEXRAY_LAYER_LIBS_io glm::glm PkgConfig::OIIO tomlplusplus::tomlplusplus assimp::assimp PkgConfig::PUGIXML ZLIB::ZLIB)
+set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
+set(below "")
+foreach(layer ${HEXRAY_LAYERS})
+  file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
+  list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+  if(HEXRAY_EXCLUDE_SOURCES)
+    list(FILTER layer_sources EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
+  endif()
+  set(view ${CMAKE_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${view})
+  if(NOT EXISTS ${view}/${layer})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${layer} ${view}/${layer} SYMBOLIC)
+  endif()
+  if(layer_sources)
+    add_library(hexray_${layer} STATIC ${layer_sources})
+    target_include_directories(hexray_${layer} PUBLIC ${view})
+    target_link_libraries(hexray_${layer} PRIVATE hexray_warnings ${HEXRAY_LAYER_LIBS_${layer}} ${below})
+    target_compile_definitions(hexray_${layer} PUBLIC HEXRAY_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
+  else()  # a layer with headers only (or none yet)
+    add_library(hexray_${layer} INTERFACE)
+    target_include_directories(hexray_${layer} INTERFACE ${view})
+    target_compile_definitions(hexray_${layer} INTERFACE HEXRAY_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
+  endif()
+  list(APPEND below hexray_${layer})
+endforeach()
+
+# Everything, for the executable, tests, benchmarks and fuzzers.
+add_library(hexray_lib INTERFACE)
+target_link_libraries(hexray_lib INTERFACE ${below} glm::glm TBB::tbb)
 
 add_executable(hexray src/app/main.cpp)
 target_link_libraries(hexray PRIVATE hexray_lib hexray_warnings CLI11::CLI11)

@@ -23,8 +23,8 @@
 #include "core/light.h"
 #include "core/ray.h"
 #include "grid/hex_interpolation.h"
-#include "scanline/intersection_list.h"
-#include "scanline/scanline_list.h"
+#include "primitives/intersection_list.h"
+#include "primitives/screen_footprint.h"
 
 namespace hexray {
 

@@ -12,6 +12,7 @@
 #include "core/pixel_sampler.h"
 #include "scanline/adaptive_refinement.h"
 #include "scanline/ray_walk.h"
+#include "scanline/scanline_list.h"
 
 namespace hexray {
 namespace {

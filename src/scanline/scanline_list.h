@@ -12,11 +12,10 @@
 #include <span>
 #include <vector>
 
-#include "scanline/screen_footprint.h"
+#include "primitives/intersection_list.h"  // ElementId
+#include "primitives/screen_footprint.h"
 
 namespace hexray {
-
-using ElementId = std::uint32_t;
 
 class ScanlineList {
 public:

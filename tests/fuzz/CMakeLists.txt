@@ -8,7 +8,12 @@ endif()
 # The library is instrumented for coverage and checked by ASan and UBSan; only
 # the harnesses link libFuzzer's main.
 set(HEXRAY_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-target_compile_options(hexray_lib PRIVATE -fsanitize=fuzzer-no-link ${HEXRAY_FUZZ_SANITIZERS})
+foreach(layer ${HEXRAY_LAYERS})
+  get_target_property(type hexray_${layer} TYPE)
+  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_options(hexray_${layer} PRIVATE -fsanitize=fuzzer-no-link ${HEXRAY_FUZZ_SANITIZERS})
+  endif()
+endforeach()
 
 file(GLOB HEXRAY_FUZZ_HARNESSES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 set(HEXRAY_FUZZ_TARGETS "")

@@ -9,6 +9,9 @@
 
 namespace hexray {
 
+/// An element (triangle, cell, boundary face, ...) within its renderable.
+using ElementId = std::uint32_t;
+
 enum class IntersectionKind : std::uint8_t { volume_exit = 0, surface = 1, volume_entry = 2 };
 
 struct Intersection {

@@ -1,4 +1,4 @@
-#include "scanline/intersection_list.h"
+#include "primitives/intersection_list.h"
 
 #include <algorithm>
 #include <tuple>

@@ -1,4 +1,4 @@
-#include "scanline/screen_footprint.h"
+#include "primitives/screen_footprint.h"
 
 #include <algorithm>
 #include <cmath>
