@@ -17,18 +17,6 @@ std::size_t cells_along(std::size_t nodes) { return nodes > 1 ? nodes - 1 : 0; }
 // Offsets to the neighbour across each face, kHexFaceCorners order.
 constexpr int kFaceOffsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
 
-CellCorners corners_of(const CurvilinearGrid& grid, const std::array<std::size_t, 8>& nodes) {
-    CellCorners c{};
-    for (std::size_t i = 0; i < 8; ++i) c[i] = grid.point(nodes[i]);
-    return c;
-}
-
-CornerValues values_of(const NamedField& field, const std::array<std::size_t, 8>& nodes) {
-    CornerValues v{};
-    for (std::size_t i = 0; i < 8; ++i) v[i] = field.values[nodes[i]];
-    return v;
-}
-
 // Half the median over cells of their smallest non-zero edge: a step that
 // resolves typical cells without a world step fixed for the whole grid.
 double half_median_smallest_edge(const CurvilinearGrid& grid) {
@@ -65,8 +53,8 @@ double half_mean_edge(const CurvilinearGrid& grid, const std::array<std::size_t,
     return 0.5 * sum / 12.0;
 }
 
-// Where per-field tables keep a field: 0 the opacity field, 1 the colour field.
-std::size_t field_slot(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
+// The sampler's field index: 0 the opacity field, 1 the colour field.
+std::size_t field_index(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
 
 }  // namespace
 
@@ -85,13 +73,10 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
                                      const CurvilinearVolumeSettings& settings, VolumeStyle style)
     : VolumePrimitive(std::move(style), !settings.color_field.empty(), 2e-4 * half_median_smallest_edge(*grid)),
       grid_(std::move(grid)),
-      field_(&grid_->field(settings.field)),
-      color_field_(settings.color_field.empty() ? field_ : &grid_->field(settings.color_field)),
-      interpolation_(settings.interpolation),
+      sampler_({CurvilinearBlock{grid_.get(), std::nullopt}}, settings.field, settings.color_field,
+               settings.interpolation),
       strategy_(settings.strategy),
       step_(settings.step > 0.0 ? settings.step : 0.0) {
-    static std::atomic<std::uint64_t> volumes_made{0};
-    serial_ = ++volumes_made;
     const GridDims d = grid_->dims();
     cell_stride_ = {1, cells_along(d.nx), cells_along(d.nx) * cells_along(d.ny)};
     node_stride_ = {1, d.nx, d.nx * d.ny};
@@ -110,12 +95,9 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
     }
     usable_.assign(cells, 0);
     zero_area_.assign(cells, 0);
-    cell_size_.assign(cells, 0.0f);
     for (std::uint32_t c = 0; c < cells; ++c) {
-        const auto nodes = cell_corner_nodes(*grid_, cell_index(c));
-        usable_[c] = std::all_of(nodes.begin(), nodes.end(), [&](std::size_t n) { return node_usable(n); });
+        usable_[c] = sampler_.cells(0).usable(c);
         if (!usable_[c]) continue;
-        cell_size_[c] = static_cast<float>(cell_size(corners_of(*grid_, nodes)));
         const auto triangles = cell_triangles(*grid_, cell_index(c));
         for (std::size_t t = 0; t < 12; ++t)
             if (is_zero_area_triangle(grid_->point(triangles[t][0]), grid_->point(triangles[t][1]),
@@ -128,20 +110,11 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
             if (usable_[c]) cell_step_[c] = static_cast<float>(half_mean_edge(*grid_, cell_corner_nodes(*grid_, cell_index(c))));
     }
     find_boundary_faces();
-    for (auto& f : fits_) f.reset(new LazyFit[cells]);
-}
-
-// The one place a field meets the grid's validity: a node whose value (of
-// either field) is NaN or infinite is empty, like a blanked one, so the cells
-// touching it are transparent and never sampled.
-bool CurvilinearVolume::node_usable(std::size_t node) const {
-    return grid_->is_valid(node) && std::isfinite(field_->values[node]) && std::isfinite(color_field_->values[node]);
 }
 
 std::size_t CurvilinearVolume::table_bytes_per_cell() {
-    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + 2 * sizeof(float) + sizeof(std::uint32_t) +
-           2 * sizeof(LazyFit) +
-           2 * sizeof(BoundaryFace);
+    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + sizeof(std::uint32_t) +
+           2 * sizeof(BoundaryFace) + CurvilinearSampler::table_bytes_per_cell();
 }
 
 std::size_t CurvilinearVolume::usable_cell_count() const {
@@ -369,128 +342,15 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     }
 }
 
-// What sampling needs of one cell, gathered once for all the samples, colour
-// lookups and gradients a ray takes in it rather than once for each: every
-// thread keeps the last cell it sampled, and the last point it inverted
-// there (the colour field and the gradient ask for the sample's point again).
-struct CurvilinearVolume::SampledCell {
-    std::uint64_t volume = 0;  // the owner's serial_; 0: none yet
-    std::uint32_t cell = 0;
-    CellCorners corners{};
-    TrilinearMap map;
-    std::array<CornerValues, 2> values{};  // by field_slot: opacity, colour
-    bool has_inverted = false;
-    glm::dvec3 inverted_point{0.0};
-    glm::dvec3 inverted_local{0.0};
-
-    std::optional<glm::dvec3> local_coordinates(const glm::dvec3& p, InversionHint& hint) {
-        if (has_inverted && p == inverted_point) return inverted_local;
-        const auto local = map.invert(p, hint);
-        has_inverted = local.has_value();
-        if (local) {
-            inverted_point = p;
-            inverted_local = *local;
-        }
-        return local;
-    }
-};
-
-CurvilinearVolume::SampledCell& CurvilinearVolume::sampled_cell(std::uint32_t cell) const {
-    thread_local SampledCell last;
-    if (last.volume == serial_ && last.cell == cell) return last;
-    const auto nodes = corner_nodes(cell);
-    last.volume = serial_;
-    last.cell = cell;
-    last.corners = corners_of(*grid_, nodes);
-    last.map = TrilinearMap(last.corners, cell_size_[cell]);
-    last.values[0] = values_of(*field_, nodes);
-    last.values[1] = color_field_ == field_ ? last.values[0] : values_of(*color_field_, nodes);
-    last.has_inverted = false;
-    return last;
-}
-
-// The ray's Newton hint, moved to `cell`: from a face neighbour the last
-// point's local coordinates carry over shifted by one cell along the axis
-// crossed; from elsewhere the hint starts afresh.
-void CurvilinearVolume::carry_hint(VolumeRayState& state, std::uint32_t cell) const {
-    if (state.hint_element == cell) return;
-    const std::uint32_t previous = state.hint_element;
-    state.hint_element = cell;
-    if (previous != ~0u) {
-        // A face neighbour's id differs by one stride (a jump of one stride
-        // that wraps to the next row is no neighbour, but then the guess is
-        // merely poor: Newton falls back to the centre).
-        const std::int64_t step = std::int64_t{previous} - std::int64_t{cell};
-        for (std::size_t axis = 0; axis < 3; ++axis) {
-            const auto stride = static_cast<std::int64_t>(cell_stride_[axis]);
-            if (step == stride || step == -stride) {
-                state.hint.local[static_cast<glm::length_t>(axis)] += step > 0 ? 1.0 : -1.0;
-                return;
-            }
-        }
-    }
-    state.hint = InversionHint{};
-}
-
-const PhysicalTrilinear* CurvilinearVolume::trilinear_fit(std::uint32_t cell, FieldRole role) const {
-    const NamedField& field = role == FieldRole::color ? *color_field_ : *field_;
-    LazyFit& lazy = fits_[field_slot(role)][cell];
-    std::call_once(lazy.once, [&] {
-        const auto nodes = corner_nodes(cell);
-        lazy.fit = PhysicalTrilinear::fit(corners_of(*grid_, nodes), values_of(field, nodes));
-        ++counters_.trilinear_fits;
-        if (!lazy.fit) ++counters_.singular_fits;
-    });
-    return lazy.fit ? &*lazy.fit : nullptr;
-}
-
-double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, FieldRole role,
-                                     VolumeRayState* state) const {
-    Interpolation method = interpolation_;
-    if (method == Interpolation::trilinear) {
-        if (const PhysicalTrilinear* fit = trilinear_fit(cell, role)) return (*fit)(p);
-        method = Interpolation::isoparametric;  // singular or ill-conditioned: the documented fallback
-    }
-    SampledCell& sampled = sampled_cell(cell);
-    const CornerValues& values = sampled.values[field_slot(role)];
-    if (method == Interpolation::isoparametric) {
-        InversionHint fresh;
-        if (state) carry_hint(*state, cell);
-        if (const auto local = sampled.local_coordinates(p, state ? state->hint : fresh))
-            return weighted_sum(trilinear_weights(*local), values);
-        ++counters_.failed_inversions;
-        method = Interpolation::inverse_distance;
-    }
-    const CellCorners& corners = sampled.corners;
-    if (method == Interpolation::nearest) {
-        std::size_t best = 0;
-        double best_squared = glm::dot(corners[0] - p, corners[0] - p);
-        for (std::size_t c = 1; c < 8; ++c)
-            if (const double d = glm::dot(corners[c] - p, corners[c] - p); d < best_squared) {
-                best = c;
-                best_squared = d;
-            }
-        return values[best];
-    }
-    return weighted_sum(inverse_distance_weights(corners, p), values);
-}
-
 glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Intersection& entry) const {
-    const std::uint32_t cell = entry.element;
-    if (interpolation_ == Interpolation::trilinear)
-        if (const PhysicalTrilinear* fit = trilinear_fit(cell, FieldRole::opacity)) return fit->gradient(world);
-    if (interpolation_ == Interpolation::trilinear || interpolation_ == Interpolation::isoparametric) {
-        SampledCell& sampled = sampled_cell(cell);
-        InversionHint fresh;
-        if (const auto local = sampled.local_coordinates(world, fresh))
-            return isoparametric_gradient(sampled.map, sampled.values[0], *local);
-    }
+    if (const auto g = sampler_.cell_gradient(0, entry.element, world)) return *g;
     return VolumePrimitive::gradient_at(world, entry);
 }
 
 std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
                                                   FieldRole role, VolumeRayState* state) const {
-    return cell_value(entry.element, world, role, state);
+    if (!state) return sampler_.cell_value(0, entry.element, world, field_index(role));
+    return sampler_.cell_value(0, entry.element, world, field_index(role), &state->hint_element, &state->hint);
 }
 
 }  // namespace hexray

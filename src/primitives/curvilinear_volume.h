@@ -15,14 +15,13 @@
 //
 // Cells touching an invalid node (iblank 0, non-finite coordinates) or a
 // NaN or infinite value of the field or colour field are holes: never
-// rendered, never sampled.
+// rendered, never sampled. Values and gradients come from the grid's
+// sampler (grid/curvilinear_sampler.h), in the cell the ray is in.
 
-#include <atomic>
 #include <memory>
-#include <mutex>
 
 #include "grid/curvilinear_grid.h"
-#include "grid/hex_interpolation.h"
+#include "grid/curvilinear_sampler.h"
 #include "grid/interpolation.h"
 #include "primitives/ray_triangle.h"
 #include "primitives/volume_primitive.h"
@@ -37,13 +36,6 @@ struct CurvilinearVolumeSettings {
     Interpolation interpolation = Interpolation::isoparametric;
     CellStrategy strategy = CellStrategy::walk;
     double step = 0.0;        // world units, shared by the whole ray; 0: each cell's own (cell_step)
-};
-
-/// How often the physical trilinear fit had to fall back, for reports.
-struct InterpolationCounters {
-    std::atomic<std::uint64_t> trilinear_fits{0};
-    std::atomic<std::uint64_t> singular_fits{0};         // fell back to isoparametric
-    std::atomic<std::uint64_t> failed_inversions{0};     // fell back to inverse distance
 };
 
 class CurvilinearVolume final : public VolumePrimitive {
@@ -63,14 +55,15 @@ public:
     double cell_step(std::uint32_t cell) const { return cell_step_[cell]; }
 
     const CurvilinearGrid& grid() const { return *grid_; }
-    const InterpolationCounters& counters() const { return counters_; }
+    const InterpolationCounters& counters() const { return sampler_.interpolation_counters(); }
     /// Cells with 8 valid corners (not blanked, finite coordinates) whose
     /// field and colour field values are finite: the cells that are drawn.
     std::size_t usable_cell_count() const;
     /// The bytes of per-cell tables a volume holds (validity, open faces,
-    /// zero-area triangles, cell steps, sizes and first nodes, both lazy trilinear fits, and two boundary
-    /// faces a cell, more than any grid without many holes has), for
-    /// estimating memory before a grid is loaded.
+    /// zero-area triangles, cell steps and first nodes, two boundary faces a
+    /// cell, more than any grid without many holes has, and the sampler's,
+    /// both lazy trilinear fits included), for estimating memory before a
+    /// grid is loaded.
     static std::size_t table_bytes_per_cell();
 
 protected:
@@ -110,7 +103,6 @@ private:
     std::uint32_t cell_id(const CellIndex& c) const;
     std::optional<std::uint32_t> neighbour(std::uint32_t cell, int face) const;
     bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
-    bool node_usable(std::size_t node) const;
     /// The ray's hits with the cell's non-degenerate triangles, by depth;
     /// only face `only_face`'s when it is 0..5.
     void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
@@ -128,36 +120,20 @@ private:
     double walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle, double t_entry,
                       std::uint32_t self, IntersectionList& list) const;
     void find_boundary_faces();
-    struct SampledCell;
-    SampledCell& sampled_cell(std::uint32_t cell) const;
-    void carry_hint(VolumeRayState& state, std::uint32_t cell) const;
-    double cell_value(std::uint32_t cell, const glm::dvec3& p, FieldRole role, VolumeRayState* state) const;
-    const PhysicalTrilinear* trilinear_fit(std::uint32_t cell, FieldRole role) const;
 
     std::shared_ptr<const CurvilinearGrid> grid_;
-    const NamedField* field_;
-    const NamedField* color_field_;
-    Interpolation interpolation_;
+    CurvilinearSampler sampler_;                // the grid's one block: usable cells, values, gradients
     CellStrategy strategy_;
     double step_;
-    std::uint64_t serial_;                      // this volume among all made, for per-thread caches
-    std::vector<std::uint8_t> usable_;          // per cell: all 8 corners valid
+    std::vector<std::uint8_t> usable_;          // per cell: the sampler's usable (8 valid corners, finite values)
     std::vector<std::uint8_t> open_faces_;      // per cell: bit f set where the neighbour across face f is usable
     std::array<std::size_t, 3> cell_stride_{};  // cell id steps along i, j, k
     std::array<std::size_t, 3> node_stride_{};  // node index steps along i, j, k
     std::array<std::size_t, 8> corner_offset_{};
     std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
     std::vector<float> cell_step_;              // per cell; empty when `step` was given
-    std::vector<float> cell_size_;              // per cell: cell_size, the scale of Newton's tolerance
     std::vector<std::uint32_t> first_node_;     // per cell: corner 0's node
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
-    mutable InterpolationCounters counters_;
-    // Physical trilinear fits, made on first use (per field: opacity, colour).
-    struct LazyFit {
-        std::once_flag once;
-        std::optional<PhysicalTrilinear> fit;
-    };
-    mutable std::unique_ptr<LazyFit[]> fits_[2];
 };
 
 }  // namespace hexray

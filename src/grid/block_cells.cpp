@@ -1,0 +1,132 @@
+#include "grid/block_cells.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "core/error.h"
+#include "grid/hex_containment.h"
+
+namespace hexray {
+namespace {
+
+std::size_t cells_along_axis(std::size_t nodes) { return nodes > 1 ? nodes - 1 : 0; }
+
+std::string range_text(std::size_t a, std::size_t b) { return std::to_string(a) + ":" + std::to_string(b); }
+
+CellRange checked_range(const CurvilinearGrid& grid, const std::optional<CellRange>& carve) {
+    const GridDims d = grid.dims();
+    const std::array<std::size_t, 3> n{cells_along_axis(d.nx), cells_along_axis(d.ny), cells_along_axis(d.nz)};
+    if (!carve) return {0, n[0], 0, n[1], 0, n[2]};
+    const CellRange& r = *carve;
+    const std::array<std::array<std::size_t, 2>, 3> axes{{{r.i0, r.i1}, {r.j0, r.j1}, {r.k0, r.k1}}};
+    for (std::size_t a = 0; a < 3; ++a)
+        if (axes[a][0] >= axes[a][1] || axes[a][1] > n[a])
+            throw InputError("carve " + range_text(r.i0, r.i1) + "," + range_text(r.j0, r.j1) + "," +
+                             range_text(r.k0, r.k1) + ": the " + std::string(1, "ijk"[a]) + " range " +
+                             range_text(axes[a][0], axes[a][1]) + " is empty or past the block's cells (expected " +
+                             "a0 < a1 <= " + std::to_string(n[a]) + ")");
+    return r;
+}
+
+bool inside_range(const CellRange& r, const CellIndex& c) {
+    return c.i >= r.i0 && c.i < r.i1 && c.j >= r.j0 && c.j < r.j1 && c.k >= r.k0 && c.k < r.k1;
+}
+
+bool has_zero_length_edge(const CellCorners& p) {
+    for (std::size_t c = 0; c < 8; ++c)
+        for (std::size_t bit = 1; bit < 8; bit <<= 1)
+            if (!(c & bit) && p[c] == p[c | bit]) return true;
+    return false;
+}
+
+}  // namespace
+
+BlockCells::BlockCells(const CurvilinearGrid& grid, const std::vector<const NamedField*>& fields,
+                       const std::optional<CellRange>& carve)
+    : grid_(&grid), range_(checked_range(grid, carve)) {
+    const GridDims d = grid.dims();
+    // Cell ids and first nodes are 32-bit (and ~0u means "no cell"): a grid
+    // past that is refused by name rather than wrapped around.
+    if (grid.node_count() >= std::numeric_limits<std::uint32_t>::max())
+        throw std::length_error("a curvilinear block holds at most 4294967294 nodes; this grid has " +
+                                std::to_string(grid.node_count()));
+    cells_along_ = {cells_along_axis(d.nx), cells_along_axis(d.ny), cells_along_axis(d.nz)};
+    cell_stride_ = {1, cells_along_[0], cells_along_[0] * cells_along_[1]};
+    node_stride_ = {1, d.nx, d.nx * d.ny};
+    for (std::size_t c = 0; c < 8; ++c)
+        corner_offset_[c] = (c & 1) * node_stride_[0] + ((c >> 1) & 1) * node_stride_[1] + ((c >> 2) & 1) * node_stride_[2];
+    const std::size_t cells = grid.cell_count();
+    first_node_.resize(cells);
+    flags_.assign(cells, 0);
+    cell_size_.assign(cells, 0.0f);
+    // The one place a field meets the grid's validity: a node whose value (of
+    // any field sampled) is NaN or infinite is empty, like a blanked one, so
+    // the cells touching it are holes, never sampled.
+    const auto node_usable = [&](std::size_t node) {
+        return grid.is_valid(node) &&
+               std::all_of(fields.begin(), fields.end(), [&](const NamedField* f) { return std::isfinite(f->values[node]); });
+    };
+    lo_ = glm::dvec3(std::numeric_limits<double>::infinity());
+    hi_ = -lo_;
+    for (std::uint32_t c = 0; c < cells; ++c) {
+        const CellIndex ci = cell_index(c);
+        first_node_[c] = static_cast<std::uint32_t>(grid.node_index(ci.i, ci.j, ci.k));
+        if (!inside_range(range_, ci)) continue;
+        bool usable = true;
+        for (std::size_t k = 0; k < 8 && usable; ++k) usable = node_usable(first_node_[c] + corner_offset_[k]);
+        if (!usable) continue;
+        const CellCorners p = corners(c);
+        flags_[c] = static_cast<std::uint8_t>(kUsable | (has_zero_length_edge(p) ? kCollapsed : 0));
+        cell_size_[c] = static_cast<float>(cell_size(p));
+        for (const auto& q : p) {
+            lo_ = glm::min(lo_, q);
+            hi_ = glm::max(hi_, q);
+        }
+        ++usable_count_;
+    }
+}
+
+CellIndex BlockCells::cell_index(std::uint32_t cell) const {
+    const std::size_t cx = cells_along_[0], cy = cells_along_[1];
+    return {cell % cx, (cell / cx) % cy, cell / (cx * cy)};
+}
+
+CellCorners BlockCells::corners(std::uint32_t cell) const {
+    CellCorners c{};
+    const std::size_t first = first_node_[cell];
+    for (std::size_t k = 0; k < 8; ++k) c[k] = grid_->point(first + corner_offset_[k]);
+    return c;
+}
+
+CornerValues BlockCells::values(std::uint32_t cell, const NamedField& field) const {
+    CornerValues v{};
+    const std::size_t first = first_node_[cell];
+    for (std::size_t k = 0; k < 8; ++k) v[k] = field.values[first + corner_offset_[k]];
+    return v;
+}
+
+std::optional<CellContainment> BlockCells::contains(std::uint32_t cell, const glm::dvec3& p, InversionHint& hint) const {
+    const CellCorners c = corners(cell);
+    glm::dvec3 lo = c[0], hi = c[0];
+    for (const auto& q : c) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    }
+    const double margin = kCellBoxMargin * size(cell);
+    if (glm::any(glm::lessThan(p, lo - margin)) || glm::any(glm::greaterThan(p, hi + margin))) return std::nullopt;
+    const TrilinearMap map(c, size(cell));
+    if (const auto local = map.invert(p, hint)) {
+        const double t = kContainmentTolerance;
+        if (glm::any(glm::lessThan(*local, glm::dvec3(-t))) || glm::any(glm::greaterThan(*local, glm::dvec3(1.0 + t))))
+            return std::nullopt;
+        return CellContainment{glm::clamp(*local, 0.0, 1.0)};
+    }
+    // Newton failed: a singular Jacobian (collapsed there) or no convergence.
+    if (hex_cell_contains(c, p)) return CellContainment{std::nullopt};
+    return std::nullopt;
+}
+
+}  // namespace hexray

@@ -1,0 +1,39 @@
+#pragma once
+// The point locator that cannot fail (R §5 leaves it open; its Figure 1 is
+// why it is needed): every usable cell of a block filed by its bounding box
+// into a uniform grid of bins over the block's bounds, about one bin per
+// cell. A point's bin lists every cell that can hold it, in ascending cell
+// order, so testing them in turn finds the lowest-numbered cell that does.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "grid/block_cells.h"
+
+namespace hexray {
+
+class CellBins {
+public:
+    explicit CellBins(const BlockCells& cells);
+
+    /// The usable cells whose bounding box, widened by far more than the
+    /// containment tolerance, reaches p's bin; ascending. Empty where p is
+    /// outside the block's bounds.
+    std::span<const std::uint32_t> candidates(const glm::dvec3& p) const;
+
+    std::size_t bin_count() const { return start_.empty() ? 0 : start_.size() - 1; }
+    /// Cell entries over all bins (a cell is filed in every bin its box meets).
+    std::size_t entry_count() const { return cells_.size(); }
+
+private:
+    std::array<std::size_t, 3> bin_of(const glm::dvec3& p) const;
+
+    glm::dvec3 lo_{0.0}, hi_{0.0}, bins_per_unit_{0.0};
+    std::array<std::size_t, 3> n_{0, 0, 0};
+    std::vector<std::uint32_t> start_;  // CSR: bin b's cells are cells_[start_[b] .. start_[b + 1])
+    std::vector<std::uint32_t> cells_;
+};
+}  // namespace hexray

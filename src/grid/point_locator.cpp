@@ -1,0 +1,157 @@
+#include "grid/point_locator.h"
+
+#include <array>
+#include <cmath>
+
+namespace hexray {
+namespace {
+
+double squared_distance(const glm::dvec3& a, const glm::dvec3& b) { return glm::dot(a - b, a - b); }
+
+}  // namespace
+
+const CellBins& PointLocator::bins() const {
+    std::call_once(bins_once_, [&] { bins_ = std::make_unique<CellBins>(*cells_); });
+    return *bins_;
+}
+
+CellIndex PointLocator::walk_to_nearest_node(CellIndex node, const glm::dvec3& p) const {
+    const CurvilinearGrid& grid = cells_->grid();
+    const CellRange& r = cells_->range();
+    // Nodes of the carved cells: i0 ≤ i ≤ i1, and so on.
+    const std::array<std::size_t, 3> lo{r.i0, r.j0, r.k0}, hi{r.i1, r.j1, r.k1};
+    std::array<std::size_t, 3> at{node.i, node.j, node.k};
+    double best = squared_distance(grid.point(at[0], at[1], at[2]), p);
+    // Each move strictly shortens the distance, so the walk ends; nodes with
+    // non-finite coordinates compare false and are never moved to.
+    for (bool moved = true; moved;) {
+        moved = false;
+        std::array<std::size_t, 3> next = at;
+        for (std::size_t axis = 0; axis < 3; ++axis)
+            for (int step : {-1, 1}) {
+                std::array<std::size_t, 3> n = at;
+                if (step < 0 ? n[axis] == lo[axis] : n[axis] == hi[axis]) continue;
+                n[axis] = step < 0 ? n[axis] - 1 : n[axis] + 1;
+                if (const double d = squared_distance(grid.point(n[0], n[1], n[2]), p); d < best) {
+                    best = d;
+                    next = n;
+                    moved = true;
+                }
+            }
+        at = next;
+    }
+    return {at[0], at[1], at[2]};
+}
+
+std::optional<BlockLocation> PointLocator::from_walk(const glm::dvec3& p, std::uint32_t previous,
+                                                     const InversionHint& hint) const {
+    // Still in the previous cell: the common case when output points are
+    // closer together than cells.
+    InversionHint carried = hint;
+    if (const auto at = cells_->contains(previous, p, carried)) return BlockLocation{previous, *at, carried};
+    // R's walk from the previous cell's corner nearest p.
+    const CurvilinearGrid& grid = cells_->grid();
+    const CellIndex c = cells_->cell_index(previous);
+    CellIndex start = c;
+    double best = squared_distance(grid.point(c.i, c.j, c.k), p);
+    for (std::size_t k = 1; k < 8; ++k) {
+        const CellIndex n{c.i + (k & 1), c.j + ((k >> 1) & 1), c.k + ((k >> 2) & 1)};
+        if (const double d = squared_distance(grid.point(n.i, n.j, n.k), p); d < best) {
+            best = d;
+            start = n;
+        }
+    }
+    const CellIndex node = walk_to_nearest_node(start, p);
+    // The cells around the node, in ascending id order.
+    const CellRange& r = cells_->range();
+    for (std::size_t dk = 0; dk < 2; ++dk)
+        for (std::size_t dj = 0; dj < 2; ++dj)
+            for (std::size_t di = 0; di < 2; ++di) {
+                const CellIndex cell{node.i + di - 1, node.j + dj - 1, node.k + dk - 1};
+                // Unsigned wrap-around below 0 fails the range test too.
+                if (cell.i < r.i0 || cell.i >= r.i1 || cell.j < r.j0 || cell.j >= r.j1 || cell.k < r.k0 ||
+                    cell.k >= r.k1)
+                    continue;
+                const std::uint32_t id = cells_->cell_id(cell);
+                if (!cells_->usable(id)) continue;
+                InversionHint fresh;
+                if (const auto at = cells_->contains(id, p, fresh)) return BlockLocation{id, *at, fresh};
+            }
+    return std::nullopt;  // a local minimum (R's Figure 1), or p is outside
+}
+
+// The lowest cell with local coordinates at p; where only cells without
+// them (collapsed at p: Newton failed) hold it, the lowest of those.
+std::optional<BlockLocation> PointLocator::from_bins(const glm::dvec3& p) const {
+    std::optional<BlockLocation> collapsed;
+    for (std::uint32_t cell : bins().candidates(p)) {
+        InversionHint fresh;
+        const auto at = cells_->contains(cell, p, fresh);
+        if (!at) continue;
+        if (at->local) return BlockLocation{cell, *at, fresh, LocatorPath::fallback};
+        if (!collapsed) collapsed = BlockLocation{cell, *at, fresh, LocatorPath::fallback};
+    }
+    return collapsed;
+}
+
+std::optional<BlockLocation> PointLocator::owner(const glm::dvec3& p, BlockLocation found) const {
+    if (found.path == LocatorPath::fallback) return found;  // the bins' first is the lowest already
+    if (!found.at.local || cells_->collapsed(found.cell)) return from_bins(p);
+    const glm::dvec3& l = *found.at.local;
+    const double t = kContainmentTolerance;
+    // Offsets to the cells that may share the point's face, edge or vertex.
+    std::array<std::array<int, 3>, 3> offsets{};
+    std::array<std::size_t, 3> count{};
+    for (glm::length_t a = 0; a < 3; ++a) {
+        auto& o = offsets[static_cast<std::size_t>(a)];
+        auto& n = count[static_cast<std::size_t>(a)];
+        if (l[a] <= t) o[n++] = -1;
+        o[n++] = 0;
+        if (l[a] >= 1.0 - t) o[n++] = 1;
+    }
+    if (count[0] * count[1] * count[2] == 1) return found;  // strictly inside
+    const CellIndex c = cells_->cell_index(found.cell);
+    const CellRange& r = cells_->range();
+    const std::array<std::size_t, 3> lo{r.i0, r.j0, r.k0}, hi{r.i1, r.j1, r.k1}, at{c.i, c.j, c.k};
+    // The sharing cells in ascending id order (k, then j, then i offsets,
+    // each ascending); where one is missing, p is on the usable cells'
+    // boundary, where a cell with an unrelated id (across a seam) may share it.
+    std::array<std::uint32_t, 27> sharing{};
+    std::size_t shared = 0;
+    for (std::size_t ok = 0; ok < count[2]; ++ok)
+        for (std::size_t oj = 0; oj < count[1]; ++oj)
+            for (std::size_t oi = 0; oi < count[0]; ++oi) {
+                const std::array<int, 3> o{offsets[0][oi], offsets[1][oj], offsets[2][ok]};
+                std::array<std::size_t, 3> n{};
+                for (std::size_t a = 0; a < 3; ++a) {
+                    n[a] = at[a] + static_cast<std::size_t>(o[a]);  // wraps below 0: caught next
+                    if (n[a] < lo[a] || n[a] >= hi[a]) return from_bins(p);
+                }
+                const std::uint32_t id = cells_->cell_id({n[0], n[1], n[2]});
+                if (!cells_->usable(id)) return from_bins(p);
+                sharing[shared++] = id;
+            }
+    for (std::size_t s = 0; s < shared && sharing[s] < found.cell; ++s) {
+        InversionHint fresh;
+        if (const auto in = cells_->contains(sharing[s], p, fresh)) {
+            if (!in->local || cells_->collapsed(sharing[s])) return from_bins(p);
+            return BlockLocation{sharing[s], *in, fresh};
+        }
+    }
+    return found;
+}
+
+std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
+                                                  const InversionHint& hint) const {
+    // Far from every usable cell (another block's point, say): no walk, and
+    // no reason to build the bins.
+    const glm::dvec3 margin(kCellBoxMargin * glm::length(cells_->bounds_max() - cells_->bounds_min()));
+    if (cells_->usable_cell_count() == 0 || !std::isfinite(p.x + p.y + p.z) || glm::any(glm::lessThan(p, cells_->bounds_min() - margin)) ||
+        glm::any(glm::greaterThan(p, cells_->bounds_max() + margin)))
+        return std::nullopt;
+    if (previous && cells_->usable(*previous))
+        if (auto found = from_walk(p, *previous, hint)) return owner(p, *found);
+    return from_bins(p);
+}
+
+}  // namespace hexray

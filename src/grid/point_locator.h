@@ -1,0 +1,72 @@
+#pragma once
+// Point location in one curvilinear block (R §5). From the previous answer
+// (consecutive points of a resampling are neighbours) R's greedy walk moves
+// along grid edges to ever nearer nodes until no neighbour is nearer; the up
+// to 8 cells around that node are tested for containment by their exact
+// trilinear map (BlockCells::contains). R's Figure 1 shows the walk stopping
+// at a node that is nearest only locally; then no incident cell holds the
+// point, and the bins (grid/cell_bins.h), built on first need, test every
+// cell that can hold it. A point is outside only where none does.
+//
+// One point, one cell: where a point lies on the boundary of several usable
+// cells (a shared face, edge or vertex, within kContainmentTolerance), it
+// belongs to the one with the lowest cell id i + (nx − 1)·(j + (ny − 1)·k),
+// whichever way it was reached, so the value there does not depend on the
+// order points come in. On the boundary of the usable cells (the block's
+// faces, a hole's, a carve's; a seam joins cells whose ids are not
+// neighbours) and in collapsed cells, the bins decide that lowest cell. A
+// cell that holds the point only by the exact test (collapsed there, so
+// Newton found no local coordinates) comes after every cell where Newton
+// did: a flattened cell does not take its face from the cell beside it.
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "grid/block_cells.h"
+#include "grid/cell_bins.h"
+
+namespace hexray {
+
+/// Which way a point was found.
+enum class LocatorPath { walk, fallback };
+
+struct BlockLocation {
+    std::uint32_t cell = 0;
+    CellContainment at;
+    InversionHint hint;  // Newton's state at the point, for the next one
+    LocatorPath path = LocatorPath::walk;
+};
+
+class PointLocator {
+public:
+    /// `cells` must outlive the locator.
+    explicit PointLocator(const BlockCells& cells) : cells_(&cells) {}
+
+    /// The usable cell holding p by the rule above, or nullopt. `previous`: the
+    /// cell of the previous answer in this block (where the walk starts) and
+    /// Newton's hint there; none: the bins answer directly. Thread-safe.
+    std::optional<BlockLocation> locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
+                                        const InversionHint& hint) const;
+
+    /// The node (as i, j, k) where R's greedy walk from `start` stops: no
+    /// neighbour along a grid edge, within the carve's nodes, is nearer p.
+    CellIndex walk_to_nearest_node(CellIndex start, const glm::dvec3& p) const;
+
+    /// Built yet (for tests: the walk answered without them).
+    bool bins_built() const { return bins_ != nullptr; }
+
+private:
+    std::optional<BlockLocation> from_walk(const glm::dvec3& p, std::uint32_t previous, const InversionHint& hint) const;
+    std::optional<BlockLocation> from_bins(const glm::dvec3& p) const;
+    /// The one cell a point found in `found` belongs to (see above).
+    std::optional<BlockLocation> owner(const glm::dvec3& p, BlockLocation found) const;
+    const CellBins& bins() const;
+
+    const BlockCells* cells_;
+    mutable std::once_flag bins_once_;
+    mutable std::unique_ptr<CellBins> bins_;
+};
+
+}  // namespace hexray

@@ -1,0 +1,39 @@
+// CellBins: every cell that can hold a point is among its bin's candidates.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "grid/cell_bins.h"
+#include "grid/curvilinear_generators.h"
+
+namespace hexray {
+namespace {
+
+TEST(CellBins, EveryCellHoldingAPointIsACandidateInAscendingOrder) {
+    const auto g = make_curvilinear({"o_grid_cylinder", GridDims{33, 9, 4}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const CellBins bins(cells);
+    EXPECT_GE(bins.bin_count(), cells.usable_cell_count() / 4);
+    EXPECT_LE(bins.bin_count(), cells.usable_cell_count() * 4);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(-5.2, 5.2), z(-1.1, 1.1);
+    std::size_t held = 0;
+    for (int n = 0; n < 400; ++n) {
+        const glm::dvec3 p(u(random), u(random), z(random));
+        const auto candidates = bins.candidates(p);
+        EXPECT_TRUE(std::is_sorted(candidates.begin(), candidates.end()));
+        for (std::uint32_t c = 0; c < cells.cell_count(); ++c) {
+            InversionHint hint;
+            if (!cells.usable(c) || !cells.contains(c, p, hint)) continue;
+            ++held;
+            EXPECT_TRUE(std::binary_search(candidates.begin(), candidates.end(), c)) << "cell " << c;
+        }
+    }
+    EXPECT_GT(held, 200u);  // most points fall in the annulus
+    EXPECT_TRUE(bins.candidates({6.0, 0.0, 0.0}).empty()) << "outside the block's bounds";
+}
+
+}  // namespace
+}  // namespace hexray

@@ -1,0 +1,159 @@
+// PointLocator: R §5's greedy walk, the bins behind it, and the one-cell rule
+// for points on shared faces, edges and vertices.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "grid/curvilinear_generators.h"
+#include "grid/point_locator.h"
+#include "support/grid_builders.h"
+
+namespace hexray {
+namespace {
+
+using test::point_in_cell;
+
+// The lowest-numbered usable cell that holds p, by testing every cell.
+std::optional<std::uint32_t> brute_force(const BlockCells& cells, const glm::dvec3& p) {
+    for (std::uint32_t c = 0; c < cells.cell_count(); ++c) {
+        InversionHint hint;
+        if (cells.usable(c) && cells.contains(c, p, hint)) return c;
+    }
+    return std::nullopt;
+}
+
+TEST(PointLocator, GreedyWalkReachesTheNearestNodeOfAConvexGrid) {
+    const auto g = make_curvilinear({"warped_box", GridDims{9, 9, 9}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    const glm::dvec3 p = g.grid.point(6, 2, 5) + glm::dvec3(0.01, -0.01, 0.005);
+    const CellIndex node = locator.walk_to_nearest_node({0, 8, 0}, p);
+    EXPECT_EQ(node.i, 6u);
+    EXPECT_EQ(node.j, 2u);
+    EXPECT_EQ(node.k, 5u);
+}
+
+TEST(PointLocator, WalkStaysInsideTheCarvesNodes) {
+    const auto g = make_curvilinear({"warped_box", GridDims{9, 9, 9}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, CellRange{2, 5, 0, 8, 0, 8});
+    const PointLocator locator(cells);
+    const CellIndex node = locator.walk_to_nearest_node({3, 4, 4}, g.grid.point(8, 4, 4));
+    EXPECT_EQ(node.i, 5u) << "the carve's last node plane";
+}
+
+TEST(PointLocator, AgreesWithTestingEveryCellWhereverItStarts) {
+    for (const char* name : {"warped_box", "o_grid_cylinder"}) {
+        const auto g = make_curvilinear({name, GridDims{17, 9, 5}});
+        const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+        const PointLocator locator(cells);
+        std::mt19937 random(3);
+        std::uniform_int_distribution<std::uint32_t> any_cell(0, static_cast<std::uint32_t>(cells.cell_count() - 1));
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const glm::dvec3 lo = g.grid.bounds_min(), hi = g.grid.bounds_max();
+        std::size_t walked = 0;
+        for (int n = 0; n < 300; ++n) {
+            const glm::dvec3 p = lo + (hi - lo) * glm::dvec3(unit(random), unit(random), unit(random));
+            const auto expected = brute_force(cells, p);
+            const auto found = locator.locate(p, any_cell(random), InversionHint{});
+            ASSERT_EQ(found.has_value(), expected.has_value()) << name << " point " << n;
+            if (!found) continue;
+            EXPECT_EQ(found->cell, *expected) << name << " point " << n;
+            walked += found->path == LocatorPath::walk;
+        }
+        EXPECT_GT(walked, 100u) << name << ": the walk answers most points, even from a random start";
+    }
+}
+
+TEST(PointLocator, WithoutAPreviousAnswerTheBinsAnswer) {
+    const auto g = make_curvilinear({"warped_box", GridDims{5, 5, 5}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    EXPECT_FALSE(locator.bins_built());
+    const auto found = locator.locate(point_in_cell(g.grid, 1, 2, 3, glm::dvec3(0.5)), std::nullopt, {});
+    ASSERT_TRUE(found);
+    EXPECT_EQ(found->cell, cells.cell_id({1, 2, 3}));
+    EXPECT_EQ(found->path, LocatorPath::fallback);
+    EXPECT_TRUE(locator.bins_built());
+}
+
+TEST(PointLocator, PointsOnSharedVerticesEdgesAndFacesBelongToTheLowestCell) {
+    const auto g = make_curvilinear({"warped_box", GridDims{6, 6, 6}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    struct Case {
+        const char* what;
+        glm::dvec3 p;
+        CellIndex owner;  // the lowest of the cells sharing it
+    };
+    const std::vector<Case> cases{
+        {"vertex", g.grid.point(2, 3, 2), {1, 2, 1}},
+        {"edge along i", point_in_cell(g.grid, 2, 3, 2, {0.4, 0.0, 0.0}), {2, 2, 1}},
+        {"edge along k", point_in_cell(g.grid, 2, 3, 2, {0.0, 0.0, 0.7}), {1, 2, 2}},
+        {"face j", point_in_cell(g.grid, 2, 3, 2, {0.3, 0.0, 0.6}), {2, 2, 2}},
+        {"face i", point_in_cell(g.grid, 2, 3, 2, {0.0, 0.8, 0.1}), {1, 3, 2}},
+    };
+    for (const Case& c : cases) {
+        // Start from every cell of the 4³ block around the point: one answer.
+        for (std::size_t k = 1; k <= 3; ++k)
+            for (std::size_t j = 1; j <= 4; ++j)
+                for (std::size_t i = 1; i <= 3; ++i) {
+                    const auto found = locator.locate(c.p, cells.cell_id({i, j, k}), InversionHint{});
+                    ASSERT_TRUE(found) << c.what;
+                    EXPECT_EQ(found->cell, cells.cell_id(c.owner)) << c.what << " from " << i << "," << j << "," << k;
+                }
+    }
+}
+
+TEST(PointLocator, PointsOnASeamBelongToTheLowestCellOnEitherSide) {
+    // The O-grid's seam: node i = nx − 1 repeats node i = 0, so cells i = 0
+    // and i = nx − 2 share a face whose ids are not neighbours.
+    const auto g = make_curvilinear({"o_grid_cylinder", GridDims{17, 6, 3}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    const glm::dvec3 p = point_in_cell(g.grid, 0, 2, 1, {0.0, 0.5, 0.5});
+    for (std::uint32_t start : {cells.cell_id({0, 2, 1}), cells.cell_id({15, 2, 1}), cells.cell_id({14, 3, 0})}) {
+        const auto found = locator.locate(p, start, {});
+        ASSERT_TRUE(found);
+        EXPECT_EQ(found->cell, cells.cell_id({0, 2, 1})) << "from " << start;
+    }
+}
+
+TEST(PointLocator, AFlattenedCellYieldsItsFaceToTheCellBesideIt) {
+    // The lower of two stacked cells pressed flat: on the plane both hold
+    // the point, the flat one only by the exact test; the one with local
+    // coordinates answers, from either start.
+    const auto grid = test::grid_from(
+        GridDims{2, 2, 3},
+        [](std::size_t i, std::size_t j, std::size_t k) {
+            return glm::dvec3(static_cast<double>(i), static_cast<double>(j), k == 2 ? 1.0 : 0.0);
+        },
+        [](const glm::dvec3& p) { return p.x + p.z; });
+    const BlockCells cells(*grid, {&grid->field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    for (std::optional<std::uint32_t> start : {std::optional<std::uint32_t>(0u), std::optional<std::uint32_t>(1u),
+                                               std::optional<std::uint32_t>()}) {
+        const auto found = locator.locate({0.25, 0.5, 0.0}, start, {});
+        ASSERT_TRUE(found);
+        EXPECT_EQ(found->cell, 1u);
+        ASSERT_TRUE(found->at.local);
+    }
+}
+
+TEST(PointLocator, PointsOutsideEveryCellAreOutside) {
+    auto g = make_curvilinear({"warped_box", GridDims{5, 5, 5}});
+    std::vector<std::int32_t> iblank(g.grid.node_count(), 1);
+    iblank[g.grid.node_index(2, 2, 2)] = 0;  // the 8 central cells become a hole
+    g.grid.set_iblank(iblank);
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    const std::uint32_t start = cells.cell_id({0, 0, 0});
+    EXPECT_FALSE(locator.locate(g.grid.point(2, 2, 2), start, {})) << "the hole's centre";
+    EXPECT_FALSE(locator.locate(point_in_cell(g.grid, 1, 2, 2, {0.6, 0.3, 0.2}), start, {}));
+    EXPECT_TRUE(locator.locate(point_in_cell(g.grid, 0, 2, 2, {0.6, 0.3, 0.2}), start, {}));
+    EXPECT_FALSE(locator.locate({1.01, 0.0, 0.0}, start, {})) << "past the box's plane x = 1";
+    EXPECT_FALSE(locator.locate({0.0, 0.0, std::nan("")}, start, {}));
+}
+
+}  // namespace
+}  // namespace hexray
