@@ -108,20 +108,23 @@ CornerValues BlockCells::values(std::uint32_t cell, const NamedField& field) con
     return v;
 }
 
-std::optional<CellContainment> BlockCells::contains(std::uint32_t cell, const glm::dvec3& p, InversionHint& hint) const {
-    const CellCorners c = corners(cell);
-    glm::dvec3 lo = c[0], hi = c[0];
-    for (const auto& q : c) {
+bool BlockCells::box_holds(std::uint32_t cell, const glm::dvec3& p, double reach) const {
+    const std::size_t first = first_node_[cell];
+    glm::dvec3 lo = grid_->point(first), hi = lo;
+    for (std::size_t k = 1; k < 8; ++k) {
+        const glm::dvec3& q = grid_->point(first + corner_offset_[k]);
         lo = glm::min(lo, q);
         hi = glm::max(hi, q);
     }
-    const double margin = kCellBoxMargin * size(cell);
-    if (glm::any(glm::lessThan(p, lo - margin)) || glm::any(glm::greaterThan(p, hi + margin))) return std::nullopt;
-    const TrilinearMap map(c, size(cell));
-    if (const auto local = map.invert(p, hint)) {
-        const double t = kContainmentTolerance;
-        if (glm::any(glm::lessThan(*local, glm::dvec3(-t))) || glm::any(glm::greaterThan(*local, glm::dvec3(1.0 + t))))
-            return std::nullopt;
+    const double margin = (kCellBoxMargin + reach) * size(cell);
+    return !(glm::any(glm::lessThan(p, lo - margin)) || glm::any(glm::greaterThan(p, hi + margin)));
+}
+
+std::optional<CellContainment> BlockCells::contains(std::uint32_t cell, const glm::dvec3& p, InversionHint& hint) const {
+    if (!box_holds(cell, p)) return std::nullopt;
+    const CellCorners c = corners(cell);
+    if (const auto local = TrilinearMap(c, size(cell)).invert(p, hint)) {
+        if (!within_cell(*local)) return std::nullopt;
         return CellContainment{glm::clamp(*local, 0.0, 1.0)};
     }
     // Newton failed: a singular Jacobian (collapsed there) or no convergence.

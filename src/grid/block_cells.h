@@ -28,6 +28,13 @@ struct CellRange {
 /// (1e-10 of the cell's size), well below anything visible.
 inline constexpr double kContainmentTolerance = 1e-8;
 
+/// Local coordinates in [0, 1]³ within kContainmentTolerance.
+inline bool within_cell(const glm::dvec3& local) {
+    const double t = kContainmentTolerance;
+    return local.x >= -t && local.y >= -t && local.z >= -t && local.x <= 1.0 + t && local.y <= 1.0 + t &&
+           local.z <= 1.0 + t;
+}
+
 /// The bounding box of a cell widened by this fraction of its size, for
 /// filing and quick rejection: 100 times kContainmentTolerance, since a point
 /// within the tolerance in local coordinates may lie a few cell sizes'
@@ -83,6 +90,9 @@ public:
     /// against its 12 triangles. `hint` starts Newton and is moved to p on
     /// success.
     std::optional<CellContainment> contains(std::uint32_t cell, const glm::dvec3& p, InversionHint& hint) const;
+    /// True where a cell's bounding box, widened by kCellBoxMargin of its
+    /// size and then by `reach` times its size, holds p.
+    bool box_holds(std::uint32_t cell, const glm::dvec3& p, double reach = 0.0) const;
 
     /// Bounds of the usable cells' nodes; lo > hi where there are none.
     glm::dvec3 bounds_min() const { return lo_; }

@@ -253,12 +253,14 @@ double CurvilinearSampler::value_at(const PointLocation& at, const glm::dvec3& p
         if (const PhysicalTrilinear* fit = trilinear_fit(at.block, at.cell, field)) return (*fit)(p);
         method = Interpolation::isoparametric;
     }
-    const SampledCell& sampled = sampled_cell(at.block, at.cell);
+    const Block& b = *blocks_[at.block];
     if (method == Interpolation::isoparametric) {
-        if (at.has_local) return weighted_sum(trilinear_weights(at.local), sampled.values[field]);
+        // The values alone: no map to build.
+        if (at.has_local) return weighted_sum(trilinear_weights(at.local), b.cells.values(at.cell, *b.fields[field]));
         ++shared_->interpolation.failed_inversions;
         method = Interpolation::inverse_distance;
     }
+    const SampledCell& sampled = sampled_cell(at.block, at.cell);
     return corner_interpolation(method, sampled.corners, sampled.values[field], p);
 }
 

@@ -43,12 +43,41 @@ CellIndex PointLocator::walk_to_nearest_node(CellIndex node, const glm::dvec3& p
     return {at[0], at[1], at[2]};
 }
 
+// A few steps from cell to cell before R's walk: Newton's local coordinates
+// in the previous cell, where they fall outside [0, 1]³, say which
+// neighbour lies towards the point (one cell along each axis they leave),
+// and the shifted coordinates start Newton there.
+std::optional<BlockLocation> PointLocator::step_cells(const glm::dvec3& p, std::uint32_t cell,
+                                                      InversionHint& hint) const {
+    const CellRange& r = cells_->range();
+    const std::array<std::size_t, 3> lo{r.i0, r.j0, r.k0}, hi{r.i1, r.j1, r.k1};
+    for (int step = 0; step < kCellSteps; ++step) {
+        const auto local = cells_->map(cell).invert(p, hint);
+        if (!local) return std::nullopt;
+        if (within_cell(*local)) return BlockLocation{cell, CellContainment{glm::clamp(*local, 0.0, 1.0)}, hint};
+        const CellIndex c = cells_->cell_index(cell);
+        std::array<std::size_t, 3> n{c.i, c.j, c.k};
+        for (std::size_t a = 0; a < 3; ++a) {
+            const double l = (*local)[static_cast<glm::length_t>(a)];
+            const int o = l < 0.0 ? -1 : l > 1.0 ? 1 : 0;
+            if (o < 0 ? n[a] == lo[a] : o > 0 && n[a] + 1 == hi[a]) return std::nullopt;  // towards the boundary
+            n[a] = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(n[a]) + o);
+            hint.local[static_cast<glm::length_t>(a)] -= o;
+        }
+        cell = cells_->cell_id({n[0], n[1], n[2]});
+        if (!cells_->usable(cell)) return std::nullopt;
+    }
+    return std::nullopt;
+}
+
 std::optional<BlockLocation> PointLocator::from_walk(const glm::dvec3& p, std::uint32_t previous,
                                                      const InversionHint& hint) const {
-    // Still in the previous cell: the common case when output points are
-    // closer together than cells.
-    InversionHint carried = hint;
-    if (const auto at = cells_->contains(previous, p, carried)) return BlockLocation{previous, *at, carried};
+    // Near the previous cell (output points closer together than cells, or
+    // a few cells on): step there from cell to cell.
+    if (cells_->box_holds(previous, p, 1.0)) {
+        InversionHint carried = hint;
+        if (const auto found = step_cells(p, previous, carried)) return found;
+    }
     // R's walk from the previous cell's corner nearest p.
     const CurvilinearGrid& grid = cells_->grid();
     const CellIndex c = cells_->cell_index(previous);
@@ -144,11 +173,12 @@ std::optional<BlockLocation> PointLocator::owner(const glm::dvec3& p, BlockLocat
 std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
                                                   const InversionHint& hint) const {
     // Far from every usable cell (another block's point, say): no walk, and
-    // no reason to build the bins.
+    // no reason to build the bins; in a bin no cell reaches: no walk either.
     const glm::dvec3 margin(kCellBoxMargin * glm::length(cells_->bounds_max() - cells_->bounds_min()));
     if (cells_->usable_cell_count() == 0 || !std::isfinite(p.x + p.y + p.z) || glm::any(glm::lessThan(p, cells_->bounds_min() - margin)) ||
         glm::any(glm::greaterThan(p, cells_->bounds_max() + margin)))
         return std::nullopt;
+    if (bins().candidates(p).empty()) return std::nullopt;
     if (previous && cells_->usable(*previous))
         if (auto found = from_walk(p, *previous, hint)) return owner(p, *found);
     return from_bins(p);

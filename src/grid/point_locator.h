@@ -1,12 +1,15 @@
 #pragma once
-// Point location in one curvilinear block (R §5). From the previous answer
-// (consecutive points of a resampling are neighbours) R's greedy walk moves
-// along grid edges to ever nearer nodes until no neighbour is nearer; the up
-// to 8 cells around that node are tested for containment by their exact
-// trilinear map (BlockCells::contains). R's Figure 1 shows the walk stopping
-// at a node that is nearest only locally; then no incident cell holds the
-// point, and the bins (grid/cell_bins.h), built on first need, test every
-// cell that can hold it. A point is outside only where none does.
+// Point location in one curvilinear block (R §5). Consecutive points of a
+// resampling are neighbours, so location starts from the previous answer:
+// where the point is near that cell, a few steps from cell to cell, each
+// guided by Newton's local coordinates there (outside [0, 1]³ they point to
+// the neighbour towards the point); further off, R's greedy walk along grid
+// edges to ever nearer nodes until no neighbour is nearer, and the up to 8
+// cells around that node tested for containment by their exact trilinear
+// map (BlockCells::contains). R's Figure 1 shows the walk stopping at a node
+// that is nearest only locally; then no incident cell holds the point, and
+// the bins (grid/cell_bins.h), built once on first need, test every cell
+// that can hold it. A point is outside only where none does.
 //
 // One point, one cell: where a point lies on the boundary of several usable
 // cells (a shared face, edge or vertex, within kContainmentTolerance), it
@@ -58,6 +61,9 @@ public:
     bool bins_built() const { return bins_ != nullptr; }
 
 private:
+    /// At most this many steps from cell to cell before R's walk.
+    static constexpr int kCellSteps = 4;
+    std::optional<BlockLocation> step_cells(const glm::dvec3& p, std::uint32_t cell, InversionHint& hint) const;
     std::optional<BlockLocation> from_walk(const glm::dvec3& p, std::uint32_t previous, const InversionHint& hint) const;
     std::optional<BlockLocation> from_bins(const glm::dvec3& p) const;
     /// The one cell a point found in `found` belongs to (see above).
