@@ -179,7 +179,7 @@ std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::opti
         glm::any(glm::greaterThan(p, cells_->bounds_max() + margin)))
         return std::nullopt;
     if (bins().candidates(p).empty()) return std::nullopt;
-    if (previous && cells_->usable(*previous))
+    if (previous && *previous < cells_->cell_count() && cells_->usable(*previous))
         if (auto found = from_walk(p, *previous, hint)) return owner(p, *found);
     return from_bins(p);
 }

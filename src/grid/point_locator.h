@@ -57,7 +57,7 @@ public:
     /// neighbour along a grid edge, within the carve's nodes, is nearer p.
     CellIndex walk_to_nearest_node(CellIndex start, const glm::dvec3& p) const;
 
-    /// Built yet (for tests: the walk answered without them).
+    /// Built yet (for tests, unsynchronised: the walk answered without them).
     bool bins_built() const { return bins_ != nullptr; }
 
 private:

@@ -72,6 +72,22 @@ TEST(CurvilinearSampler, LinearFieldsAreExactWithTrilinearAndIsoparametricOnWarp
     }
 }
 
+TEST(CurvilinearSampler, KnownCellGradientsAreTheInterpolantsOwnOrLeftToTheCaller) {
+    const auto g = with_linear_field("warped_box", GridDims{6, 6, 6});
+    const glm::dvec3 p = point_in_cell(g.grid, 2, 3, 1, {0.3, 0.6, 0.9});
+    for (Interpolation method : kMethods) {
+        const CurvilinearSampler sampler({{&g.grid, std::nullopt}}, "linear", method);
+        const std::uint32_t cell = sampler.cells(0).cell_id({2, 3, 1});
+        const auto gradient = sampler.cell_gradient(0, cell, p);
+        if (method == Interpolation::nearest || method == Interpolation::inverse_distance) {
+            EXPECT_FALSE(gradient) << to_string(method) << ": central differences are the caller's";
+        } else {
+            ASSERT_TRUE(gradient) << to_string(method);
+            EXPECT_LT(glm::length(*gradient - glm::dvec3(0.5, -0.25, 0.125)), 1e-5) << to_string(method);
+        }
+    }
+}
+
 TEST(CurvilinearSampler, NearestOnlyEverGivesNodeValues) {
     const auto g = make_curvilinear({"o_grid_cylinder", GridDims{17, 9, 4}});
     const NamedField& field = g.grid.field("value");
