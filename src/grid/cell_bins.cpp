@@ -28,9 +28,28 @@ std::array<std::size_t, 3> CellBins::bin_of(const glm::dvec3& p) const {
     for (glm::length_t a = 0; a < 3; ++a) {
         const double f = std::floor((p[a] - lo_[a]) * bins_per_unit_[a]);
         const auto last = static_cast<double>(n_[static_cast<std::size_t>(a)] - 1);
-        b[static_cast<std::size_t>(a)] = static_cast<std::size_t>(std::clamp(f, 0.0, last));
+        b[static_cast<std::size_t>(a)] = static_cast<std::size_t>(f >= 0.0 ? std::min(f, last) : 0.0);  // NaN: 0
     }
     return b;
+}
+
+// About one bin per cell, the bins as near cubes as the bounds allow; an
+// axis the block does not extend along (a flat block) gets one bin.
+void CellBins::choose_bins(std::size_t cells) {
+    const glm::dvec3 extent = hi_ - lo_;
+    double volume = 1.0;
+    int extended = 0;
+    for (glm::length_t a = 0; a < 3; ++a)
+        if (extent[a] > 0.0) {
+            volume *= extent[a];
+            ++extended;
+        }
+    const double per_unit = extended ? std::pow(static_cast<double>(cells) / volume, 1.0 / extended) : 0.0;
+    for (glm::length_t a = 0; a < 3; ++a) {
+        const double n = extent[a] > 0.0 ? std::clamp(std::round(extent[a] * per_unit), 1.0, 1024.0) : 1.0;
+        n_[static_cast<std::size_t>(a)] = static_cast<std::size_t>(n);
+        bins_per_unit_[a] = extent[a] > 0.0 ? n / extent[a] : 0.0;
+    }
 }
 
 CellBins::CellBins(const BlockCells& cells) {
@@ -38,27 +57,35 @@ CellBins::CellBins(const BlockCells& cells) {
     const double margin = kCellBoxMargin * glm::length(cells.bounds_max() - cells.bounds_min());
     lo_ = cells.bounds_min() - margin;
     hi_ = cells.bounds_max() + margin;
-    // About one bin per cell, the bins as near cubes as the bounds allow.
-    const glm::dvec3 extent = glm::max(hi_ - lo_, glm::dvec3(1e-300));
-    const double volume = extent.x * extent.y * extent.z;
-    const double per_unit = std::cbrt(static_cast<double>(cells.usable_cell_count()) / volume);
-    for (glm::length_t a = 0; a < 3; ++a) {
-        const double n = std::clamp(std::round(extent[a] * per_unit), 1.0, 1024.0);
-        n_[static_cast<std::size_t>(a)] = static_cast<std::size_t>(n);
-        bins_per_unit_[a] = n / extent[a];
+    const auto cell_count = static_cast<std::uint32_t>(cells.cell_count());
+    const auto bin_range = [&](std::uint32_t cell) {
+        const Box box = widened_box(cells, cell);
+        return std::array{bin_of(box.lo), bin_of(box.hi)};
+    };
+    // Cells as large as the block (a tangled grid, a hostile file) would be
+    // filed in every bin: fewer, larger bins keep the entries linear in the
+    // cells.
+    const std::size_t most_entries = 64 * cells.usable_cell_count() + (std::size_t{1} << 20);
+    for (std::size_t target = cells.usable_cell_count();; target = std::max<std::size_t>(1, target / 8)) {
+        choose_bins(target);
+        std::size_t entries = 0;
+        for (std::uint32_t c = 0; c < cell_count; ++c)
+            if (cells.usable(c)) {
+                const auto [lo, hi] = bin_range(c);
+                entries += (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+            }
+        if (entries <= most_entries || target == 1) break;
     }
     const std::size_t bins = n_[0] * n_[1] * n_[2];
     // Two passes over the cells: count each bin's cells, then file them, in
     // ascending cell order within every bin.
-    std::vector<std::uint32_t> count(bins + 1, 0);
+    std::vector<std::size_t> count(bins + 1, 0);
     const auto for_each_bin = [&](std::uint32_t cell, auto&& visit) {
-        const Box box = widened_box(cells, cell);
-        const auto lo = bin_of(box.lo), hi = bin_of(box.hi);
+        const auto [lo, hi] = bin_range(cell);
         for (std::size_t k = lo[2]; k <= hi[2]; ++k)
             for (std::size_t j = lo[1]; j <= hi[1]; ++j)
                 for (std::size_t i = lo[0]; i <= hi[0]; ++i) visit(i + n_[0] * (j + n_[1] * k));
     };
-    const auto cell_count = static_cast<std::uint32_t>(cells.cell_count());
     for (std::uint32_t c = 0; c < cell_count; ++c)
         if (cells.usable(c)) for_each_bin(c, [&](std::size_t b) { ++count[b + 1]; });
     for (std::size_t b = 0; b < bins; ++b) count[b + 1] += count[b];

@@ -5,6 +5,7 @@
 // cell. A point's bin lists every cell that can hold it, in ascending cell
 // order, so testing them in turn finds the lowest-numbered cell that does.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -29,11 +30,12 @@ public:
     std::size_t entry_count() const { return cells_.size(); }
 
 private:
+    void choose_bins(std::size_t cells);
     std::array<std::size_t, 3> bin_of(const glm::dvec3& p) const;
 
     glm::dvec3 lo_{0.0}, hi_{0.0}, bins_per_unit_{0.0};
     std::array<std::size_t, 3> n_{0, 0, 0};
-    std::vector<std::uint32_t> start_;  // CSR: bin b's cells are cells_[start_[b] .. start_[b + 1])
+    std::vector<std::size_t> start_;  // CSR: bin b's cells are cells_[start_[b] .. start_[b + 1])
     std::vector<std::uint32_t> cells_;
 };
 }  // namespace hexray

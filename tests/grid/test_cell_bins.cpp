@@ -7,6 +7,7 @@
 
 #include "grid/cell_bins.h"
 #include "grid/curvilinear_generators.h"
+#include "support/grid_builders.h"
 
 namespace hexray {
 namespace {
@@ -33,6 +34,22 @@ TEST(CellBins, EveryCellHoldingAPointIsACandidateInAscendingOrder) {
     }
     EXPECT_GT(held, 200u);  // most points fall in the annulus
     EXPECT_TRUE(bins.candidates({6.0, 0.0, 0.0}).empty()) << "outside the block's bounds";
+}
+
+TEST(CellBins, CellsSpanningTheBlockKeepTheEntriesLinear) {
+    // Nodes thrown at random into a cube: every cell's box is most of the
+    // cube, so a bin per cell would file every cell in nearly every bin.
+    std::mt19937 random(1);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto grid = test::grid_from(
+        GridDims{16, 16, 16}, [&](std::size_t, std::size_t, std::size_t) { return glm::dvec3(u(random), u(random), u(random)); },
+        [](const glm::dvec3& p) { return p.x; });
+    const BlockCells cells(*grid, {&grid->field("value")}, std::nullopt);
+    const CellBins bins(cells);
+    EXPECT_LE(bins.entry_count(), 64 * cells.usable_cell_count() + (std::size_t{1} << 20));
+    EXPECT_LT(bins.bin_count(), cells.usable_cell_count() / 8);
+    const auto candidates = bins.candidates({0.5, 0.5, 0.5});
+    EXPECT_GT(candidates.size(), cells.usable_cell_count() / 2) << "still every cell that can hold the point";
 }
 
 }  // namespace
