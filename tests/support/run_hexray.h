@@ -5,6 +5,7 @@
 // leaves nothing behind.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -43,7 +44,7 @@ public:
     CommandFolder() {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         root_ = std::filesystem::path(::testing::TempDir()) /
-                ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
+                ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
         std::filesystem::remove_all(root_);
         std::filesystem::create_directories(work());
         std::filesystem::create_directories(root_ / "logs");

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 namespace hexray::test {
@@ -14,7 +16,7 @@ namespace hexray::test {
 inline std::filesystem::path test_folder(const std::string& prefix) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                      (prefix + "_" + std::string(info->test_suite_name()) + "_" + info->name());
+                                      (prefix + "_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     return dir;
 }
@@ -23,7 +25,7 @@ inline std::filesystem::path test_folder(const std::string& prefix) {
 inline std::filesystem::path fresh_test_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                      ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
+                                      ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
