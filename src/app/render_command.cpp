@@ -119,6 +119,7 @@ int run_render(const RenderOptions& options) {
     ProgressBar bar("rendering", !options.quiet && ProgressBar::stderr_is_terminal());
     Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
+    add_background(image, scene.image.background);  // the frame is premultiplied and without it
     if (scene.image.legend) draw_scene_legend(scene, image);
 
     ensure_output_folder(out, !options.output);

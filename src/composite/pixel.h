@@ -28,12 +28,6 @@ public:
     double alpha() const { return alpha_; }
     double threshold() const { return threshold_; }
 
-    /// The colour seen with `background` behind the pixel. The background
-    /// fills the colour but never the alpha, which stays the objects' own.
-    glm::dvec3 over_background(const glm::dvec3& background) const {
-        return color_ + (1.0 - alpha_) * background;
-    }
-
 private:
     glm::dvec3 color_{0.0};
     double alpha_ = 0.0;

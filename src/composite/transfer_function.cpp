@@ -27,6 +27,26 @@ Value piecewise_linear(const std::vector<Point>& points, double v, Value Point::
     return (*lo).*member + f * ((*hi).*member - (*lo).*member);
 }
 
+// The linear function of the piece holding `inside`, at `v`.
+template <typename Point, typename Value>
+Value on_piece(const std::vector<Point>& points, double v, double inside, Value Point::*member) {
+    if (inside <= points.front().value) return points.front().*member;
+    if (inside >= points.back().value) return points.back().*member;
+    const auto hi = std::upper_bound(points.begin(), points.end(), inside,
+                                     [](double x, const Point& p) { return x < p.value; });
+    const auto lo = hi - 1;
+    const double span = hi->value - lo->value;
+    if (span <= 0.0) return (*hi).*member;
+    const double f = (v - lo->value) / span;
+    return (*lo).*member + f * ((*hi).*member - (*lo).*member);
+}
+
+template <typename Point>
+void values_between(const std::vector<Point>& points, double lo, double hi, std::vector<double>& out) {
+    auto it = std::upper_bound(points.begin(), points.end(), lo, [](double x, const Point& p) { return x < p.value; });
+    for (; it != points.end() && it->value < hi; ++it) out.push_back(it->value);
+}
+
 template <typename Point>
 void sort_and_check(std::vector<Point>& points, const char* what) {
     if (points.empty()) throw std::invalid_argument(std::string(what) + " has no control points");
@@ -67,6 +87,7 @@ void TransferFunction::build_tables() {
     };
     gaps(color_points_);
     gaps(opacity_points_);
+    value_resolution_ = closest;
     const double wanted = std::ceil(4.0 * (domain_max_ - domain_min_) / closest) + 1.0;  // intervals + 1 entries
     const std::size_t size = std::clamp(static_cast<std::size_t>(std::min(wanted, double(kMaxTableSize))),
                                         kMinTableSize, kMaxTableSize);
@@ -103,6 +124,21 @@ double TransferFunction::opacity_for_length(double value, double length) const {
     if (a <= 0.0 || length <= 0.0) return 0.0;
     if (a >= 1.0) return 1.0;
     return 1.0 - std::pow(1.0 - a, length / opacity_unit_);
+}
+
+glm::dvec3 TransferFunction::color_on_piece(double value, double inside) const {
+    return on_piece(color_points_, value, inside, &ColorPoint::color);
+}
+
+double TransferFunction::opacity_on_piece(double value, double inside) const {
+    return on_piece(opacity_points_, value, inside, &OpacityPoint::opacity);
+}
+
+void TransferFunction::control_values_between(double lo, double hi, std::vector<double>& out) const {
+    out.clear();
+    values_between(color_points_, lo, hi, out);
+    values_between(opacity_points_, lo, hi, out);
+    std::sort(out.begin(), out.end());
 }
 
 double TransferFunction::steepest_change() const {

@@ -50,6 +50,18 @@ public:
     /// infinite for a step. A steep map draws thin bands in the image.
     double steepest_change() const;
 
+    /// The piecewise-linear map itself (not its table) at `value`, taken
+    /// from the piece that holds `inside`: at a step, the side `inside` lies
+    /// on. For pre-integration, which is exact for the map, not the table.
+    glm::dvec3 color_on_piece(double value, double inside) const;
+    double opacity_on_piece(double value, double inside) const;
+    /// The control-point values strictly between lo and hi (both maps),
+    /// ascending, with duplicates: where a segment's pieces end.
+    void control_values_between(double lo, double hi, std::vector<double>& out) const;
+    /// The smallest positive distance between two control-point values (of
+    /// either map): the transfer function's resolution in value.
+    double value_resolution() const { return value_resolution_; }
+
     double opacity_unit() const { return opacity_unit_; }
     double domain_min() const { return domain_min_; }
     double domain_max() const { return domain_max_; }
@@ -64,6 +76,7 @@ private:
     std::vector<OpacityPoint> opacity_points_;
     double opacity_unit_;
     double domain_min_ = 0.0, domain_max_ = 1.0;
+    double value_resolution_ = 1.0;
     std::vector<glm::dvec3> color_table_;
     std::vector<double> opacity_table_;
 };

@@ -2,8 +2,10 @@
 // How a volume looks, whatever grid it came from: its transfer function,
 // isosurfaces, and whether samples are lit by their gradient (R §7).
 
+#include <optional>
 #include <vector>
 
+#include "composite/integration.h"
 #include "composite/transfer_function.h"
 
 namespace hexray {
@@ -28,6 +30,7 @@ struct VolumeStyle {
     bool shading = false;           // light each sample by its normalised gradient
     double gradient_threshold = 0;  // |∇f| at or below which a sample is not lit (emission only)
     Material material;
+    std::optional<Integration> integration;  // none: [render] integration, else kDefaultIntegration
 };
 
 }  // namespace hexray

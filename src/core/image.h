@@ -6,7 +6,9 @@
 
 namespace hexray {
 
-/// A float RGBA image, row 0 at the top, stored row by row.
+/// A float RGBA image, row 0 at the top, stored row by row. A rendered
+/// frame holds premultiplied colour and the objects' own alpha, so partial
+/// frames composite by depth; add_background makes it the picture seen.
 class Image {
 public:
     Image() = default;
@@ -29,5 +31,17 @@ private:
     int height_ = 0;
     std::vector<glm::vec4> pixels_;
 };
+
+/// Puts `background` behind every pixel: RGB += (1 − A) · background. Alpha
+/// stays the objects' own, so a written file keeps its coverage.
+inline void add_background(Image& image, const glm::dvec3& background) {
+    const glm::vec3 b(background);
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            glm::vec4& p = image.at(x, y);
+            const glm::vec3 rgb = glm::vec3(p) + (1.0f - p.w) * b;
+            p = glm::vec4(rgb, p.w);
+        }
+}
 
 }  // namespace hexray

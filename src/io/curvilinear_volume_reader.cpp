@@ -165,6 +165,10 @@ std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const T
         auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement));
         auto volume = std::make_unique<CurvilinearVolume>(shared, settings, read_volume_style(object, lo, hi, scene_folder));
         usable_cells += volume->usable_cell_count();
+        // The blocks of one grid are one volume group: the ray integrator
+        // keeps one isosurface state for them all, so a crossing between
+        // two blocks is found.
+        if (!volumes.empty()) volume->set_volume_group(static_cast<const CurvilinearVolume&>(*volumes.front()).volume_group());
         volumes.push_back(std::move(volume));
     }
     // A block may be blanked whole (overset grids do that); a grid with

@@ -28,6 +28,9 @@ std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const T
 
 /// The keys read_volume_style reads, for the volume readers' allow_only.
 std::span<const std::string_view> volume_style_keys();
+/// `integration = "preintegrated" | "sampled"` (composite/integration.h) of
+/// an object or of [render]; the key must be present.
+Integration read_integration(const TomlTable& table);
 
 /// A volume's look: `transfer`, `isosurfaces`, `shading`, `gradient_threshold`
 /// and `material`. [field_min, field_max] is the field's range, the default

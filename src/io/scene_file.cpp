@@ -60,7 +60,7 @@ CameraSettings read_camera(const TomlTable& t) {
 }
 
 RenderSettings read_render_settings(const TomlTable& t) {
-    t.allow_only({"opacity_threshold", "step", "adaptive_tolerance"});
+    t.allow_only({"opacity_threshold", "step", "adaptive_tolerance", kIntegrationKey});
     RenderSettings r;
     r.opacity_threshold = t.number("opacity_threshold", r.opacity_threshold);
     if (!(r.opacity_threshold > 0.0 && r.opacity_threshold <= 1.0))
@@ -70,6 +70,7 @@ RenderSettings read_render_settings(const TomlTable& t) {
     r.adaptive_tolerance = t.number("adaptive_tolerance", r.adaptive_tolerance);
     if (!(r.adaptive_tolerance >= 0.0 && r.adaptive_tolerance <= 1.0))
         t.fail("adaptive_tolerance", "is " + std::to_string(r.adaptive_tolerance), "a number in [0, 1] (0: every pixel traced)");
+    if (t.has(kIntegrationKey)) r.integration = read_integration(t);
     return r;
 }
 

@@ -10,8 +10,8 @@
 namespace hexray {
 namespace {
 
-constexpr std::array<std::string_view, 5> kStyleKeys = {"transfer", "isosurfaces", "shading", "gradient_threshold",
-                                                        "material"};
+constexpr std::array<std::string_view, 6> kStyleKeys = {"transfer", "isosurfaces",         "shading",
+                                                        "gradient_threshold", "material", kIntegrationKey};
 
 double unit_interval(const TomlTable& t, std::string_view key, double fallback) {
     const double v = t.number(key, fallback);
@@ -143,6 +143,13 @@ Material read_material(const TomlTable& object) {
 
 std::span<const std::string_view> volume_style_keys() { return kStyleKeys; }
 
+Integration read_integration(const TomlTable& table) {
+    const std::string name = table.string(kIntegrationKey);
+    const auto parsed = parse_integration(name);
+    if (!parsed) table.fail(kIntegrationKey, "is '" + name + "'", std::string(kIntegrationChoices));
+    return *parsed;
+}
+
 VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
                               const std::filesystem::path& scene_folder) {
     VolumeStyle style;
@@ -160,6 +167,7 @@ VolumeStyle read_volume_style(const TomlTable& object, double field_min, double 
     style.gradient_threshold = object.number("gradient_threshold", style.gradient_threshold);
     if (style.gradient_threshold < 0.0) object.fail("gradient_threshold", "is negative", "a number ≥ 0");
     style.material = read_material(object);
+    if (object.has(kIntegrationKey)) style.integration = read_integration(object);
     return style;
 }
 

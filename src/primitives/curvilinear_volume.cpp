@@ -475,8 +475,8 @@ double CurvilinearVolume::cell_value(std::uint32_t cell, const glm::dvec3& p, Fi
     return weighted_sum(inverse_distance_weights(corners, p), values);
 }
 
-glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Intersection& entry) const {
-    const std::uint32_t cell = entry.element;
+glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, std::uint32_t element) const {
+    const std::uint32_t cell = element;
     if (interpolation_ == Interpolation::trilinear)
         if (const PhysicalTrilinear* fit = trilinear_fit(cell, FieldRole::opacity)) return fit->gradient(world);
     if (interpolation_ == Interpolation::trilinear || interpolation_ == Interpolation::isoparametric) {
@@ -485,12 +485,12 @@ glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Interse
         if (const auto local = sampled.local_coordinates(world, fresh))
             return isoparametric_gradient(sampled.map, sampled.values[0], *local);
     }
-    return VolumePrimitive::gradient_at(world, entry);
+    return central_differences(*this, world, element);
 }
 
-std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
+std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, std::uint32_t element,
                                                   FieldRole role, VolumeRayState* state) const {
-    return cell_value(entry.element, world, role, state);
+    return cell_value(element, world, role, state);
 }
 
 }  // namespace hexray

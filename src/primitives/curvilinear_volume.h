@@ -73,12 +73,19 @@ public:
     /// estimating memory before a grid is loaded.
     static std::size_t table_bytes_per_cell();
 
-protected:
-    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role,
+    std::optional<double> value_at(const glm::dvec3& world, std::uint32_t element, FieldRole role,
                                    VolumeRayState* state) const override;
     /// The interpolant's own gradient (isoparametric, physical trilinear);
     /// central differences for nearest and inverse distance.
-    glm::dvec3 gradient_at(const glm::dvec3& world, const Intersection& entry) const override;
+    glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const override;
+    void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
+                      VolumeRayState& state, std::span<double> out, std::span<std::uint8_t> skipped) const override {
+        fill_values(*this, ray, element, t, role, state, out, skipped);
+    }
+    void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
+                         std::span<glm::dvec3> out) const override {
+        fill_gradients(*this, ray, element, t, out);
+    }
 
 private:
     struct CellHit {

@@ -93,13 +93,13 @@ void RectilinearVolume::intersect(const Ray& ray, std::span<const ElementId>, st
     list.add(Intersection{t_exit, self, 0, IntersectionKind::volume_exit, 0.0, 0.0});
 }
 
-std::optional<double> RectilinearVolume::value_at(const glm::dvec3& world, const Intersection&, FieldRole role,
+std::optional<double> RectilinearVolume::value_at(const glm::dvec3& world, std::uint32_t, FieldRole role,
                                                   VolumeRayState*) const {
     const NamedField& field = role == FieldRole::color ? *color_field_ : *field_;
     return sampler_.value(field, placement_.inverse_point(world), interpolation_);
 }
 
-bool RectilinearVolume::is_empty_space(const glm::dvec3& world, const Intersection&, double& representative) const {
+bool RectilinearVolume::is_empty_space(const glm::dvec3& world, std::uint32_t, double& representative) const {
     if (!blocks_) return false;
     const CellLocation c = sampler_.locate(placement_.inverse_point(world));
     const std::size_t b = blocks_->block_of(c.i, c.j, c.k);

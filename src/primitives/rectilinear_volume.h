@@ -33,10 +33,21 @@ public:
 
     const RectilinearGrid& grid() const { return *grid_; }
 
-protected:
-    std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role,
+    std::optional<double> value_at(const glm::dvec3& world, std::uint32_t element, FieldRole role,
                                    VolumeRayState* state) const override;
-    bool is_empty_space(const glm::dvec3& world, const Intersection& entry, double& representative) const override;
+    /// Central differences of the interpolated field.
+    glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const override {
+        return central_differences(*this, world, element);
+    }
+    bool is_empty_space(const glm::dvec3& world, std::uint32_t element, double& representative) const override;
+    void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
+                      VolumeRayState& state, std::span<double> out, std::span<std::uint8_t> skipped) const override {
+        fill_values(*this, ray, element, t, role, state, out, skipped);
+    }
+    void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
+                         std::span<glm::dvec3> out) const override {
+        fill_gradients(*this, ray, element, t, out);
+    }
 
 private:
     std::vector<std::uint8_t> classify_blocks() const;

@@ -7,9 +7,9 @@
 //     footprint covers the ray's pixel and appends its hits (surfaces) or
 //     entry/exit pairs (volumes) to the list;
 //  3. shade — a surface hit composites itself into the pixel (`shade`); a
-//     volume span is sampled (`sample`) at the sample positions t0 + k·dt
-//     shared by every volume on the ray, so overlapping volumes interleave
-//     sample by sample and cell or volume boundaries leave no seams.
+//     volume hands the ray integrator (composite/ray_integrator.h) the
+//     field's values at points of its elements (`volume_source`), and the
+//     integrator composites its spans.
 // `prepare` runs alone; `intersect` and `shade` run on many threads at once
 // and must not change the object.
 
@@ -19,40 +19,19 @@
 #include <vector>
 
 #include "composite/pixel.h"
+#include "composite/ray_integrator.h"
 #include "core/camera.h"
 #include "core/light.h"
 #include "core/ray.h"
-#include "grid/hex_interpolation.h"
 #include "primitives/intersection_list.h"
 #include "primitives/screen_footprint.h"
 
 namespace hexray {
 
-/// The ray's sample positions t0 + k·dt, shared by every volume on it.
-struct SamplePositions {
-    double t0 = 0.0;
-    double dt = 0.0;  // 0: the scene has no volume
-};
-
 struct ShadeContext {
     std::span<const Light> lights;
     SamplePositions samples;
 };
-
-/// What a volume remembers along one ray between its samples: the previous
-/// sample, for isosurface crossings. The walk keeps one per object per ray
-/// and forgets it where the object's spans stop being contiguous.
-struct VolumeRayState {
-    bool has_previous = false;
-    double previous_t = 0.0;
-    double previous_value = 0.0;
-    // Where the last sample lay inside its element, for the next one's Newton
-    // iteration to start from (a curvilinear cell's); element ~0u: none.
-    std::uint32_t hint_element = ~0u;
-    InversionHint hint;
-};
-
-class SampleMix;
 
 class Renderable {
 public:
@@ -74,11 +53,9 @@ public:
     virtual void shade(const Ray& ray, const Intersection& hit, const DepthInterval& interval,
                        const ShadeContext& context, Pixel& pixel) const = 0;
 
-    /// Task 3 for volumes: adds to `mix` the sample at depth `t` of the span
-    /// that `entry` opened, standing for `length` of ray, and any isosurface
-    /// crossed since the previous sample. Surfaces add nothing.
-    virtual void sample(const Ray& /*ray*/, const Intersection& /*entry*/, double /*t*/, double /*length*/,
-                        const ShadeContext& /*context*/, VolumeRayState& /*state*/, SampleMix& /*mix*/) const {}
+    /// Task 3 for volumes: what the ray integrator asks of the object's
+    /// elements; nullptr for surfaces.
+    virtual const VolumeSource* volume_source() const { return nullptr; }
 
     /// The largest sample spacing (world units) this object wants; the frame
     /// samples every volume at the smallest request. Surfaces want none (0).

@@ -1,64 +1,93 @@
 #pragma once
-// The part of every volume renderable that knows nothing about its grid:
-// turning values along the ray into samples (transfer function, step-corrected
-// opacity, gradient shading) and isosurface crossings between samples. The
-// rectilinear and curvilinear volumes supply only where the ray enters and
-// leaves and what the field's value is at a point.
+// What every volume renderable shares: it is a VolumeSource for the ray
+// integrator (composite/ray_integrator.h), which applies the transfer
+// function, isosurfaces and shading. A volume only traverses (intersect) and
+// supplies the field at world points inside its elements: one per-point value
+// hook and one gradient hook, which the batch calls the integrator makes
+// (values_along, gradients_along) run through without a virtual call per
+// point (fill_values, fill_gradients, instantiated for the final class).
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
-#include "composite/volume_style.h"
+#include "composite/volume_source.h"
 #include "primitives/renderable.h"
 
 namespace hexray {
 
-enum class FieldRole { opacity, color };
-
-class VolumePrimitive : public Renderable {
+class VolumePrimitive : public Renderable, public VolumeSource {
 public:
     void shade(const Ray&, const Intersection&, const DepthInterval&, const ShadeContext&, Pixel&) const override {}
-    void sample(const Ray& ray, const Intersection& entry, double t, double length, const ShadeContext& context,
-                VolumeRayState& state, SampleMix& mix) const override;
+    const VolumeSource* volume_source() const override { return this; }
 
-    const VolumeStyle& style() const { return style_; }
     /// Isosurfaces and steep transfer functions (a full sweep of opacity or
     /// colour within kSmoothTransferChange⁻¹ of the domain, as M's narrow
     /// shells) draw thin features; otherwise a volume blends smoothly.
     bool has_sharp_features() const override {
-        return !style_.isosurfaces.empty() || style_.transfer.steepest_change() > kSmoothTransferChange;
+        return !style().isosurfaces.empty() || style().transfer.steepest_change() > kSmoothTransferChange;
     }
     static constexpr double kSmoothTransferChange = 8.0;
+
+    /// The field at a world point inside element `element`, or nullopt where
+    /// the point's cell touches an empty node. `state`, when given, is the
+    /// ray's state, whose hint a volume may read and update.
+    virtual std::optional<double> value_at(const glm::dvec3& world, std::uint32_t element, FieldRole role,
+                                           VolumeRayState* state) const = 0;
+    /// The gradient of the opacity field at a world point inside `element`.
+    virtual glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const = 0;
+    /// True when the object knows, without interpolating, that the sample at
+    /// `world` is invisible and crosses no isosurface; `representative` then
+    /// holds a value on the same side of every isosurface level as the true one.
+    virtual bool is_empty_space(const glm::dvec3& /*world*/, std::uint32_t /*element*/,
+                                double& /*representative*/) const {
+        return false;
+    }
 
 protected:
     /// `gradient_step`: the world distance for central differences.
     VolumePrimitive(VolumeStyle style, bool has_color_field, double gradient_step);
 
-    /// The field at a world point inside the span `entry` opened, or nullopt
-    /// where the point's cell touches an empty node. `state`, when given, is
-    /// the ray's state, whose hint a volume may read and update.
-    virtual std::optional<double> value_at(const glm::dvec3& world, const Intersection& entry, FieldRole role,
-                                           VolumeRayState* state) const = 0;
-
-    /// True when the object knows, without interpolating, that the sample at
-    /// `world` is invisible and crosses no isosurface; `representative` then
-    /// holds a value on the same side of every isosurface level as the true one.
-    virtual bool is_empty_space(const glm::dvec3& /*world*/, const Intersection& /*entry*/,
-                                double& /*representative*/) const {
-        return false;
+    /// values_along for the final class `Volume`, its hooks called directly.
+    template <typename Volume>
+    static void fill_values(const Volume& self, const Ray& ray, std::uint32_t element, std::span<const double> t,
+                            FieldRole role, VolumeRayState& state, std::span<double> out,
+                            std::span<std::uint8_t> skipped) {
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const glm::dvec3 world = ray.at(t[i]);
+            if (!skipped.empty() && self.Volume::is_empty_space(world, element, out[i])) {
+                skipped[i] = 1;
+                continue;
+            }
+            const auto v = self.Volume::value_at(world, element, role, &state);
+            out[i] = v ? *v : std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+    template <typename Volume>
+    static void fill_gradients(const Volume& self, const Ray& ray, std::uint32_t element, std::span<const double> t,
+                               std::span<glm::dvec3> out) {
+        for (std::size_t i = 0; i < t.size(); ++i) out[i] = self.Volume::gradient_at(ray.at(t[i]), element);
+    }
+    /// Central differences of value_at, `gradient_step` apart; one-sided
+    /// where a neighbour is empty, zero where both are.
+    template <typename Volume>
+    glm::dvec3 central_differences(const Volume& self, const glm::dvec3& world, std::uint32_t element) const {
+        const auto at = [&](const glm::dvec3& p) { return self.Volume::value_at(p, element, FieldRole::opacity, nullptr); };
+        glm::dvec3 g(0.0);
+        for (int a = 0; a < 3; ++a) {
+            glm::dvec3 offset(0.0);
+            offset[a] = gradient_step_;
+            const auto plus = at(world + offset);
+            const auto minus = at(world - offset);
+            const auto centre = (!plus || !minus) ? at(world) : std::nullopt;
+            if (plus && minus) g[a] = (*plus - *minus) / (2.0 * gradient_step_);
+            else if (plus && centre) g[a] = (*plus - *centre) / gradient_step_;
+            else if (minus && centre) g[a] = (*centre - *minus) / gradient_step_;
+        }
+        return g;
     }
 
-    /// The gradient of the opacity field; by default central differences of
-    /// value_at, which a volume may replace by its interpolant's own.
-    virtual glm::dvec3 gradient_at(const glm::dvec3& world, const Intersection& entry) const;
-
 private:
-    void add_isosurface_crossings(const Ray& ray, const Intersection& entry, const VolumeRayState& state, double t,
-                                  double value, const ShadeContext& context, SampleMix& mix) const;
-    glm::dvec3 lit(const glm::dvec3& albedo, const glm::dvec3& world, const Ray& ray, const Intersection& entry,
-                   const ShadeContext& context) const;
-
-    VolumeStyle style_;
-    bool has_color_field_;
     double gradient_step_;
 };
 

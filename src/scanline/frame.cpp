@@ -51,6 +51,7 @@ struct FrameInputs {
     std::span<const Renderable* const> objects;
     std::span<const ScanlineList> scanline_lists;
     ShadeContext context;
+    const IntegratorSetup& integrator;
     PixelSampler sampler;
     const BandEdgeCorners* edge_corners = nullptr;  // adaptive refinement only
 };
@@ -60,7 +61,10 @@ struct FrameInputs {
 class BandRenderer {
 public:
     explicit BandRenderer(const FrameInputs& in)
-        : in_(in), active_(in.objects.size()), refinement_(static_cast<float>(in.render.adaptive_tolerance)) {}
+        : in_(in),
+          active_(in.objects.size()),
+          refinement_(static_cast<float>(in.render.adaptive_tolerance)),
+          integrator_(in.integrator) {}
 
     /// Renders rows [row_begin, row_end) into `image`.
     void render_rows(int row_begin, int row_end, Image& image) {
@@ -139,19 +143,19 @@ private:
             }
             list_.sort();
             Pixel pixel(in_.render.opacity_threshold);
-            walk_intersections(ray, list_, in_.objects, in_.context, pixel);
-            add_sample(pixel.over_background(in_.image.background), pixel.alpha(), color_sum, alpha_sum);
+            walk_intersections(ray, list_, in_.objects, in_.context, integrator_, pixel);
+            add_sample(pixel.color(), pixel.alpha(), color_sum, alpha_sum);
         }
         const double n = in_.sampler.count();
         return glm::vec4(glm::vec3(color_sum / n), static_cast<float>(alpha_sum / n));
     }
 
     // The last guard before the image: a sample that is not finite counts as
-    // the bare background, so one bad sample cannot make the pixel NaN.
+    // empty (the bare background, once added), so one bad sample cannot make
+    // the pixel NaN.
     void add_sample(const glm::dvec3& color, double alpha, glm::dvec3& color_sum, double& alpha_sum) {
         if (!std::isfinite(alpha) || !std::isfinite(color.x) || !std::isfinite(color.y) || !std::isfinite(color.z)) {
             ++nonfinite_;
-            color_sum += in_.image.background;
             return;
         }
         color_sum += color;
@@ -165,6 +169,7 @@ private:
     std::vector<glm::vec4> band_pixels_;
     std::vector<std::uint8_t> traced_only_;  // laid out as band_pixels_
     IntersectionList list_;
+    RayIntegrator integrator_;
     std::uint64_t tests_ = 0;
     std::uint64_t pixels_traced_ = 0;
     std::uint64_t nonfinite_ = 0;
@@ -215,9 +220,12 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
     const double prepare_ms = milliseconds_since(prepare_start);
 
     const auto render_start = Clock::now();
-    FrameInputs inputs{camera, settings, scene.render, objects, scanline_lists,
-                       ShadeContext{scene.lights, sample_positions(scene)},
-                       PixelSampler(settings.samples_per_pixel)};
+    const SamplePositions samples = sample_positions(scene);
+    std::vector<const VolumeSource*> sources;
+    for (const Renderable* object : objects) sources.push_back(object->volume_source());
+    const IntegratorSetup integrator(std::move(sources), scene.render.integration, scene.lights, samples);
+    FrameInputs inputs{camera,   settings,   scene.render, objects, scanline_lists, ShadeContext{scene.lights, samples},
+                       integrator, PixelSampler(settings.samples_per_pixel)};
     Image image(settings.width, settings.height);
     const int bands = (settings.height + kBandRows - 1) / kBandRows;
     std::atomic<std::uint64_t> tests{0};

@@ -20,8 +20,8 @@ struct FrameStats {
     std::uint64_t rays = 0;
     std::uint64_t element_tests = 0;  // ray–element intersection tests
     // Samples whose colour or alpha came out NaN or infinite (a bug or data
-    // no reader caught); each is replaced by the background, fully
-    // transparent, so no image ever holds a NaN pixel.
+    // no reader caught); each is replaced by nothing (the background, fully
+    // transparent), so no image ever holds a NaN pixel.
     std::uint64_t nonfinite_samples = 0;
 };
 
@@ -33,8 +33,10 @@ using ProgressCallback = std::function<void(int rows_done, int rows_total)>;
 /// step any object asks for (t0 = 0, the ray's origin).
 SamplePositions sample_positions(const Scene& scene);
 
-/// Renders `scene` at its image size. RGB is the objects composited over the
-/// background; alpha is the opacity the rays gathered from the objects alone.
+/// Renders `scene` at its image size: premultiplied RGB and the opacity the
+/// rays gathered from the objects alone, without the background, so partial
+/// frames composite by depth; add_background (core/image.h) gives the
+/// picture seen over `scene.image.background`.
 Image render_frame(Scene& scene, FrameStats* stats = nullptr, const ProgressCallback& progress = {});
 
 }  // namespace hexray

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "composite/integration.h"
 #include "core/camera.h"
 #include "core/light.h"
 #include "primitives/renderable.h"
@@ -26,6 +27,8 @@ struct RenderSettings {
     // largest difference in any channel for a block to be interpolated; 0
     // traces every pixel. About 2.5 levels of an 8-bit image by default.
     double adaptive_tolerance = 0.01;
+    // Every volume's, unless the volume names its own (composite/integration.h).
+    Integration integration = kDefaultIntegration;
 };
 
 /// Everything a frame needs, as a scene file describes it.

@@ -100,9 +100,11 @@ TEST(NonFinite, TheFrameReplacesNonFiniteSamplesAndCountsThem) {
     s.image.background = {0.25, 0.5, 0.75};
     s.objects.push_back(std::make_unique<PoisonedSurface>());
     FrameStats stats;
-    const Image image = render_frame(s, &stats);
+    Image image = render_frame(s, &stats);
     EXPECT_TRUE(every_pixel_finite(image));
     EXPECT_EQ(stats.nonfinite_samples, 5u * 3 * 2);
+    EXPECT_EQ(image.at(2, 1), glm::vec4(0.0f)) << "nothing: the frame holds no background";
+    add_background(image, s.image.background);
     EXPECT_EQ(image.at(2, 1), glm::vec4(0.25f, 0.5f, 0.75f, 0.0f)) << "the background, transparent";
 }
 

@@ -74,14 +74,5 @@ TEST(Pixel, FullOpacityHidesEverythingBehind) {
     EXPECT_EQ(p.alpha(), 1.0);
 }
 
-TEST(Pixel, BackgroundFillsColourButNotAlpha) {
-    Pixel p;
-    p.composite({1.0, 0.0, 0.0}, 0.25);
-    const glm::dvec3 seen = p.over_background({0.0, 0.0, 1.0});
-    EXPECT_DOUBLE_EQ(seen.x, 0.25);
-    EXPECT_DOUBLE_EQ(seen.z, 0.75);
-    EXPECT_DOUBLE_EQ(p.alpha(), 0.25);
-}
-
 }  // namespace
 }  // namespace hexray

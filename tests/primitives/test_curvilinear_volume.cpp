@@ -163,10 +163,14 @@ TEST(CurvilinearVolume, LinearFieldsAreReproducedInWarpedCells) {
         IntersectionList list;
         v.intersect(ray, all, 0, list);
         list.sort();
-        Pixel pixel(1.0);
         std::vector<const Renderable*> objects{&v};
-        walk_intersections(ray, list, objects, ShadeContext{{}, SamplePositions{0.0, 0.01}}, pixel);
-        EXPECT_NEAR(pixel.alpha(), 1.0, 1e-12) << to_string(method);  // the isosurface was found
+        for (const Integration integration : {Integration::sampled, Integration::preintegrated}) {
+            const IntegratorSetup setup({&v}, integration, {}, SamplePositions{0.0, 0.01});
+            RayIntegrator integrator(setup);
+            Pixel pixel(1.0);
+            walk_intersections(ray, list, objects, ShadeContext{{}, SamplePositions{0.0, 0.01}}, integrator, pixel);
+            EXPECT_NEAR(pixel.alpha(), 1.0, 1e-12) << to_string(method);  // the isosurface was found
+        }
         if (method == Interpolation::trilinear) {
             EXPECT_EQ(v.counters().singular_fits.load(), 0u);
         }

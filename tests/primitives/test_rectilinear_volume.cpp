@@ -137,25 +137,23 @@ std::shared_ptr<RectilinearGrid> sphere_distance_grid(std::size_t n) {
     return grid;
 }
 
-// Drives a volume's sampling along one ray as the walk does and returns the
+// Integrates one ray through the volume as the walk does and returns the
 // isosurface crossings' depths.
-std::vector<double> crossings_along(const RectilinearVolume& volume, const Ray& ray, double dt) {
+std::vector<double> crossings_along(const RectilinearVolume& volume, const Ray& ray, double dt,
+                                    Integration integration = Integration::sampled) {
     IntersectionList list;
     volume.intersect(ray, std::vector<ElementId>{0}, 0, list);
     list.sort();
-    std::vector<double> found;
-    if (list.size() != 2) return found;
+    if (list.size() != 2) return {};
     const Intersection entry = list.entries()[0];
-    const double exit = list.entries()[1].t;
-    VolumeRayState state;
-    SampleMix mix;
-    const ShadeContext context{{}, SamplePositions{0.0, dt}};
-    for (double k = std::ceil(entry.t / dt); k * dt < exit; k += 1.0) {
-        mix.clear();
-        volume.sample(ray, entry, k * dt, dt, context, state, mix);
-        for (const auto& s : mix.surfaces()) found.push_back(s.t);
-    }
-    return found;
+    const IntegratorSetup setup({&volume}, integration, {}, SamplePositions{0.0, dt});
+    RayIntegrator integrator(setup);
+    integrator.keep_crossings(true);
+    integrator.begin_ray(ray);
+    integrator.enter({entry.t, 0, entry.element, 0.0});
+    Pixel pixel(2.0);  // never opaque: every crossing is reached
+    integrator.integrate(entry.t, list.entries()[1].t, pixel);
+    return integrator.crossings();
 }
 
 class SphereIsosurface : public ::testing::Test {
@@ -177,6 +175,7 @@ TEST_F(SphereIsosurface, CrossingsLandOnTheInterpolatedSurfaceAndNearTheRadius) 
     const double radius = 0.6;
     const RectilinearVolume v = volume(radius);
     int rays = 0;
+    for (const Integration integration : {Integration::sampled, Integration::preintegrated})
     for (int a = 0; a < 40; ++a)
         for (double dt : {h / 2, h / 3, 0.37 * h}) {
             // Rays through the sphere at varied offsets and directions.
@@ -185,7 +184,7 @@ TEST_F(SphereIsosurface, CrossingsLandOnTheInterpolatedSurfaceAndNearTheRadius) 
             ray.direction = glm::normalize(glm::dvec3(std::cos(angle), std::sin(angle), 0.3 * std::sin(3.0 * angle)));
             const glm::dvec3 offset = glm::dvec3(-std::sin(angle), std::cos(angle), 0.1) * (0.4 * (a % 7) / 7.0);
             ray.origin = offset - 3.0 * ray.direction;
-            const auto found = crossings_along(v, ray, dt);
+            const auto found = crossings_along(v, ray, dt, integration);
             ASSERT_EQ(found.size(), 2u) << "ray " << a << " dt " << dt;
             for (double t : found) {
                 const glm::dvec3 p = ray.at(t);
@@ -196,7 +195,7 @@ TEST_F(SphereIsosurface, CrossingsLandOnTheInterpolatedSurfaceAndNearTheRadius) 
             }
             ++rays;
         }
-    EXPECT_EQ(rays, 120);
+    EXPECT_EQ(rays, 240);
 }
 
 TEST_F(SphereIsosurface, ACrossingExactlyAtASampleOrACellFaceIsFoundOnce) {
@@ -208,8 +207,9 @@ TEST_F(SphereIsosurface, ACrossingExactlyAtASampleOrACellFaceIsFoundOnce) {
     Ray ray;
     ray.origin = {-2.0, 0.0, 0.0};
     ray.direction = {1.0, 0.0, 0.0};
+    for (const Integration integration : {Integration::sampled, Integration::preintegrated})
     for (double dt : {h, h / 2, h / 4, 0.3 * h}) {
-        const auto found = crossings_along(v, ray, dt);
+        const auto found = crossings_along(v, ray, dt, integration);
         ASSERT_EQ(found.size(), 2u) << dt;
         EXPECT_NEAR(found[0], 2.0 - level, 1e-9);
         EXPECT_NEAR(found[1], 2.0 + level, 1e-9);
@@ -222,6 +222,7 @@ TEST_F(SphereIsosurface, RaysMissingTheSphereFindNoCrossing) {
     ray.origin = {-2.0, 0.5, 0.1};
     ray.direction = {1.0, 0.0, 0.0};
     EXPECT_TRUE(crossings_along(v, ray, h / 2).empty());
+    EXPECT_TRUE(crossings_along(v, ray, h / 2, Integration::preintegrated).empty());
 }
 
 TEST(RectilinearVolumeScene, OverlappingVolumesDoNotDependOnSceneOrder) {

@@ -91,7 +91,7 @@ TEST(Frame, PointLightShadingFollowsEachHitPosition) {
         }
 }
 
-TEST(Frame, BackgroundFillsColourButNotAlpha) {
+TEST(Frame, TheFrameHoldsNoBackgroundUntilItIsAdded) {
     Scene s = scene_looking_down_z(Projection::orthographic, 16, 16);
     s.image.background = {0.1, 0.2, 0.3};
     MeshData small;
@@ -99,7 +99,10 @@ TEST(Frame, BackgroundFillsColourButNotAlpha) {
     small.triangles = {{0, 1, 2}};
     s.objects.push_back(std::make_unique<TriangleMesh>(small, Transform(), glm::dvec3(1.0)));
     s.lights = {};
-    const Image image = render_frame(s);
+    Image image = render_frame(s);
+    // Premultiplied, without the background: an empty pixel is all zero.
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f));
+    add_background(image, s.image.background);
     const glm::vec4 corner = image.at(0, 0);
     EXPECT_FLOAT_EQ(corner.x, 0.1f);
     EXPECT_FLOAT_EQ(corner.y, 0.2f);

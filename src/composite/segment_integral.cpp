@@ -1,0 +1,132 @@
+#include "composite/segment_integral.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace hexray {
+namespace {
+
+// Gauss–Legendre nodes and weights on [-1, 1], 8 points: exact for
+// polynomials of degree 15; T(s) over a part of optical depth ≤ 1 is close
+// enough to one that the rule's error is below 1e-12.
+constexpr double kNodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                              0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+constexpr double kWeights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066515731737, 0.3626837833783620,
+                                0.3626837833783620, 0.3137066515731737, 0.2223810344533745, 0.1012285362903763};
+constexpr int kMaxParts = 256;
+// Past this optical depth the rest of the piece adds below 1e-17 to ∫T.
+constexpr double kNegligibleDepth = 40.0;
+
+// The optical depth from the piece's front to s: ∫₀ˢ −ln(1 − α(x)) dx / unit,
+// for 1 − α(x) = u0 + du·x.
+class OpticalDepth {
+public:
+    OpticalDepth(double u0, double u1, double length, double unit) : u0_(u0), unit_(unit) {
+        // Nearly constant: −ln of the mean, exact to O((Δu/u)²) ≈ 1e-14.
+        constant_ = std::abs(u1 - u0) <= 1e-7 * std::max(u0, u1);
+        du_ = (u1 - u0) / length;
+        g0_ = g(u0);
+        log_u0_ = u0 > 0.0 ? std::log(u0) : 0.0;
+        log_mean_ = constant_ ? std::log(0.5 * (u0 + u1)) : 0.0;
+    }
+    double operator()(double s) const {
+        if (constant_) return -log_mean_ * s / unit_;
+        return -(g(u0_ + du_ * s) - g0_) / du_ / unit_;
+    }
+
+private:
+    static double g(double u) { return u > 0.0 ? u * std::log(u) - u : 0.0; }  // ∫ ln u du
+    double u0_, unit_, du_ = 0.0, g0_ = 0.0, log_u0_ = 0.0, log_mean_ = 0.0;
+    bool constant_ = false;
+};
+
+// ∫₀ᴸ T(s) ds, T = exp(−depth).
+double integral_of_transmittance(const OpticalDepth& depth, double length, double total_depth) {
+    const int parts = std::clamp(static_cast<int>(std::ceil(total_depth)), 1, kMaxParts);
+    const double h = length / parts;
+    double sum = 0.0;
+    for (int p = 0; p < parts; ++p) {
+        const double a = p * h;
+        if (depth(a) > kNegligibleDepth) break;
+        double part = 0.0;
+        for (int q = 0; q < 8; ++q) part += kWeights[q] * std::exp(-depth(a + 0.5 * h * (kNodes[q] + 1.0)));
+        sum += 0.5 * h * part;
+    }
+    return sum;
+}
+
+}  // namespace
+
+SegmentColor integrate_piece(const LinearPiece& piece, double opacity_unit) {
+    const double length = piece.length;
+    if (!(length > 0.0)) return {};
+    const double a0 = std::clamp(piece.alpha0, 0.0, 1.0), a1 = std::clamp(piece.alpha1, 0.0, 1.0);
+    if (a0 <= 0.0 && a1 <= 0.0) return {};
+    if (a0 >= 1.0 && a1 >= 1.0) return {piece.color0, 1.0};  // opaque from its front
+    const OpticalDepth depth(1.0 - a0, 1.0 - a1, length, opacity_unit);
+    const double total = depth(length);
+    const double t_end = std::exp(-total);
+    SegmentColor out;
+    out.alpha = 1.0 - t_end;
+    if (piece.color0 == piece.color1) {
+        out.premultiplied = piece.color0 * out.alpha;
+        return out;
+    }
+    const double t_integral = a0 == a1 && total > 0.0 ? (1.0 - t_end) * length / total
+                                                      : integral_of_transmittance(depth, length, total);
+    out.premultiplied = piece.color0 - piece.color1 * t_end + (piece.color1 - piece.color0) * (t_integral / length);
+    return out;
+}
+
+namespace {
+
+// Composites the pieces of [v0, v1] (split at control values) front to
+// back; `color_at(f, inside)` is the unlit colour at fraction f of the
+// segment, taken from the piece holding fraction `inside`.
+template <typename ColorAt>
+SegmentColor integrate_split(const TransferFunction& transfer, double v0, double v1, double length,
+                             const AffineLight& light, const ColorAt& color_at) {
+    const double unit = transfer.opacity_unit();
+    if (v0 == v1) {
+        const double a = transfer.opacity_on_piece(v0, v0);
+        const glm::dvec3 c = light(color_at(0.0, 0.0));
+        return integrate_piece({length, a, a, c, c}, unit);
+    }
+    thread_local std::vector<double> splits;
+    transfer.control_values_between(std::min(v0, v1), std::max(v0, v1), splits);
+    if (v1 < v0) std::reverse(splits.begin(), splits.end());
+    splits.push_back(v1);
+    SegmentColor sum;
+    double wa = v0;
+    for (const double wb : splits) {
+        if (wb == wa) continue;
+        const double fa = (wa - v0) / (v1 - v0), fb = (wb - v0) / (v1 - v0), mid = 0.5 * (wa + wb);
+        const double fm = 0.5 * (fa + fb);
+        const LinearPiece piece{length * (fb - fa), transfer.opacity_on_piece(wa, mid),
+                                transfer.opacity_on_piece(wb, mid), light(color_at(fa, fm)), light(color_at(fb, fm))};
+        sum.add_behind(integrate_piece(piece, unit));
+        if (sum.alpha >= 1.0) break;
+        wa = wb;
+    }
+    return sum;
+}
+
+}  // namespace
+
+SegmentColor integrate_segment(const TransferFunction& transfer, double v0, double v1, double length,
+                               const AffineLight& light) {
+    return integrate_split(transfer, v0, v1, length, light, [&](double f, double inside) {
+        const double v = v0 + f * (v1 - v0), in = v0 + inside * (v1 - v0);
+        return transfer.color_on_piece(v, in);
+    });
+}
+
+SegmentColor integrate_segment(const TransferFunction& transfer, double v0, double v1, double c0, double c1,
+                               double length, const AffineLight& light) {
+    const glm::dvec3 color0 = transfer.color_on_piece(c0, c0), color1 = transfer.color_on_piece(c1, c1);
+    return integrate_split(transfer, v0, v1, length, light,
+                           [&](double f, double) { return color0 + f * (color1 - color0); });
+}
+
+}  // namespace hexray

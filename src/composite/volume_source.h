@@ -1,0 +1,63 @@
+#pragma once
+// What the ray integrator (composite/ray_integrator.h) asks of a volume: the
+// field's values and gradients at points of one of its elements, a batch at a
+// time, so the integrator's inner loop makes one virtual call per batch and
+// none per sample. The volumes (primitives/) implement it; they traverse and
+// supply values, and never composite.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "composite/integration.h"
+#include "composite/volume_style.h"
+#include "core/ray.h"
+#include "grid/hex_interpolation.h"
+
+namespace hexray {
+
+enum class FieldRole { opacity, color };
+
+/// What a volume may carry from one point of a ray to the next: where the
+/// last point lay inside its element, for the next one's Newton iteration to
+/// start from (a curvilinear cell's). The integrator keeps one per object per
+/// ray; element ~0u: none.
+struct VolumeRayState {
+    std::uint32_t hint_element = ~0u;
+    InversionHint hint;
+};
+
+class VolumeSource {
+public:
+    virtual ~VolumeSource() = default;
+
+    /// The values of the `role` field at ray.at(t[i]) inside `element`, into
+    /// `out[i]` (NaN where the point's cell touches an empty node). Where the
+    /// volume knows without interpolating that a point is invisible and near
+    /// no isosurface (empty-space skipping), it may set `skipped[i]` and put
+    /// in `out[i]` a value on the same side of every isosurface level as the
+    /// true one; `skipped` is empty for the colour field, else as long as `t`.
+    virtual void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
+                              VolumeRayState& state, std::span<double> out,
+                              std::span<std::uint8_t> skipped) const = 0;
+    /// The opacity field's gradients at ray.at(t[i]) inside `element`.
+    virtual void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
+                                 std::span<glm::dvec3> out) const = 0;
+
+    const VolumeStyle& style() const { return style_; }
+    bool has_color_field() const { return has_color_field_; }
+    /// Volumes of one group (the blocks of one multi-block grid) share the
+    /// ray's isosurface state, so a crossing between two blocks is found.
+    std::uint64_t volume_group() const { return group_; }
+    void set_volume_group(std::uint64_t group) { group_ = group; }
+
+protected:
+    VolumeSource(VolumeStyle style, bool has_color_field);
+
+private:
+    VolumeStyle style_;
+    bool has_color_field_;
+    std::uint64_t group_;
+};
+
+}  // namespace hexray
