@@ -74,8 +74,9 @@ void RayIntegrator::leave(double t, std::uint32_t object, std::uint32_t element)
 
 double RayIntegrator::stretch_step() const {
     double dt = setup_->samples().dt;
+    const double scale = setup_->samples().span_scale;
     for (const VolumeSpan& span : open_)
-        if (span.step > 0.0 && (dt == 0.0 || span.step < dt)) dt = span.step;
+        if (span.step > 0.0 && (dt == 0.0 || span.step * scale < dt)) dt = span.step * scale;
     return dt;
 }
 
@@ -140,6 +141,11 @@ bool RayIntegrator::integrate_sampled(double a, double b, double dt, Pixel& pixe
 // Breakpoints: a, the positions strictly inside (a, b), b.
 bool RayIntegrator::integrate_preintegrated(double a, double b, double dt, Pixel& pixel) {
     const double t0 = setup_->samples().t0;
+    // Only cells open (a curvilinear grid's): their faces are the breakpoints.
+    const bool faces_only = std::all_of(open_.begin(), open_.end(), [&](const VolumeSpan& s) {
+        return setup_->integration(s.object) == Integration::preintegrated && setup_->source(s.object)->spans_are_cells();
+    });
+    if (faces_only) dt = std::numeric_limits<double>::infinity();
     double k = std::floor((a - t0) / dt) + 1.0;
     double from = a;
     sample_t_.resize(kBatch);
@@ -339,8 +345,9 @@ void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, 
 }
 
 // A piece whose values at its thirds lie within `tolerance` of the chord is
-// linear enough: it is integrated as the three linear stretches through the
-// four values. Otherwise each third is evaluated at its own thirds, in one
+// linear enough: it is integrated as the three linear stretches through its
+// four values (as accurate as three times the evaluations would be along
+// chords, for the price of the integrals). Otherwise each third is evaluated at its own thirds, in one
 // batch, and taken in turn, front to back.
 void RayIntegrator::subdivide(const VolumeSpan& span, const Piece& piece, int depth, double tolerance,
                               const AffineLight& light, SegmentColor& out) {

@@ -16,8 +16,9 @@
 //  - sampled: one sample per position, standing for the ray nearest to it,
 //    cut where a span begins or ends (a span holding no position is sampled
 //    at its middle); isosurfaces between consecutive samples;
-//  - preintegrated: each stretch between consecutive breakpoints (positions
-//    and span ends: a curvilinear cell's faces) is composited from the
+//  - preintegrated: each stretch between consecutive breakpoints (span ends
+//    and positions; only the ends — a curvilinear cell's faces — where every
+//    open span is a cell, VolumeSource::spans_are_cells) is composited from the
 //    values at its ends (composite/segment_integral.h), after subdividing it
 //    until the field departs from linear by at most kLinearityFraction of
 //    the transfer function's resolution (TransferFunction::value_resolution,
@@ -47,7 +48,8 @@ namespace hexray {
 /// The ray's sample positions t0 + k·dt, shared by every volume on it.
 struct SamplePositions {
     double t0 = 0.0;
-    double dt = 0.0;  // 0: the scene has no volume
+    double dt = 0.0;          // 0: the scene has no volume
+    double span_scale = 1.0;  // scales the steps spans ask for ([render] step_scale)
 };
 
 /// A span's front: where a volume's element begins along the ray.

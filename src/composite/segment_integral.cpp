@@ -41,8 +41,19 @@ private:
     bool constant_ = false;
 };
 
+// The 4-point rule, for thin pieces: over optical depth d its error is of
+// order d⁸/8! (below 1e-12 for d ≤ 1/4).
+constexpr double kNodes4[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+constexpr double kWeights4[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+constexpr double kThinDepth = 0.25;
+
 // ∫₀ᴸ T(s) ds, T = exp(−depth).
 double integral_of_transmittance(const OpticalDepth& depth, double length, double total_depth) {
+    if (total_depth <= kThinDepth) {
+        double sum = 0.0;
+        for (int q = 0; q < 4; ++q) sum += kWeights4[q] * std::exp(-depth(0.5 * length * (kNodes4[q] + 1.0)));
+        return 0.5 * length * sum;
+    }
     const int parts = std::clamp(static_cast<int>(std::ceil(total_depth)), 1, kMaxParts);
     const double h = length / parts;
     double sum = 0.0;

@@ -44,6 +44,12 @@ public:
     virtual void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
                                  std::span<glm::dvec3> out) const = 0;
 
+    /// True where each span is one cell, bounded by its faces, inside which
+    /// the field is one smooth interpolant: pre-integration then breaks the
+    /// span at its faces only, not at the shared positions, and subdivides
+    /// where the field is not linear enough.
+    virtual bool spans_are_cells() const { return false; }
+
     const VolumeStyle& style() const { return style_; }
     bool has_color_field() const { return has_color_field_; }
     /// Volumes of one group (the blocks of one multi-block grid) share the

@@ -60,13 +60,16 @@ CameraSettings read_camera(const TomlTable& t) {
 }
 
 RenderSettings read_render_settings(const TomlTable& t) {
-    t.allow_only({"opacity_threshold", "step", "adaptive_tolerance", kIntegrationKey});
+    t.allow_only({"opacity_threshold", "step", "step_scale", "adaptive_tolerance", kIntegrationKey});
     RenderSettings r;
     r.opacity_threshold = t.number("opacity_threshold", r.opacity_threshold);
     if (!(r.opacity_threshold > 0.0 && r.opacity_threshold <= 1.0))
         t.fail("opacity_threshold", "is " + std::to_string(r.opacity_threshold), "a number in (0, 1]");
     r.step = t.number("step", r.step);
     if (t.has("step") && !(r.step > 0.0)) t.fail("step", "is not positive", "a positive length");
+    r.step_scale = t.number("step_scale", r.step_scale);
+    if (!(r.step_scale >= 1.0 / 1024.0 && r.step_scale <= 1024.0))
+        t.fail("step_scale", "is " + std::to_string(r.step_scale), "a factor from 1/1024 to 1024");
     r.adaptive_tolerance = t.number("adaptive_tolerance", r.adaptive_tolerance);
     if (!(r.adaptive_tolerance >= 0.0 && r.adaptive_tolerance <= 1.0))
         t.fail("adaptive_tolerance", "is " + std::to_string(r.adaptive_tolerance), "a number in [0, 1] (0: every pixel traced)");

@@ -78,6 +78,7 @@ public:
     /// The interpolant's own gradient (isoparametric, physical trilinear);
     /// central differences for nearest and inverse distance.
     glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const override;
+    bool spans_are_cells() const override { return true; }
     void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
                       VolumeRayState& state, std::span<double> out, std::span<std::uint8_t> skipped) const override {
         fill_values(*this, ray, element, t, role, state, out, skipped);

@@ -203,7 +203,7 @@ SamplePositions sample_positions(const Scene& scene) {
             if (wanted > 0.0 && (dt == 0.0 || wanted < dt)) dt = wanted;
         }
     }
-    return SamplePositions{0.0, dt};
+    return SamplePositions{0.0, dt * scene.render.step_scale, scene.render.step_scale};
 }
 
 Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& progress) {

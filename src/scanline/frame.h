@@ -30,7 +30,8 @@ struct FrameStats {
 using ProgressCallback = std::function<void(int rows_done, int rows_total)>;
 
 /// The ray's shared sample positions: `[render] step`, or else the smallest
-/// step any object asks for (t0 = 0, the ray's origin).
+/// step any object asks for (t0 = 0, the ray's origin), times `[render]
+/// step_scale`, which scales the cells' own steps too.
 SamplePositions sample_positions(const Scene& scene);
 
 /// Renders `scene` at its image size: premultiplied RGB and the opacity the

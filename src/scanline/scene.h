@@ -23,6 +23,7 @@ struct ImageSettings {
 struct RenderSettings {
     double opacity_threshold = 0.99;  // a ray stops once its pixel is this opaque
     double step = 0.0;                // volume sample spacing; 0: the smallest any volume asks for
+    double step_scale = 1.0;          // multiplies every step, the volumes' own included (bench/ sweeps it)
     // Image-space adaptive refinement (scanline/adaptive_refinement.h): the
     // largest difference in any channel for a block to be interpolated; 0
     // traces every pixel. About 2.5 levels of an 8-bit image by default.

@@ -10,6 +10,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/scene_file.h"
+#include "primitives/rectilinear_volume.h"
 #include "primitives/triangle_mesh.h"
 
 #include "support/input_errors.h"
@@ -238,6 +239,37 @@ TEST(SceneFileErrors, UnknownKeyInRender) {
     EXPECT_THAT(c.message, StartsWith(c.file.string() + ":2:1: "));
     EXPECT_THAT(c.message, HasSubstr("'opacity_treshold'"));
     EXPECT_THAT(c.message, HasSubstr("opacity_threshold"));
+}
+
+TEST(SceneFile, IntegrationDefaultsToPreintegratedAndIsReadFromRenderAndObjects) {
+    const auto dir = fresh_test_dir();
+    const Scene plain = read_scene(write_file(dir / "plain.toml", kTriangle));
+    EXPECT_EQ(plain.render.integration, Integration::preintegrated);
+    const Scene scene = read_scene(write_file(dir / "scene.toml",
+                                              "[render]\nintegration = \"sampled\"\n"
+                                              "[[object]]\ntype = \"rectilinear_volume\"\nsource = \"generate:constant\"\n"
+                                              "dims = [4, 4, 4]\nintegration = \"preintegrated\"\n"
+                                              "[[object]]\ntype = \"rectilinear_volume\"\nsource = \"generate:constant\"\n"
+                                              "dims = [4, 4, 4]\n"));
+    EXPECT_EQ(scene.render.integration, Integration::sampled);
+    const auto& own = dynamic_cast<const RectilinearVolume&>(*scene.objects.at(0));
+    const auto& inherits = dynamic_cast<const RectilinearVolume&>(*scene.objects.at(1));
+    EXPECT_EQ(own.style().integration, Integration::preintegrated);
+    EXPECT_FALSE(inherits.style().integration.has_value());  // [render]'s, at render time
+}
+
+TEST(SceneFileErrors, UnknownIntegrationNamesTheChoices) {
+    const std::string text = "[render]\nintegration = \"exact\"\n";
+    const Case c = scene_case(text);
+    EXPECT_THAT(c.message, StartsWith(at(c.file, text, "integration")));
+    EXPECT_THAT(c.message, HasSubstr("'exact'"));
+    EXPECT_THAT(c.message, HasSubstr("\"preintegrated\" or \"sampled\""));
+}
+
+TEST(SceneFileErrors, StepScaleOutOfRange) {
+    const std::string text = "[render]\nstep_scale = 0.0\n";
+    const Case c = scene_case(text);
+    EXPECT_THAT(c.message, HasSubstr("step_scale"));
 }
 
 TEST(SceneFileErrors, UnknownTransformStep) {

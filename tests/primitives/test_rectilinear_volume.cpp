@@ -53,8 +53,10 @@ Scene looking_down(int size = 8) {
 TEST(RectilinearVolume, ConstantSlabTransmitsExpOfMinusSigmaL) {
     const double sigma = 0.7, depth = 2.5;
     const double unit_opacity = 1.0 - std::exp(-sigma);  // a slab of 1 unit
-    for (double step : {0.5, 0.1, 0.01}) {
+    for (const Integration integration : {Integration::sampled, Integration::preintegrated})
+    for (double step : {0.5, 0.1, 0.01, 0.37}) {
         Scene s = looking_down(4);
+        s.render.integration = integration;
         s.objects.push_back(std::make_unique<RectilinearVolume>(constant_grid(depth, 0.5f), settings(step),
                                                                 Transform(), constant_style(unit_opacity)));
         const Image image = render_frame(s);

@@ -1,0 +1,115 @@
+// Pre-integrated segments against closed forms and against a fine numerical
+// integration of the emission–absorption integral.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "composite/segment_integral.h"
+
+namespace hexray {
+namespace {
+
+// The integral done slab by slab: n slabs, each with the map's colour and
+// opacity at its middle value (the map itself, not its table), each of
+// opacity 1 − (1 − α)^(ds / unit). Converges as 1/n² where the map is smooth
+// along the segment, as 1/n across a step.
+SegmentColor numerical(const TransferFunction& tf, double v0, double v1, double length, int n,
+                       const AffineLight& light = {}) {
+    SegmentColor sum;
+    const double ds = length / n;
+    for (int i = 0; i < n; ++i) {
+        const double v = v0 + (v1 - v0) * (i + 0.5) / n;
+        const double a = tf.opacity_on_piece(v, v);
+        const double alpha = a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, ds / tf.opacity_unit());
+        sum.add_behind({light(tf.color_on_piece(v, v)) * alpha, alpha});
+    }
+    return sum;
+}
+
+void expect_near(const SegmentColor& got, const SegmentColor& want, double tolerance, const char* what) {
+    EXPECT_NEAR(got.alpha, want.alpha, tolerance) << what;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got.premultiplied[c], want.premultiplied[c], tolerance) << what << " " << c;
+}
+
+TEST(SegmentIntegral, AConstantFieldIsTheSlabFormula) {
+    const glm::dvec3 color{0.2, 0.5, 0.9};
+    const TransferFunction tf({{0.0, color}, {1.0, color}}, {{0.0, 0.3}, {1.0, 0.3}}, 0.5);
+    for (double length : {0.01, 0.5, 3.0}) {
+        const SegmentColor s = integrate_segment(tf, 0.4, 0.4, length);
+        const double alpha = 1.0 - std::pow(0.7, length / 0.5);
+        EXPECT_NEAR(s.alpha, alpha, 1e-15);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.premultiplied[c], color[c] * alpha, 1e-15);
+    }
+}
+
+TEST(SegmentIntegral, ALinearFieldThroughALinearOpacityIsTheClosedForm) {
+    // α(v) = v, v from 0.2 to 0.8 over length 2, unit 1: 1 − α(s) = 0.8 − 0.3 s,
+    // T = exp(∫₀² ln(0.8 − 0.3 s) ds) = exp((G(0.2) − G(0.8)) / −0.3), G(u) = u ln u − u.
+    const glm::dvec3 color{1.0, 0.5, 0.25};
+    const TransferFunction tf({{0.0, color}, {1.0, color}}, {{0.0, 0.0}, {1.0, 1.0}}, 1.0);
+    const auto g = [](double u) { return u * std::log(u) - u; };
+    const double transmitted = std::exp((g(0.2) - g(0.8)) / -0.3);
+    const SegmentColor s = integrate_segment(tf, 0.2, 0.8, 2.0);
+    EXPECT_NEAR(s.alpha, 1.0 - transmitted, 1e-13);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.premultiplied[c], color[c] * (1.0 - transmitted), 1e-13);
+    // Backwards through the same values: the same opacity.
+    EXPECT_NEAR(integrate_segment(tf, 0.8, 0.2, 2.0).alpha, 1.0 - transmitted, 1e-13);
+}
+
+TEST(SegmentIntegral, MatchesAFineNumericalIntegration) {
+    const TransferFunction paper = TransferFunction::paper(0.0, 1.0, 0.7);
+    const TransferFunction points({{0.0, {1, 0, 0}}, {0.3, {0, 1, 0}}, {0.45, {0, 0, 1}}, {1.0, {1, 1, 1}}},
+                                  {{0.0, 0.05}, {0.2, 0.8}, {0.5, 0.1}, {0.9, 0.95}}, 0.25);
+    const struct {
+        const TransferFunction* tf;
+        double v0, v1, length;
+    } cases[] = {{&paper, 0.1, 0.9, 1.3}, {&paper, 0.95, 0.05, 0.4}, {&points, 0.0, 1.0, 0.8},
+                 {&points, 0.6, 0.15, 0.3}, {&points, 0.25, 0.26, 2.0}};
+    for (const auto& c : cases) {
+        const SegmentColor exact = integrate_segment(*c.tf, c.v0, c.v1, c.length);
+        expect_near(exact, numerical(*c.tf, c.v0, c.v1, c.length, 200000), 1e-6, "case");
+    }
+}
+
+TEST(SegmentIntegral, LightingIsAppliedToTheColourAlongTheSegment) {
+    const TransferFunction tf({{0.0, {1, 0, 0}}, {1.0, {0, 0, 1}}}, {{0.0, 0.1}, {1.0, 0.6}}, 1.0);
+    const AffineLight light{{0.5, 0.7, 0.9}, {0.1, 0.0, 0.2}};
+    expect_near(integrate_segment(tf, 0.0, 1.0, 1.5, light), numerical(tf, 0.0, 1.0, 1.5, 200000, light), 1e-6,
+                "lit");
+}
+
+TEST(SegmentIntegral, SplitsWhereTheValuePassesAControlPoint) {
+    // M's shell: opacity 0.6 for values within 0.15 of 2, steps at 1.85 and
+    // 2.15. From 1.8 to 2.2 over 0.4 the value is inside the shell over 0.3.
+    const glm::dvec3 color{0.2, 0.5, 1.0};
+    const TransferFunction tf = make_shell_transfer({Shell{2.0, 0.15, color, 0.6}}, 0.5);
+    const SegmentColor s = integrate_segment(tf, 1.8, 2.2, 0.4);
+    const double alpha = 1.0 - std::pow(0.4, 0.3 / 0.5);
+    EXPECT_NEAR(s.alpha, alpha, 1e-14);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.premultiplied[c], color[c] * alpha, 1e-14);
+    // Entirely between two control points outside the shell: nothing.
+    EXPECT_EQ(integrate_segment(tf, 1.0, 1.8, 5.0).alpha, 0.0);
+    // Against the slab-by-slab sum, which converges as 1/n across the steps.
+    expect_near(s, numerical(tf, 1.8, 2.2, 0.4, 2000000), 1e-6, "shell");
+}
+
+TEST(SegmentIntegral, AUniformSlabIsTheSameCutIntoAnyPieces) {
+    const TransferFunction tf({{0.0, {0.3, 0.6, 0.9}}, {1.0, {0.3, 0.6, 0.9}}}, {{0.0, 0.45}, {1.0, 0.45}}, 0.8);
+    const SegmentColor whole = integrate_segment(tf, 0.5, 0.5, 2.2);
+    for (int pieces : {2, 3, 7, 100}) {
+        SegmentColor sum;
+        for (int i = 0; i < pieces; ++i) sum.add_behind(integrate_segment(tf, 0.5, 0.5, 2.2 / pieces));
+        expect_near(sum, whole, 1e-14, "pieces");
+    }
+}
+
+TEST(SegmentIntegral, AnOpaquePieceShowsItsFrontColour) {
+    const SegmentColor s = integrate_piece({1.0, 1.0, 1.0, {0.1, 0.2, 0.3}, {0.9, 0.9, 0.9}}, 1.0);
+    EXPECT_EQ(s.alpha, 1.0);
+    EXPECT_EQ(s.premultiplied, glm::dvec3(0.1, 0.2, 0.3));
+    EXPECT_EQ(integrate_piece({0.0, 0.5, 0.5, glm::dvec3(1.0), glm::dvec3(1.0)}, 1.0).alpha, 0.0);
+}
+
+}  // namespace
+}  // namespace hexray
