@@ -75,6 +75,9 @@ hexray::Scene bluntfin_scene(const std::string& strategy, const std::string& int
         char text[64];
         std::snprintf(text, sizeof text, "%.17g", *step);
         set.push_back({"object.0.step", text});
+        // The reference: sampled at that step (pre-integration, the default,
+        // integrates curvilinear cells face to face and ignores it).
+        set.push_back({"render.integration", "sampled"});
     }
     hexray::Scene scene = hexray::read_scene(kScene, set);
     scene.image.samples_per_pixel = samples_per_pixel;

@@ -7,12 +7,15 @@
 #
 # Needs build/integration_error (cmake -DHEXRAY_BUILD_BENCH=ON) and gnuplot,
 # which scripts/setup does not install (apt-get install gnuplot-nox): the
-# plot is not part of the tests. BUILD=folder picks another build tree.
+# plot is not part of the tests. BUILD=folder picks another build tree;
+# PLOT_ONLY=1 plots the .dat files already in OUT_FOLDER.
 set -eu
 build=${BUILD:-build}
 out=${1:-out/integration_error}
 width=${2:-256}
-"$build/integration_error" "$out" "$width" shells bluntfin
+if [ "${PLOT_ONLY:-0}" != 1 ]; then
+    "$build/integration_error" "$out" "$width" shells bluntfin
+fi
 if ! command -v gnuplot >/dev/null 2>&1; then
     echo "gnuplot not found: the data is in $out/*.dat, no plot made" >&2
     exit 0

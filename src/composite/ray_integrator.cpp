@@ -116,7 +116,7 @@ bool RayIntegrator::integrate_sampled(double a, double b, double dt, Pixel& pixe
     sample_length_.resize(kBatch);
     const auto run = [&](std::size_t n) {
         surfaces_.clear();
-        for (std::size_t slot = 0; slot < open_.size(); ++slot) sample_span(open_[slot], slot, n, dt);
+        for (std::size_t slot = 0; slot < open_.size(); ++slot) sample_span(open_[slot], slot, n);
         return composite_batch(n, pixel);
     };
     if (last < first) {
@@ -164,7 +164,7 @@ bool RayIntegrator::integrate_preintegrated(double a, double b, double dt, Pixel
         for (std::size_t slot = 0; slot < open_.size(); ++slot) {
             const VolumeSpan& span = open_[slot];
             if (setup_->integration(span.object) == Integration::preintegrated) {
-                preintegrate_span(span, slot, n, dt);
+                preintegrate_span(span, slot, n);
                 continue;
             }
             // A sampled volume overlapping a pre-integrated one: one sample
@@ -173,7 +173,7 @@ bool RayIntegrator::integrate_preintegrated(double a, double b, double dt, Pixel
                 sample_t_[i] = 0.5 * (points_[i] + points_[i + 1]);
                 sample_length_[i] = points_[i + 1] - points_[i];
             }
-            sample_span(span, slot, n, dt);
+            sample_span(span, slot, n);
         }
         if (composite_batch(n, pixel)) return true;
     }
@@ -183,9 +183,7 @@ bool RayIntegrator::integrate_preintegrated(double a, double b, double dt, Pixel
 double RayIntegrator::value_at(const VolumeSpan& span, double t) {
     const std::array<double, 1> at{t};
     std::array<double, 1> value{};
-    std::array<std::uint8_t, 1> skipped{};
-    setup_->source(span.object)
-        ->values_along(ray_, span.element, at, FieldRole::opacity, states_[span.object], value, skipped);
+    setup_->source(span.object)->values_along(ray_, span.element, at, FieldRole::opacity, states_[span.object], value, {});
     return value[0];
 }
 
@@ -235,7 +233,7 @@ void RayIntegrator::add_sampled_crossings(const VolumeSpan& span, double ta, dou
 
 // The sampled integration of one span at sample_t_[0, n): fills the span's
 // media and the isosurface crossings since its previous sample.
-void RayIntegrator::sample_span(const VolumeSpan& span, std::size_t slot, std::size_t n, double) {
+void RayIntegrator::sample_span(const VolumeSpan& span, std::size_t slot, std::size_t n) {
     const VolumeSource& source = *setup_->source(span.object);
     const VolumeStyle& style = source.style();
     Track& track = tracks_[setup_->group(span.object)];
@@ -286,7 +284,7 @@ void RayIntegrator::sample_span(const VolumeSpan& span, std::size_t slot, std::s
 // The pre-integrated integration of one span over the stretches between
 // points_[0, n]: each is evaluated at its ends and thirds in one batch, then
 // subdivided where it is not linear enough.
-void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, std::size_t n, double) {
+void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, std::size_t n) {
     const VolumeSource& source = *setup_->source(span.object);
     const VolumeStyle& style = source.style();
     const TransferFunction& transfer = style.transfer;
@@ -338,8 +336,13 @@ void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, 
         for (int j = 0; j < 4; ++j) {
             piece.t[j] = t_[3 * i + static_cast<std::size_t>(j)];
             piece.v[j] = v[j];
-            piece.c[j] = source.has_color_field() ? colors_[3 * i + static_cast<std::size_t>(j)] : v[j];
         }
+        // Partly in skipped space: the representatives are no values to
+        // integrate between, so the stretch is evaluated again in full.
+        if (skipped_[3 * i] || skipped_[3 * i + 1] || skipped_[3 * i + 2] || skipped_[3 * i + 3])
+            source.values_along(ray_, span.element, piece.t, FieldRole::opacity, states_[span.object], piece.v, {});
+        for (int j = 0; j < 4; ++j)
+            piece.c[j] = source.has_color_field() ? colors_[3 * i + static_cast<std::size_t>(j)] : piece.v[j];
         subdivide(span, piece, 0, tolerance, light, media[i]);
     }
 }
@@ -393,9 +396,16 @@ void RayIntegrator::integrate_linear(const VolumeSpan& span, double ta, double v
     const VolumeSource& source = *setup_->source(span.object);
     const VolumeStyle& style = source.style();
     Track& track = tracks_[setup_->group(span.object)];
+    // Where two cells or blocks meet, their values at the shared point
+    // differ by rounding: snapped together, so a level that lies on the face
+    // is not crossed back and forth. A real jump (an interpolant that is not
+    // continuous across faces) is larger and counts at the meeting point.
+    if (track.has_previous && std::abs(track.t - ta) <= tolerance_t_ &&
+        std::abs(va - track.value) <=
+            1e-9 * (std::max(std::abs(va), std::abs(track.value)) + style.transfer.value_resolution()))
+        va = track.value;
     crossings_.clear();
     for (const Isosurface& iso : style.isosurfaces) {
-        // A jump where two cells or blocks meet counts at the meeting point.
         if (track.has_previous && crosses_level(track.value, va, iso.value)) crossings_.push_back({ta, &iso});
         if (crosses_level(va, vb, iso.value)) crossings_.push_back({refine(span, ta, va, tb, vb, iso.value), &iso});
     }

@@ -130,8 +130,8 @@ private:
     bool integrate_sampled(double a, double b, double dt, Pixel& pixel);
     bool integrate_preintegrated(double a, double b, double dt, Pixel& pixel);
     bool composite_batch(std::size_t n, Pixel& pixel);
-    void sample_span(const VolumeSpan& span, std::size_t slot, std::size_t n, double dt);
-    void preintegrate_span(const VolumeSpan& span, std::size_t slot, std::size_t n, double dt);
+    void sample_span(const VolumeSpan& span, std::size_t slot, std::size_t n);
+    void preintegrate_span(const VolumeSpan& span, std::size_t slot, std::size_t n);
     void subdivide(const VolumeSpan& span, const Piece& piece, int depth, double tolerance, const AffineLight& light,
                    SegmentColor& out);
     void integrate_linear(const VolumeSpan& span, double ta, double va, double ca, double tb, double vb, double cb,

@@ -194,5 +194,48 @@ TEST(CurvilinearVolume, BlankedCellsAreHoles) {
     EXPECT_NEAR(image.at(0, 3).w, 1.0 - std::exp(-sigma), 1e-6);
 }
 
+// Two blocks of one grid, stacked: A over z ∈ [0, 1], B over [1, 2], the
+// field z, an isosurface at 1 — exactly on the blocks' shared face. Seen
+// from above, every ray crosses it once (opacity ½ shows whether once or
+// twice). Per-object state (two groups) loses it when sampled: B's values
+// all lie at or above the level, A's all below.
+double height(const glm::dvec3& p) { return p.z; }
+
+double alpha_through_two_blocks(bool one_group, Integration integration) {
+    const auto lower = warped_box(4, 0.0, height);
+    std::vector<glm::dvec3> raised;
+    for (const auto& p : lower->points()) raised.push_back(p + glm::dvec3(0.0, 0.0, 1.0));
+    auto upper = std::make_shared<CurvilinearGrid>(lower->dims(), raised);
+    std::vector<float> values;
+    for (const auto& p : raised) values.push_back(static_cast<float>(p.z));
+    upper->add_field("value", std::move(values));
+    VolumeStyle style;
+    style.transfer = TransferFunction({{0.0, glm::dvec3(1.0)}}, {{0.0, 0.0}});
+    style.isosurfaces = {Isosurface{1.0, glm::dvec3(1.0), 0.5}};
+    Scene s = orthographic_down_z(4);
+    s.render.integration = integration;
+    s.camera.eye = {0.5, 0.5, 5.0};
+    auto a = std::make_unique<CurvilinearVolume>(lower, settings(CellStrategy::walk, Interpolation::isoparametric, 0.03), style);
+    auto b = std::make_unique<CurvilinearVolume>(upper, settings(CellStrategy::walk, Interpolation::isoparametric, 0.03), style);
+    if (one_group) b->set_volume_group(a->volume_group());
+    s.objects.push_back(std::move(a));
+    s.objects.push_back(std::move(b));
+    const Image image = render(s);
+    double lo = 1.0, hi = 0.0;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            lo = std::min(lo, static_cast<double>(image.at(x, y).w));
+            hi = std::max(hi, static_cast<double>(image.at(x, y).w));
+        }
+    EXPECT_EQ(lo, hi) << "every ray alike";
+    return hi;
+}
+
+TEST(CurvilinearVolume, AnIsosurfaceOnTheFaceBetweenTwoBlocksOfOneGridIsFoundOnce) {
+    for (const Integration integration : {Integration::sampled, Integration::preintegrated})
+        EXPECT_NEAR(alpha_through_two_blocks(true, integration), 0.5, 1e-6) << (integration == Integration::sampled);
+    EXPECT_NEAR(alpha_through_two_blocks(false, Integration::sampled), 0.0, 1e-6) << "the state kept per object";
+}
+
 }  // namespace
 }  // namespace hexray
