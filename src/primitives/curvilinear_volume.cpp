@@ -342,15 +342,15 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     }
 }
 
-glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, const Intersection& entry) const {
-    if (const auto g = sampler_.cell_gradient(0, entry.element, world)) return *g;
-    return VolumePrimitive::gradient_at(world, entry);
+glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, std::uint32_t element) const {
+    if (const auto g = sampler_.cell_gradient(0, element, world)) return *g;
+    return central_differences(*this, world, element);
 }
 
-std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, const Intersection& entry,
+std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, std::uint32_t element,
                                                   FieldRole role, VolumeRayState* state) const {
-    if (!state) return sampler_.cell_value(0, entry.element, world, field_index(role));
-    return sampler_.cell_value(0, entry.element, world, field_index(role), &state->hint_element, &state->hint);
+    if (!state) return sampler_.cell_value(0, element, world, field_index(role));
+    return sampler_.cell_value(0, element, world, field_index(role), &state->hint_element, &state->hint);
 }
 
 }  // namespace hexray

@@ -29,11 +29,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-fs::path fresh_test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(::testing::TempDir()) /
-                         ("hexray_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir);
+fs::path work_and_logs_dir() {
+    const fs::path dir = hexray::test::fresh_test_dir();
     fs::create_directories(dir / "work");
     fs::create_directories(dir / "logs");
     return dir;
@@ -129,7 +126,7 @@ std::map<std::string, std::string> json_fields(const std::string& line) {
 }
 
 TEST(CommandLine, VersionPrintsNameAndVersion) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     const Result r = hexray(dir, "--version");
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out, "hexray 0.1.0\n");
@@ -137,7 +134,7 @@ TEST(CommandLine, VersionPrintsNameAndVersion) {
 }
 
 TEST(CommandLine, HelpExitsZeroAndNamesTheSubcommand) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     const Result r = hexray(dir, "--help");
     EXPECT_EQ(r.status, 0);
     EXPECT_THAT(r.out, HasSubstr("render"));
@@ -146,7 +143,7 @@ TEST(CommandLine, HelpExitsZeroAndNamesTheSubcommand) {
 }
 
 TEST(CommandLine, RenderHelpExitsZeroAndListsEveryOption) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     const Result r = hexray(dir, "render --help");
     EXPECT_EQ(r.status, 0);
     for (const char* option : {"-o", "--output", "--width", "--height", "--threads", "--stats", "--quiet"})
@@ -157,7 +154,7 @@ TEST(CommandLine, RenderHelpExitsZeroAndListsEveryOption) {
 }
 
 TEST(CommandLine, GoodSceneWritesTheImageAndSaysWhere) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml -o picture.png");
     EXPECT_EQ(r.status, 0) << r.err;
@@ -173,7 +170,7 @@ TEST(CommandLine, GoodSceneWritesTheImageAndSaysWhere) {
 // Item 6: alpha is the opacity gathered from the objects; the background fills
 // RGB where they leave it and never counts in alpha.
 TEST(CommandLine, BackgroundFillsRgbButNotAlpha) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene(16, 12, 1));
     const Result r = hexray(dir, "render scene.toml -o picture.exr");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -189,7 +186,7 @@ TEST(CommandLine, BackgroundFillsRgbButNotAlpha) {
 }
 
 TEST(CommandLine, BadSceneExitsTwoWithOneLocatedLineAndWritesNothing) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "bad.toml",
                "[image]\n"
                "width = 16\n"
@@ -207,7 +204,7 @@ TEST(CommandLine, BadSceneExitsTwoWithOneLocatedLineAndWritesNothing) {
 }
 
 TEST(CommandLine, BadSceneWithDefaultOutputCreatesNothing) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "bad.toml", "[image]\nwidht = 16\n");
     const Result r = hexray(dir, "render bad.toml");
     EXPECT_EQ(r.status, 2);
@@ -216,7 +213,7 @@ TEST(CommandLine, BadSceneWithDefaultOutputCreatesNothing) {
 }
 
 TEST(CommandLine, FailedRunKeepsThePreviousImage) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     ASSERT_EQ(hexray(dir, "render scene.toml -o picture.png").status, 0);
     const std::string before = read_text(dir / "work" / "picture.png");
@@ -226,7 +223,7 @@ TEST(CommandLine, FailedRunKeepsThePreviousImage) {
 }
 
 TEST(CommandLine, MissingSceneFileExitsTwo) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     const Result r = hexray(dir, "render nowhere.toml -o picture.png");
     EXPECT_EQ(r.status, 2);
     EXPECT_THAT(r.err, StartsWith("hexray: nowhere.toml: "));
@@ -235,7 +232,7 @@ TEST(CommandLine, MissingSceneFileExitsTwo) {
 }
 
 TEST(CommandLine, MissingMeshFileExitsTwoNamingTheSceneLine) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scenes" / "s.toml", "[[object]]\ntype = \"mesh\"\nfile = \"cow.obj\"\n");
     const Result r = hexray(dir, "render scenes/s.toml -o picture.png");
     EXPECT_EQ(r.status, 2);
@@ -245,7 +242,7 @@ TEST(CommandLine, MissingMeshFileExitsTwoNamingTheSceneLine) {
 }
 
 TEST(CommandLine, UnsupportedOutputExtensionExitsTwoAndRendersNothing) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml -o picture.bmp --stats");
     EXPECT_EQ(r.status, 2);
@@ -259,7 +256,7 @@ TEST(CommandLine, UnsupportedOutputExtensionExitsTwoAndRendersNothing) {
 
 TEST(CommandLine, UnsupportedExtensionIsReportedEvenWhenTheSceneIsBad) {
     // The cheaper check comes first, so the user learns about -o at once.
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "bad.toml", "nonsense = 1\n");
     const Result r = hexray(dir, "render bad.toml -o picture.jpg");
     EXPECT_EQ(r.status, 2);
@@ -267,7 +264,7 @@ TEST(CommandLine, UnsupportedExtensionIsReportedEvenWhenTheSceneIsBad) {
 }
 
 TEST(CommandLine, OutputIntoMissingFolderExitsTwoAndLeavesNothing) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml -o missing/picture.png");
     EXPECT_EQ(r.status, 2);
@@ -280,7 +277,7 @@ TEST(CommandLine, OutputIntoMissingFolderExitsTwoAndLeavesNothing) {
 }
 
 TEST(CommandLine, StatsPrintsOneJsonObjectAsTheLastLine) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene(16, 12, 3));
     const Result r = hexray(dir, "render scene.toml -o picture.png --stats");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -313,7 +310,7 @@ TEST(CommandLine, StatsPrintsOneJsonObjectAsTheLastLine) {
 }
 
 TEST(CommandLine, WidthAndHeightOverrideTheScene) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene(16, 12, 1));
     const Result r = hexray(dir, "render scene.toml -o picture.exr --width 9 --height 5 --stats");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -327,7 +324,7 @@ TEST(CommandLine, WidthAndHeightOverrideTheScene) {
 }
 
 TEST(CommandLine, WidthAloneKeepsTheSceneHeight) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene(16, 12, 1));
     ASSERT_EQ(hexray(dir, "render scene.toml -o picture.png --width 4").status, 0);
     const Image image = read_image(dir / "work" / "picture.png");
@@ -336,7 +333,7 @@ TEST(CommandLine, WidthAloneKeepsTheSceneHeight) {
 }
 
 TEST(CommandLine, DefaultOutputIsOutSceneStemPngInTheWorkingDirectory) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scenes" / "little ball.toml", small_scene(8, 6, 1));
     const Result r = hexray(dir, "render 'scenes/little ball.toml'");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -350,7 +347,7 @@ TEST(CommandLine, DefaultOutputIsOutSceneStemPngInTheWorkingDirectory) {
 }
 
 TEST(CommandLine, QuietPrintsNothing) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml -o picture.png --quiet");
     EXPECT_EQ(r.status, 0);
@@ -360,7 +357,7 @@ TEST(CommandLine, QuietPrintsNothing) {
 }
 
 TEST(CommandLine, ShortQuietFlag) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml -o picture.png -q");
     EXPECT_EQ(r.status, 0);
@@ -368,7 +365,7 @@ TEST(CommandLine, ShortQuietFlag) {
 }
 
 TEST(CommandLine, ThreadCountDoesNotChangeTheImage) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     // More rows than one band, so several threads really share the frame.
     write_file(dir / "work" / "scene.toml", small_scene(24, 40, 3));
     ASSERT_EQ(hexray(dir, "render scene.toml -o one.exr --threads 1 -q").status, 0);
@@ -382,7 +379,7 @@ TEST(CommandLine, ThreadCountDoesNotChangeTheImage) {
 }
 
 TEST(CommandLine, StatsReportsTheThreadCountGiven) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml -o picture.png --threads 3 --stats");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -393,7 +390,7 @@ TEST(CommandLine, StatsReportsTheThreadCountGiven) {
 }
 
 TEST(CommandLine, UnknownOptionExitsTwo) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     const Result r = hexray(dir, "render scene.toml --bogus");
     EXPECT_EQ(r.status, 2);
@@ -402,24 +399,24 @@ TEST(CommandLine, UnknownOptionExitsTwo) {
 }
 
 TEST(CommandLine, UnknownSubcommandExitsTwo) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     EXPECT_EQ(hexray(dir, "paint scene.toml").status, 2);
 }
 
 TEST(CommandLine, NoSubcommandExitsTwo) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     const Result r = hexray(dir, "");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err, "");
 }
 
 TEST(CommandLine, RenderWithoutSceneExitsTwo) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     EXPECT_EQ(hexray(dir, "render").status, 2);
 }
 
 TEST(CommandLine, BadNumbersOnTheCommandLineExitTwo) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene());
     for (const char* args :
          {"--width 0", "--height -4", "--width abc", "--width 1.5", "--threads 0", "--width 40000"}) {
@@ -431,7 +428,7 @@ TEST(CommandLine, BadNumbersOnTheCommandLineExitTwo) {
 }
 
 TEST(CommandLine, DemoSceneRendersSmall) {
-    const fs::path dir = fresh_test_dir();
+    const fs::path dir = work_and_logs_dir();
     const fs::path demo = fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "demo.toml";
     const Result r = hexray(dir, "render " + quoted(demo) + " -o demo.png --width 32 --height 24 --stats");
     ASSERT_EQ(r.status, 0) << r.err;

@@ -21,6 +21,7 @@
 #include "gtest/gtest.h"
 #include "io/plot3d_file.h"
 #include "io/plot3d_writer.h"
+#include "support/test_files.h"
 
 namespace hexray {
 namespace {
@@ -29,9 +30,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 fs::path fresh_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(::testing::TempDir()) / ("hexray_generate_" + std::string(info->name()));
-    fs::remove_all(dir);
+    const fs::path dir = hexray::test::fresh_test_dir();
     fs::create_directories(dir / "work");
     fs::create_directories(dir / "logs");
     return dir;

@@ -15,6 +15,7 @@
 #include "io/scene_file.h"
 #include "io/structured_grid_file.h"
 #include "io/volume_file.h"
+#include "support/test_files.h"
 
 namespace hexray {
 namespace {
@@ -93,9 +94,7 @@ class FuzzRegression : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(FuzzRegression, IsAnInputErrorNamingTheFile) {
     const FuzzCase& c = fuzz_cases()[GetParam()];
-    const auto dir = std::filesystem::path(::testing::TempDir()) / ("hexray_fuzz_regression_" + std::string(c.name));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    const auto dir = hexray::test::fresh_test_dir();
     const auto path = dir / c.file;
     {
         std::ofstream out(path, std::ios::binary);
@@ -126,8 +125,7 @@ namespace {
 // asks assimp to triangulate: it splits polygons itself and skips faces whose
 // indices name no vertex, so the file reads, or is refused, without a crash.
 TEST(FuzzRegressionMesh, GarbageBinaryPlyFacesNeverAbort) {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "hexray_fuzz_regression_ply_faces";
-    std::filesystem::create_directories(dir);
+    const auto dir = hexray::test::fresh_test_dir();
     const auto path = dir / "input.ply";
     const std::string body("\x00\x00\x00\x00\x74\x20\x79\x0a\x70\x65\x72\x74\x79\x20\x66\x6c\x6f\x61\x74\x00\x00\x00\x00\x00\x00\x00\x00\x00\x80\x3f\x00\x00\x00\x00\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 47);
     {

@@ -17,6 +17,7 @@
 #include "gtest/gtest.h"
 #include "io/plot3d_file.h"
 #include "io/plot3d_writer.h"
+#include "support/test_files.h"
 
 namespace hexray {
 namespace {
@@ -24,12 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir =
-        fs::path(::testing::TempDir()) / ("hexray_plot3d_writer_" + std::string(info->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return hexray::test::fresh_test_dir();
 }
 
 std::vector<unsigned char> read_bytes(const fs::path& path) {

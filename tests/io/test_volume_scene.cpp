@@ -11,6 +11,7 @@
 #include "io/scene_file.h"
 #include "primitives/rectilinear_volume.h"
 #include "support/input_errors.h"
+#include "support/test_files.h"
 
 namespace hexray {
 namespace {
@@ -20,9 +21,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 fs::path scene_dir() {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("hexray_volume_scene_" +
-        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
+    const fs::path dir = hexray::test::fresh_test_dir();
     fs::create_directories(dir);
     return dir;
 }

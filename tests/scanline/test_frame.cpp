@@ -11,6 +11,7 @@
 #include "primitives/shapes.h"
 #include "primitives/triangle_mesh.h"
 #include "scanline/frame.h"
+#include "support/test_files.h"
 
 namespace hexray {
 namespace {
@@ -37,9 +38,7 @@ Scene scene_looking_down_z(Projection projection, int width, int height) {
 }
 
 std::filesystem::path temp_file(const std::string& name) {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "hexray_frame";
-    std::filesystem::create_directories(dir);
-    return dir / name;
+    return hexray::test::test_folder("hexray_frame") / name;
 }
 
 TEST(Frame, OneTriangleUnderADirectionalLightMatchesLambertInEXR) {
@@ -91,7 +90,7 @@ TEST(Frame, PointLightShadingFollowsEachHitPosition) {
         }
 }
 
-TEST(Frame, BackgroundFillsColourButNotAlpha) {
+TEST(Frame, TheFrameHoldsNoBackgroundUntilItIsAdded) {
     Scene s = scene_looking_down_z(Projection::orthographic, 16, 16);
     s.image.background = {0.1, 0.2, 0.3};
     MeshData small;
@@ -99,7 +98,10 @@ TEST(Frame, BackgroundFillsColourButNotAlpha) {
     small.triangles = {{0, 1, 2}};
     s.objects.push_back(std::make_unique<TriangleMesh>(small, Transform(), glm::dvec3(1.0)));
     s.lights = {};
-    const Image image = render_frame(s);
+    Image image = render_frame(s);
+    // Premultiplied, without the background: an empty pixel is all zero.
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f));
+    add_background(image, s.image.background);
     const glm::vec4 corner = image.at(0, 0);
     EXPECT_FLOAT_EQ(corner.x, 0.1f);
     EXPECT_FLOAT_EQ(corner.y, 0.2f);
