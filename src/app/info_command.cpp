@@ -1,5 +1,6 @@
 #include "app/info_command.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -8,18 +9,12 @@
 
 #include "app/memory_budget.h"
 #include "core/error.h"
+#include "io/volume_file.h"
 
 namespace hexray {
 namespace {
 
 using Json = nlohmann::ordered_json;  // keys in the order the shape lists them
-
-std::optional<bool> yes_no(const std::optional<std::string>& value, const char* option) {
-    if (!value) return std::nullopt;
-    if (*value == "yes") return true;
-    if (*value == "no") return false;
-    throw InputError(std::string(option) + ": '" + *value + "' is not an answer (expected yes or no)");
-}
 
 // A value that was a float32 in the file, written with the fewest digits
 // that give that float back (0.1926, not 0.19259999692440033).
@@ -129,26 +124,6 @@ void write_block_table(std::ostringstream& out, const BlockReport& b) {
 
 }  // namespace
 
-Plot3dOverrides plot3d_overrides(const InfoOptions& o) {
-    Plot3dOverrides overrides;
-    if (o.byte_order) {
-        if (*o.byte_order != "little" && *o.byte_order != "big")
-            throw InputError("--byte-order: '" + *o.byte_order +
-                             "' is not a byte order (expected little or big)");
-        overrides.byte_order = *o.byte_order == "big" ? ByteOrder::Big : ByteOrder::Little;
-    }
-    if (o.precision) {
-        if (*o.precision != "float32" && *o.precision != "float64")
-            throw InputError("--precision: '" + *o.precision +
-                             "' is not a precision (expected float32 or float64)");
-        overrides.precision = *o.precision == "float64" ? Plot3dPrecision::float64 : Plot3dPrecision::float32;
-    }
-    overrides.record_markers = yes_no(o.record_markers, "--record-markers");
-    overrides.iblank = yes_no(o.iblank, "--iblank");
-    overrides.multi_block = yes_no(o.multi_block, "--multi-block");
-    return overrides;
-}
-
 std::string info_json(const Plot3dFormat& format, std::span<const BlockReport> blocks) {
     Json doc{{"format", format_json(format)}, {"blocks", Json::array()}};
     for (const BlockReport& b : blocks) doc["blocks"].push_back(block_json(b, format));
@@ -169,6 +144,86 @@ std::string info_table(const std::filesystem::path& grid, const Plot3dFormat& fo
 
 namespace {
 
+Json rectilinear_block_json(const RectilinearReport& r) {
+    Json bounds = Json::array();
+    for (int axis = 0; axis < 3; ++axis) {
+        bounds.push_back(r.bounds_min[axis]);
+        bounds.push_back(r.bounds_max[axis]);
+    }
+    Json by_axis = Json::object();
+    for (std::size_t a = 0; a < 3; ++a) by_axis[std::string(1, "ijk"[a])] = edges_json(r.edges_by_axis[a]);
+    Json fields = Json::object();
+    for (const FieldRange& f : r.fields)
+        fields[f.name] = f.count == 0 ? Json{{"min", nullptr}, {"max", nullptr}}
+                                      : Json{{"min", float32_number(f.min)}, {"max", float32_number(f.max)}};
+    return Json{{"dims", {r.dims.nx, r.dims.ny, r.dims.nz}},
+                {"samples", r.samples},
+                {"empty_nodes", r.empty_nodes},
+                {"bounds", bounds},
+                {"edge_length", edges_json(r.edges)},
+                {"edge_length_by_axis", by_axis},
+                {"fields", fields}};
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+}  // namespace
+
+bool is_rectilinear_volume_file(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
+    for (const std::string& known : readable_volume_extensions())
+        if (ext == known) return true;
+    return false;
+}
+
+std::string rectilinear_info_json(const std::filesystem::path& file, const RectilinearReport& report) {
+    Json doc{{"format", {{"kind", "rectilinear"}, {"extension", lower_extension(file)}, {"blocks", 1}}},
+             {"blocks", Json::array({rectilinear_block_json(report)})}};
+    return doc.dump() + "\n";
+}
+
+std::string rectilinear_info_table(const std::filesystem::path& file, const RectilinearReport& r) {
+    std::ostringstream out;
+    out << file.string() << ": rectilinear volume (" << lower_extension(file) << "), 1 block\n"
+        << "block 1 of 1\n"
+        << "  dims              " << r.dims.nx << " x " << r.dims.ny << " x " << r.dims.nz << "\n"
+        << "  samples           " << r.samples << " (" << r.empty_nodes << " empty)\n"
+        << "  bounds            x [" << number(r.bounds_min.x) << ", " << number(r.bounds_max.x) << "]  y ["
+        << number(r.bounds_min.y) << ", " << number(r.bounds_max.y) << "]  z [" << number(r.bounds_min.z)
+        << ", " << number(r.bounds_max.z) << "]\n"
+        << "  node distance     min " << number(r.edges.min) << ", max " << number(r.edges.max) << "\n";
+    for (std::size_t a = 0; a < 3; ++a)
+        out << "    along " << "xyz"[a] << "         min " << number(r.edges_by_axis[a].min) << ", max "
+            << number(r.edges_by_axis[a].max) << "\n";
+    for (const FieldRange& f : r.fields)
+        out << "  field " << f.name << std::string(f.name.size() < 12 ? 12 - f.name.size() : 1, ' ')
+            << (f.count == 0 ? std::string("no valid values")
+                             : "min " + number(f.min) + ", max " + number(f.max))
+            << "\n";
+    return out.str();
+}
+
+namespace {
+
+std::string rectilinear_info_report(const InfoOptions& options) {
+    if (options.solution)
+        throw InputError(SourceLocation(*options.solution),
+                         "a rectilinear volume holds its fields itself and takes no solution file",
+                         "hexray info VOLUME [--field NAME]");
+    const RectilinearGrid grid = read_volume(options.grid);
+    RectilinearReport report;
+    try {
+        report = make_rectilinear_report(grid, options.fields);
+    } catch (const InputError& e) {
+        throw InputError(SourceLocation(options.grid), e.what());
+    }
+    return options.json ? rectilinear_info_json(options.grid, report) : rectilinear_info_table(options.grid, report);
+}
+
 // Every cell touching a blanked or non-finite node leaves nothing to report
 // on but the nodes themselves: almost surely the wrong file or layout.
 void check_some_cell_usable(const std::filesystem::path& grid, std::span<const BlockReport> reports) {
@@ -187,6 +242,7 @@ void check_some_cell_usable(const std::filesystem::path& grid, std::span<const B
 }  // namespace
 
 std::string info_report(const InfoOptions& options) {
+    if (is_rectilinear_volume_file(options.grid)) return rectilinear_info_report(options);
     check_memory_budget(estimate_info_memory(options.grid, options.solution, options.fields.size()),
                         memory_limit(options.max_memory), options.grid);
     const Plot3dOverrides overrides = plot3d_overrides(options);

@@ -39,19 +39,17 @@ void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
 
 void add_info_command(CLI::App& app, hexray::InfoOptions& options) {
     CLI::App* info =
-        app.add_subcommand("info", "Report a PLOT3D grid's size, spacing, cells and field ranges");
-    info->add_option("grid", options.grid, "PLOT3D grid (XYZ) file")->required();
+        app.add_subcommand("info", "Report a PLOT3D grid's or a rectilinear volume's size, spacing and field ranges");
+    info->add_option("grid", options.grid,
+                     "PLOT3D grid (XYZ) file, or a volume file (.vti .vtr .vtk .nrrd .nhdr .mhd .mha .viper)")
+        ->required();
     info->add_option("solution", options.solution, "PLOT3D solution (Q) file, for derived fields");
     info->add_flag("--json", options.json, "Print one JSON document instead of a table");
     info->add_option("--field", options.fields, "A field to give the range of, e.g. density (repeatable)")
         ->allow_extra_args(false);
     info->add_option("--gamma", options.gas.gamma, "Ratio of specific heats (default 1.4)");
     info->add_option("--gas-constant", options.gas.gas_constant, "Gas constant R (default 1)");
-    info->add_option("--byte-order", options.byte_order, "PLOT3D layout override: little or big");
-    info->add_option("--record-markers", options.record_markers, "PLOT3D layout override: yes or no");
-    info->add_option("--precision", options.precision, "PLOT3D layout override: float32 or float64");
-    info->add_option("--iblank", options.iblank, "PLOT3D layout override: yes or no");
-    info->add_option("--multi-block", options.multi_block, "PLOT3D layout override: yes or no");
+    hexray::add_plot3d_layout_options(*info, options);
     info->add_option("--max-memory", options.max_memory,
                      "Refuse work estimated to need more memory: 512M, 2G or bytes (default: the memory available)");
 }

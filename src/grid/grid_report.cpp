@@ -102,4 +102,47 @@ BlockReport make_block_report(const CurvilinearGrid& grid, const FlowSolution* s
     return report;
 }
 
+EdgeLengthStats edge_lengths_along(const RectilinearGrid& grid, int axis) {
+    const GridDims d = grid.dims();
+    const std::vector<double>& planes = grid.planes(axis);
+    const std::size_t per_gap = d.nx * d.ny * d.nz / planes.size();  // edges between two neighbouring planes
+    EdgeLengthStats s;
+    for (std::size_t n = 0; n + 1 < planes.size(); ++n) {
+        const double gap = planes[n + 1] - planes[n];  // > 0: planes strictly increase
+        s.min = s.count == 0 ? gap : std::min(s.min, gap);
+        s.max = s.count == 0 ? gap : std::max(s.max, gap);
+        s.min_nonzero = s.min;
+        s.count += per_gap;
+    }
+    return s;
+}
+
+FieldRange field_range(const RectilinearGrid& grid, const NamedField& field) {
+    FieldRange r{field.name, 0.0, 0.0, 0};
+    for (std::size_t n = 0; n < field.values.size(); ++n) {
+        const double v = field.values[n];
+        if (!grid.is_valid(n) || !std::isfinite(v)) continue;
+        r.min = r.count == 0 ? v : std::min(r.min, v);
+        r.max = r.count == 0 ? v : std::max(r.max, v);
+        ++r.count;
+    }
+    return r;
+}
+
+RectilinearReport make_rectilinear_report(const RectilinearGrid& grid, std::span<const std::string> fields) {
+    RectilinearReport report;
+    report.dims = grid.dims();
+    report.samples = grid.node_count();
+    for (std::uint8_t v : grid.validity()) report.empty_nodes += v == 0;
+    report.bounds_min = grid.bounds_min();
+    report.bounds_max = grid.bounds_max();
+    for (int axis = 0; axis < 3; ++axis)
+        report.edges_by_axis[static_cast<std::size_t>(axis)] = edge_lengths_along(grid, axis);
+    report.edges = merge(report.edges_by_axis);
+    if (fields.empty())
+        for (const NamedField& f : grid.fields()) report.fields.push_back(field_range(grid, f));
+    for (const std::string& name : fields) report.fields.push_back(field_range(grid, grid.field(name)));
+    return report;
+}
+
 }  // namespace hexray

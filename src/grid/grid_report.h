@@ -1,7 +1,8 @@
 #pragma once
 // R's Table 1 for one block of a curvilinear grid: its size, its extent, the
 // spacing of its nodes, the health of its cells, and the range of each field
-// asked for.
+// asked for; and the same for a rectilinear grid (R's Interpolate-1 and -2
+// columns), whose cells need no health check.
 
 #include <array>
 #include <cstddef>
@@ -57,5 +58,29 @@ FieldRange field_range(std::string name, const CurvilinearGrid& grid, const std:
 /// InputError naming what there is.
 BlockReport make_block_report(const CurvilinearGrid& grid, const FlowSolution* solution,
                               std::span<const std::string> fields, const GasConstants& gas = {});
+
+/// A rectilinear grid's Table 1: resolution, number of samples, smallest and
+/// greatest node distance (per axis and together), field ranges over the
+/// valid nodes.
+struct RectilinearReport {
+    GridDims dims;
+    std::size_t samples = 0;      // nx·ny·nz, R's "Number Samples"
+    std::size_t empty_nodes = 0;  // validity 0 (M §4.6)
+    glm::dvec3 bounds_min{0.0}, bounds_max{0.0};
+    EdgeLengthStats edges;                         // all three axes together
+    std::array<EdgeLengthStats, 3> edges_by_axis;  // along x, y, z
+    std::vector<FieldRange> fields;                // in the order asked
+};
+
+/// Edge lengths along `axis` of a rectilinear grid: its plane gaps, each
+/// counted once per edge.
+EdgeLengthStats edge_lengths_along(const RectilinearGrid& grid, int axis);
+
+/// Min and max of a field over the grid's valid nodes.
+FieldRange field_range(const RectilinearGrid& grid, const NamedField& field);
+
+/// The report, with the ranges of `fields` (every field when empty). An
+/// unknown name is an InputError naming the fields there are.
+RectilinearReport make_rectilinear_report(const RectilinearGrid& grid, std::span<const std::string> fields);
 
 }  // namespace hexray

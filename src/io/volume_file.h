@@ -1,7 +1,7 @@
 #pragma once
 // One entry point for rectilinear volume files, dispatching on the file
 // extension: .vti .vtr (VTK XML), .vtk (VTK legacy), .nrrd .nhdr (NRRD),
-// .mhd .mha (MetaImage, read only).
+// .mhd .mha (MetaImage, read only), .viper (M §4.6–4.7's VIPER text file).
 
 #include <filesystem>
 #include <string>

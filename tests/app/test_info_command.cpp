@@ -14,6 +14,7 @@
 #include "support/test_files.h"
 #include "app/info_command.h"
 #include "core/error.h"
+#include "io/volume_file.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -134,6 +135,76 @@ TEST(InfoCommand, DerivedFieldWithoutSolutionIsAnInputError) {
     o.grid = bluntfin_dir() / "bluntfinxyz.bin";
     o.fields = {"mach"};
     EXPECT_THROW(info_report(o), InputError);
+}
+
+// ---- rectilinear volumes: R's Interpolate-1 and -2 columns -----------------
+
+// Planes 0, 0.5, 2 along x (node distances 0.5 and 1.5), 3 along y, 2 along
+// z: 18 samples, node (0,0,0) empty.
+fs::path write_small_vtr() {
+    RectilinearGrid grid({0.0, 0.5, 2.0}, {1.0, 1.25, 1.5}, {-1.0, 2.0});
+    std::vector<float> v(18);
+    for (std::size_t n = 0; n < v.size(); ++n) v[n] = 0.25f * static_cast<float>(n) - 1.0f;
+    grid.add_field("density", v);
+    grid.set_valid(0, false);  // so -1 is not the minimum: -0.75 is
+    const fs::path path = test::test_folder("hexray_info_rectilinear") / "small.vtr";
+    write_volume(path, grid);
+    return path;
+}
+
+TEST(InfoCommand, RectilinearJsonHasTableOnesColumns) {
+    InfoOptions o;
+    o.grid = write_small_vtr();
+    o.json = true;
+    const nlohmann::json doc = nlohmann::json::parse(info_report(o));
+    EXPECT_EQ(doc["format"]["kind"], "rectilinear");
+    EXPECT_EQ(doc["format"]["extension"], ".vtr");
+    const nlohmann::json& b = doc["blocks"].at(0);
+    EXPECT_EQ(b["dims"], nlohmann::json::array({3, 3, 2}));
+    EXPECT_EQ(b["samples"], 18);
+    EXPECT_EQ(b["empty_nodes"], 1);
+    EXPECT_EQ(b["bounds"], nlohmann::json::array({0.0, 2.0, 1.0, 1.5, -1.0, 2.0}));
+    EXPECT_EQ(b["edge_length"]["min"], 0.25);  // along y
+    EXPECT_EQ(b["edge_length"]["max"], 3.0);   // along z
+    EXPECT_EQ(b["edge_length_by_axis"]["i"]["min"], 0.5);
+    EXPECT_EQ(b["edge_length_by_axis"]["i"]["max"], 1.5);
+    EXPECT_FALSE(b["edge_length_by_axis"]["i"].contains("count"));  // the PLOT3D keys, no more
+    EXPECT_EQ(b["edge_length_by_axis"]["i"]["zero_count"], 0);
+    EXPECT_EQ(b["fields"]["density"]["min"], -0.75);
+    EXPECT_EQ(b["fields"]["density"]["max"], 3.25);
+}
+
+TEST(InfoCommand, RectilinearTableAndItsMistakes) {
+    InfoOptions o;
+    o.grid = write_small_vtr();
+    const std::string table = info_report(o);
+    EXPECT_THAT(table, HasSubstr("small.vtr: rectilinear volume (.vtr), 1 block"));
+    EXPECT_THAT(table, HasSubstr("dims              3 x 3 x 2"));
+    EXPECT_THAT(table, HasSubstr("samples           18 (1 empty)"));
+    EXPECT_THAT(table, HasSubstr("node distance     min 0.25, max 3"));
+    EXPECT_THAT(table, HasSubstr("along x         min 0.5, max 1.5"));
+    EXPECT_THAT(table, HasSubstr("field density     min -0.75, max 3.25"));
+    o.fields = {"pressure"};
+    EXPECT_THROW(info_report(o), InputError);
+    o.fields.clear();
+    o.solution = o.grid;
+    EXPECT_THROW(info_report(o), InputError);
+}
+
+TEST(InfoCommand, SharedRectilinearVolumes) {
+    const fs::path head = fs::path(HEXRAY_SHARED_DATA) / "rectilinear" / "HeadMRVolume.mhd";
+    if (!fs::exists(head)) GTEST_SKIP() << "shared rectilinear data absent";
+    InfoOptions o;
+    o.grid = head;
+    o.json = true;
+    const nlohmann::json doc = nlohmann::json::parse(info_report(o));
+    const nlohmann::json& b = doc["blocks"].at(0);
+    EXPECT_EQ(b["dims"], nlohmann::json::array({48, 62, 42}));
+    EXPECT_EQ(b["samples"], 124992);  // the .raw file's size, one byte a sample
+    EXPECT_EQ(b["edge_length"]["min"], 4.0);
+    EXPECT_EQ(b["edge_length"]["max"], 4.0);
+    EXPECT_EQ(b["fields"]["scalars"]["min"], 0.0);
+    EXPECT_EQ(b["fields"]["scalars"]["max"], 255.0);
 }
 
 // ---- through the built command ---------------------------------------------

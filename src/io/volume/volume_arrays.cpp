@@ -99,7 +99,7 @@ std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid, const V
         }
         out.push_back(std::move(array));
     }
-    if (with_mask && !grid.all_valid()) {
+    if (with_mask && (options.always_write_mask || !grid.all_valid())) {
         std::vector<float> mask(grid.validity().begin(), grid.validity().end());
         out.push_back({std::string(kValidityArrayName), ValueType::UInt8, std::move(mask)});
     }

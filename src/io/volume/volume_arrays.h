@@ -43,7 +43,7 @@ struct OutputArray {
 
 /// The fields `options.fields` names (all when empty), empty nodes as NaN
 /// (float types) or 0 (integer types), then a u8 `valid` array when any node
-/// is empty and `with_mask`. Throws InputError at `target` for an unknown
+/// is empty (or options.always_write_mask) and `with_mask`. Throws InputError at `target` for an unknown
 /// field, a field named `valid`, or a grid without fields.
 std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid, const VolumeWriteOptions& options,
                                             bool with_mask, const SourceLocation& target);

@@ -32,8 +32,11 @@ struct VolumeWriteOptions {
     VtkHeaderType header_type = VtkHeaderType::UInt64;
     /// VTK XML only: zlib-compress binary blocks (vtkZLibDataCompressor).
     bool compress = false;
-    /// Fields to write, in order; empty means all. NRRD holds exactly one.
+    /// Fields to write, in order; empty means all. NRRD and VIPER hold exactly one.
     std::vector<std::string> fields;
+    /// Formats with a `valid` array (VTK XML, legacy VTK) write it even when
+    /// every node is valid, so readers of a resample always find it.
+    bool always_write_mask = false;
 };
 
 }  // namespace hexray

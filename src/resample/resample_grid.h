@@ -1,0 +1,58 @@
+#pragma once
+// The resampling loop (R §4–5, M §4.4–4.6): one value per node of an output
+// box, from whatever answers a point. It knows no grid type and no pixels:
+// the point sampling is a parameter, in practice CurvilinearSampler::value.
+//
+// Output z-planes are split into slabs run on oneTBB; each slab walks its
+// points in a serpentine order — i back and forth along each row, j back and
+// forth from plane to plane — so every point is the previous one's
+// neighbour, and carries one LocatorHint through it, so the greedy walk
+// (R §5) starts next to its answer. Each slab writes only its own nodes: no
+// lock in the inner loop.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "grid/curvilinear_sampler.h"  // LocatorHint
+#include "grid/rectilinear_grid.h"
+#include "resample/output_box.h"
+
+namespace hexray {
+
+/// The field at p, or nullopt where p lies in no usable cell. Called from
+/// several threads at once, each with its own hint.
+using PointSample = std::function<std::optional<double>(const glm::dvec3& p, LocatorHint& hint)>;
+
+/// Called after each output plane, from the thread that finished it, with
+/// the number of planes done so far; must be thread-safe.
+using PlaneProgress = std::function<void(std::size_t planes_done, std::size_t planes_total)>;
+
+/// The box's grid with one field `field_name`: the sample at each node, NaN
+/// and validity 0 where the sample is nullopt or not finite (M §4.6's empty
+/// nodes; the validity mask, not a flag value, is what marks them).
+RectilinearGrid resample_grid(const OutputBox& box, const std::string& field_name, const PointSample& sample,
+                              const PlaneProgress& progress = {});
+
+/// The order resample_grid visits planes [k0, k1) in: calls visit(i, j, k)
+/// for every node once, each a neighbour of the one before (one index
+/// differs by 1). The directions follow from k and the row alone, so
+/// consecutive calls for planes k and k + 1 continue the same path.
+template <class Visit>
+void for_each_node_serpentine(GridDims dims, std::size_t k0, std::size_t k1, Visit&& visit) {
+    for (std::size_t k = k0; k < k1; ++k) {
+        const bool j_forward = k % 2 == 0;
+        for (std::size_t jj = 0; jj < dims.ny; ++jj) {
+            const std::size_t j = j_forward ? jj : dims.ny - 1 - jj;
+            if ((k * dims.ny + jj) % 2 == 0)
+                for (std::size_t i = 0; i < dims.nx; ++i) visit(i, j, k);
+            else
+                for (std::size_t i = dims.nx; i-- > 0;) visit(i, j, k);
+        }
+    }
+}
+
+}  // namespace hexray
