@@ -1,5 +1,5 @@
 #pragma once
-// Images through OpenImageIO. The extension picks the format: .png (8-bit),
+// Images through OpenImageIO (loaded only when needed: io/image_codec.h). The extension picks the format: .png (8-bit),
 // .tif/.tiff (16-bit), .exr (32-bit float); all RGBA. Alpha is stored as
 // given ("unassociated"): RGB already holds the background where the objects
 // are transparent, so no reader may divide or multiply it by alpha.

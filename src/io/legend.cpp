@@ -1,14 +1,13 @@
 #include "io/legend.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+
+#include "io/image_codec.h"
 
 namespace hexray {
 namespace {
@@ -52,30 +51,27 @@ void draw_tick_marks(Image& image, const LegendLayout& layout, int ticks) {
     }
 }
 
-/// Renders into the image's own pixels; false (with OIIO's error cleared) when
-/// the text cannot be drawn, e.g. for a missing font.
+/// Draws into the image's own pixels; false when the text cannot be drawn,
+/// e.g. for a missing font.
 class TextPainter {
 public:
-    TextPainter(Image& image, std::string font, int font_size)
-        : buffer_(OIIO::ImageSpec(image.width(), image.height(), 4, OIIO::TypeDesc::FLOAT), image.data()),
-          font_(std::move(font)),
-          font_size_(font_size) {}
+    TextPainter(Image& image, std::string font, int font_size) : image_(image), codec_(image_codec()) {
+        style_.font = std::move(font);
+        style_.size = font_size;
+        for (int c = 0; c < 4; ++c) style_.color[c] = label_color[c];
+        style_.shadow = 1;  // a dark halo keeps white text legible on a white background
+    }
 
-    bool draw(int x, int y, const std::string& text, OIIO::ImageBufAlgo::TextAlignX align_x,
-              OIIO::ImageBufAlgo::TextAlignY align_y) {
-        const float color[4] = {label_color.x, label_color.y, label_color.z, label_color.w};
-        constexpr int shadow_radius = 1;  // a dark halo keeps white text legible on a white background
-        if (OIIO::ImageBufAlgo::render_text(buffer_, x, y, text, font_size_, font_, color, align_x, align_y,
-                                            shadow_radius))
-            return true;
-        (void)buffer_.geterror();  // retrieved so OIIO does not report it again later
-        return false;
+    bool draw(int x, int y, const std::string& text, TextAlignX align_x, TextAlignY align_y) {
+        style_.align_x = align_x;
+        style_.align_y = align_y;
+        return codec_.draw_text(image_, x, y, text, style_);
     }
 
 private:
-    OIIO::ImageBuf buffer_;
-    std::string font_;
-    int font_size_;
+    Image& image_;
+    const ImageCodec& codec_;
+    TextStyle style_;
 };
 
 void draw_labels(Image& image, const LegendLayout& layout, const TransferFunction& transfer,
@@ -83,8 +79,6 @@ void draw_labels(Image& image, const LegendLayout& layout, const TransferFunctio
     const std::string font = options.font.empty() ? default_legend_font() : options.font;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(font, ec)) return;
-    using OIIO::ImageBufAlgo::TextAlignX;
-    using OIIO::ImageBufAlgo::TextAlignY;
     const int font_size = font_size_for(layout);
     TextPainter painter(image, font, font_size);
     const double lo = transfer.domain_min(), hi = transfer.domain_max();
@@ -93,13 +87,13 @@ void draw_labels(Image& image, const LegendLayout& layout, const TransferFunctio
         const double fraction = tick_fraction(tick, options.ticks);
         const double value = fraction == 1.0 ? hi : lo + fraction * (hi - lo);
         if (!painter.draw(text_right, tick_row(layout, fraction), format_value(value, hi - lo),
-                          TextAlignX::Right, TextAlignY::Center))
+                          TextAlignX::right, TextAlignY::center))
             return;
     }
     // Right-aligned with the bar, far enough above it to clear the top label.
     if (!options.title.empty())
         painter.draw(layout.bar_left + layout.bar_width, layout.bar_top - font_size, options.title,
-                     TextAlignX::Right, TextAlignY::Baseline);
+                     TextAlignX::right, TextAlignY::baseline);
 }
 
 }  // namespace
