@@ -63,16 +63,17 @@ set(HEXRAY_LAYER_LIBS_composite glm::glm)
 set(HEXRAY_LAYER_LIBS_primitives glm::glm TBB::tbb)
 set(HEXRAY_LAYER_LIBS_scanline glm::glm TBB::tbb)
 set(HEXRAY_LAYER_LIBS_resample glm::glm TBB::tbb)
-# OpenImageIO is not among io's libraries: it binds some 260 shared libraries
-# at start-up (~0.3-0.6 s), so it lives in the module below, which io loads
-# with dlopen only when an image is written, read or lettered.
-set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus assimp::assimp PkgConfig::PUGIXML ZLIB::ZLIB ${CMAKE_DL_LIBS})
+# OpenImageIO and assimp are not among io's libraries: OIIO binds some 260
+# shared libraries at start-up (~0.3-0.6 s), assimp costs ~15 ms, so each
+# lives in a module below that io loads with dlopen only when an image or a
+# mesh file is touched (src/io/module_loader.h).
+set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus PkgConfig::PUGIXML ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
 set(below "")
 foreach(layer ${HEXRAY_LAYERS})
   file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-  list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/oiio_module/.*")
+  list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/(oiio|assimp)_module/.*")
   if(HEXRAY_EXCLUDE_SOURCES)
     list(FILTER layer_sources EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
   endif()
@@ -93,26 +94,28 @@ foreach(layer ${HEXRAY_LAYERS})
   endif()
   list(APPEND below hexray_${layer})
 endforeach()
-# Beside the executables, where io/image_codec.cpp looks first.
-target_compile_definitions(hexray_io PRIVATE HEXRAY_OIIO_MODULE_DIR="${CMAKE_BINARY_DIR}")
-
-# io/image_codec.h's module: the one piece of io that includes OpenImageIO.
-add_library(hexray_oiio MODULE ${CMAKE_SOURCE_DIR}/src/io/oiio_module/oiio_image_codec.cpp)
-set_target_properties(hexray_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
-                                             CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_include_directories(hexray_oiio PRIVATE ${CMAKE_BINARY_DIR}/layers/io ${CMAKE_BINARY_DIR}/layers/core)
-target_link_libraries(hexray_oiio PRIVATE hexray_warnings glm::glm PkgConfig::OIIO)
-target_compile_definitions(hexray_oiio PRIVATE GLM_FORCE_XYZW_ONLY)
+# io's modules, built beside the executables, where io/module_loader.cpp looks.
+target_compile_definitions(hexray_io PRIVATE HEXRAY_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+function(hexray_io_module name source library)
+  add_library(${name} MODULE ${CMAKE_SOURCE_DIR}/src/io/${source})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(${name} PRIVATE ${CMAKE_BINARY_DIR}/layers/io ${CMAKE_BINARY_DIR}/layers/core)
+  target_link_libraries(${name} PRIVATE hexray_warnings glm::glm ${library})
+  target_compile_definitions(${name} PRIVATE GLM_FORCE_XYZW_ONLY)
+endfunction()
+hexray_io_module(hexray_oiio oiio_module/oiio_image_codec.cpp PkgConfig::OIIO)
+hexray_io_module(hexray_assimp assimp_module/assimp_mesh_importer.cpp assimp::assimp)
 
 # Everything, for the executable, tests, benchmarks and fuzzers; each of them
 # needs the image module built beside it.
 add_library(hexray_lib INTERFACE)
 target_link_libraries(hexray_lib INTERFACE ${below} glm::glm TBB::tbb)
-add_dependencies(hexray_lib hexray_oiio)
+add_dependencies(hexray_lib hexray_oiio hexray_assimp)
 
 add_executable(hexray src/app/main.cpp)
 target_link_libraries(hexray PRIVATE hexray_lib hexray_warnings CLI11::CLI11)
-add_dependencies(hexray hexray_oiio)
+add_dependencies(hexray hexray_oiio hexray_assimp)
 
 enable_testing()
 add_subdirectory(tests)

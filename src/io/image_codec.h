@@ -3,7 +3,8 @@
 // loading and relocation cost every hexray process ~0.3–0.6 s before main();
 // so it lives in a module of its own (libhexray_oiio.so, built from
 // io/oiio_module/) that is dlopen'ed the first time an image is written,
-// read or lettered — by `render`, never by `resample` or `info`.
+// read or lettered — by `render`, never by `resample` or `info`
+// (io/module_loader.h).
 
 #include <string>
 
@@ -38,12 +39,11 @@ struct ImageCodec {
     bool (*draw_text)(Image& image, int x, int y, const std::string& text, const TextStyle& style) = nullptr;
 };
 
-/// The module, loaded on first use from HEXRAY_OIIO_MODULE (a path), else
-/// beside the running executable, else the build folder it was built in.
-/// Throws std::runtime_error naming the places tried when none loads.
+/// The module, loaded on first use (io/module_loader.h). Throws
+/// std::runtime_error naming the places tried when it cannot be loaded.
 const ImageCodec& image_codec();
 
 }  // namespace hexray
 
 /// The module's one exported symbol.
-extern "C" const hexray::ImageCodec* hexray_image_codec();
+extern "C" const void* hexray_image_codec();

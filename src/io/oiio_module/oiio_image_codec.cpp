@@ -81,6 +81,6 @@ const ImageCodec kCodec{ImageCodec::kAbiVersion, &write, &read, &draw_text};
 }  // namespace
 }  // namespace hexray
 
-extern "C" __attribute__((visibility("default"))) const hexray::ImageCodec* hexray_image_codec() {
+extern "C" __attribute__((visibility("default"))) const void* hexray_image_codec() {
     return &hexray::kCodec;
 }
