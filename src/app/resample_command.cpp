@@ -161,7 +161,10 @@ OutputBox output_box(const ResampleOptions& o, const std::vector<CurvilinearBloc
 
 void print_stats(const ResampleOptions& o, const std::filesystem::path& out, const RectilinearGrid& grid,
                  const LocationCounts& counts, const ResampleTimes& t) {
-    const long long cores = tbb::this_task_arena::max_concurrency();
+    // The threads the loop could use: the arena's, capped by --threads.
+    const long long cores = std::min<long long>(
+        tbb::this_task_arena::max_concurrency(),
+        static_cast<long long>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
     const double sample_s = ms_between(t.setup, t.sampled) / 1000.0;
     long long valid = 0;
     for (std::uint8_t v : grid.validity()) valid += v;

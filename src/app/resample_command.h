@@ -4,6 +4,7 @@
 // .vti (the default), .vtr, .vtk, .nrrd/.nhdr or .viper. Parses and
 // delegates: the work is in resample/ and io/.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
