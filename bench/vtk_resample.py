@@ -63,7 +63,7 @@ def valid_range(image):
     mask = image.GetPointData().GetArray("vtkValidPointMask")
     lo, hi, count = math.inf, -math.inf, 0
     for n in range(values.GetNumberOfTuples()):
-        if mask.GetValue(n):
+        if mask.GetTuple1(n):  # a vtkCharArray: GetValue gives text
             v = values.GetValue(n)
             lo, hi, count = min(lo, v), max(hi, v), count + 1
     return lo, hi, count
@@ -87,7 +87,7 @@ def compare(vtk_image, path):
     worst = 0.0
     only_hexray = only_vtk = 0
     for i in range(n):
-        hv, vv = h_mask.GetValue(i) != 0, v_mask.GetValue(i) != 0
+        hv, vv = h_mask.GetTuple1(i) != 0, v_mask.GetTuple1(i) != 0
         mask_agree += hv == vv
         only_hexray += hv and not vv
         only_vtk += vv and not hv

@@ -11,6 +11,7 @@
 #include "app/generate_command.h"
 #include "app/info_command.h"
 #include "app/render_command.h"
+#include "app/resample_command.h"
 #include "core/error.h"
 
 namespace {
@@ -78,6 +79,8 @@ int main(int argc, char** argv) {
     hexray::add_generate_command(app, generate_options);
     hexray::InfoOptions info_options;
     add_info_command(app, info_options);
+    hexray::ResampleOptions resample_options;
+    hexray::add_resample_command(app, resample_options);
 
     try {
         app.parse(argc, argv);
@@ -96,6 +99,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("render")) return hexray::run_render(render_options);
         if (app.got_subcommand("generate")) return hexray::run_generate(generate_options, std::cout);
         if (app.got_subcommand("info")) return hexray::run_info(info_options);
+        if (app.got_subcommand("resample")) return hexray::run_resample(resample_options);
     } catch (const hexray::InputError& e) {
         std::fprintf(stderr, "hexray: %s\n", e.what());
         return kExitInputError;

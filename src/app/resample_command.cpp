@@ -154,7 +154,7 @@ OutputBox output_box(const ResampleOptions& o, const std::vector<CurvilinearBloc
                      const CurvilinearSampler& sampler) {
     if (!o.dims && !o.scale) throw InputError("resample: no output size (expected --dims NXxNYxNZ or --scale S)");
     const GridDims dims = o.dims ? parse_resample_dims(*o.dims) : scaled_dims(own_dims(blocks), *o.scale);
-    if (!o.box) return make_output_box(sampler.bounds_min(), sampler.bounds_max(), dims, o.grid.string() + ": its bounds");
+    if (!o.box) return sampled_bounds_box(sampler.bounds_min(), sampler.bounds_max(), dims, o.grid.string() + ": its bounds");
     const auto b = parse_resample_box(*o.box);
     return make_output_box({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, dims, "--box");
 }

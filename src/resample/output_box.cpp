@@ -58,6 +58,13 @@ OutputBox make_output_box(const glm::dvec3& min, const glm::dvec3& max, GridDims
     return OutputBox{min, max, dims};
 }
 
+OutputBox sampled_bounds_box(const glm::dvec3& min, const glm::dvec3& max, GridDims dims, const std::string& what) {
+    // vtkBoundingBox::ScaleAboutCenter's arithmetic, so the boxes agree bit for bit.
+    constexpr double kScale = 1.0 - 1.0e-6;
+    const glm::dvec3 centre = (min + max) / 2.0;
+    return make_output_box(centre + kScale * (min - centre), centre + kScale * (max - centre), dims, what);
+}
+
 GridDims scaled_dims(GridDims grid_dims, double scale) {
     if (!(scale > 0.0) || !std::isfinite(scale))
         throw InputError("--scale " + number(scale) + ": not a positive number (expected e.g. 1 or 2)");

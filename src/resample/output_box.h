@@ -4,7 +4,8 @@
 // spacing"): the first plane on the box's lower face, plane n at
 // min + n·(max − min)/(N − 1), so the last lies on the upper face up to one
 // rounding. This is exactly vtkResampleToImage's origin and spacing, so the
-// two can be compared node by node.
+// two can be compared node by node; so is the default box, the grid's
+// bounds nudged inwards as VTK 9 nudges them (sampled_bounds_box).
 
 #include <vector>
 
@@ -32,6 +33,14 @@ struct OutputBox {
 /// min < max, all finite; throws InputError naming `what` (the option or
 /// the grid the box came from) otherwise.
 OutputBox make_output_box(const glm::dvec3& min, const glm::dvec3& max, GridDims dims, const std::string& what);
+
+/// The default box over bounds [min, max]: scaled about its centre by
+/// 1 − 10⁻⁶, so each face moves in by 5·10⁻⁷ of the extent — what
+/// vtkResampleToImage (VTK 9) does with UseInputBounds "to avoid
+/// accidentally sampling outside the dataset due to floating point
+/// roundoff": nodes meant for a face of the grid land inside it, not a
+/// rounding outside. Checked as make_output_box.
+OutputBox sampled_bounds_box(const glm::dvec3& min, const glm::dvec3& max, GridDims dims, const std::string& what);
 
 /// R's Interpolate-1 and -2: the grid's own node counts times `scale`,
 /// rounded to the nearest integer (at least 1): 40×32×32 at scale 1, 80×64×64

@@ -30,6 +30,16 @@ TEST(OutputBox, EachPlaneIsVtksOriginPlusIndexTimesSpacingBitForBit) {
     EXPECT_EQ(box.node(3, 1, 1), glm::dvec3(x[3], 1.0, 1.0));
 }
 
+TEST(OutputBox, TheDefaultBoxIsTheBoundsNudgedInAsVtkNudgesThem) {
+    // vtkResampleToImage (VTK 9): vtkBoundingBox::ScaleAboutCenter(1 - 1e-6).
+    const OutputBox box = sampled_bounds_box({0.0, -2.0, 10.0}, {1.0, 2.0, 10.0}, {3, 3, 1}, "test");
+    const double s = 1.0 - 1.0e-6;
+    EXPECT_EQ(box.min, glm::dvec3(0.5 + s * -0.5, 0.0 + s * -2.0, 10.0));
+    EXPECT_EQ(box.max, glm::dvec3(0.5 + s * 0.5, 0.0 + s * 2.0, 10.0));
+    EXPECT_NEAR(box.min.x, 5e-7, 1e-15);
+    EXPECT_EQ(box.spacing().x, (box.max.x - box.min.x) / 2.0);
+}
+
 TEST(OutputBox, OnePlaneSitsOnTheLowerFaceWithSpacingZero) {
     const OutputBox box = make_output_box({0.0, 0.0, 3.0}, {1.0, 1.0, 4.0}, {2, 2, 1}, "test");
     EXPECT_EQ(box.spacing().z, 0.0);
