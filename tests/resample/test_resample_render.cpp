@@ -85,8 +85,42 @@ TEST(ResampleRender, OgridDirectAndInterpolate2Agree) {
     EXPECT_EQ(resampled.at(48, 48).w, 0.0f);
     EXPECT_EQ(direct.at(1, 1).w, 0.0f);
     EXPECT_GT(resampled.at(48, 20).w, 0.1f);  // the flow between, radius ~2.6
-    // Measured RMSE_OGRID_NOTE.
-    EXPECT_LT(rmse(direct, resampled), 1.0);
+    // Measured 0.0629 (of full scale, over RGBA): nearly all of it the outer
+    // rim, where the resample's cells that reach past radius 5 touch an empty
+    // node and are transparent, so the disc's edge is a staircase one output
+    // cell (0.077) deep — R §5's first issue, which Interpolate-2 halves but
+    // cannot remove.
+    EXPECT_LT(rmse(direct, resampled), 0.075);
+}
+
+// The warped box's faces are planar and its box is the output's, so no
+// cell of the resample is lost at a boundary: what differs is the
+// interpolation alone.
+TEST(ResampleRender, WarpedBoxDirectAndInterpolate2Agree) {
+    const fs::path dir = test::test_folder("hexray_resample_render");
+    std::vector<CurvilinearGrid> grids;
+    grids.push_back(make_curvilinear({"warped_box", std::nullopt}).grid);
+    write_interpolate2(grids, "value", dir / "box.vti");
+    const std::string head = R"(
+[image]
+width = 96
+height = 96
+[camera]
+eye = [3.0, 2.0, 5.0]
+look_at = [0.0, 0.0, 0.0]
+fov = 35.0
+[render]
+step = 0.02
+adaptive_tolerance = 0.0
+[[object]]
+field = "value"
+transfer = { points = [[-6.0, 0.1, 0.3, 1.0, 0.05], [0.0, 0.2, 0.9, 0.4, 0.3], [6.0, 1.0, 0.3, 0.1, 0.9]], opacity_unit = 1.0 }
+)";
+    const Image direct = render_scene(dir, "box_direct.toml", head + "type = \"curvilinear_volume\"\nsource = \"generate:warped_box\"\n");
+    const Image resampled = render_scene(dir, "box_resampled.toml", head + "type = \"rectilinear_volume\"\nfile = \"box.vti\"\n");
+    // Measured 0.00006: value = x + 2y + 3z is linear, which both ways
+    // reproduce; what is left is sampling the two volumes' rays alike.
+    EXPECT_LT(rmse(direct, resampled), 0.0005);
 }
 
 TEST(ResampleRender, BluntFinDirectAndInterpolate2Agree) {
@@ -116,8 +150,9 @@ transfer = { preset = "paper", range = [0.1926, 4.9775], opacity_unit = 2.0 }
                                                               (data / "bluntfinxyz.bin").string() + "\"\nsolution = \"" +
                                                               (data / "bluntfinq.bin").string() + "\"\n");
     const Image resampled = render_scene(dir, "fin_resampled.toml", head + "type = \"rectilinear_volume\"\nfile = \"fin.vti\"\n");
-    // Measured RMSE_FIN_NOTE.
-    EXPECT_LT(rmse(direct, resampled), 1.0);
+    // Measured 0.0065: the fin's leading edge, where the original cells are
+    // far smaller than the resample's (R §5's second issue), and its rim.
+    EXPECT_LT(rmse(direct, resampled), 0.008);
 }
 
 }  // namespace
