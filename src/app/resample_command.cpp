@@ -190,6 +190,17 @@ void print_stats(const ResampleOptions& o, const std::filesystem::path& out, con
     std::printf("%s\n", json.str().c_str());
 }
 
+VolumeWriteOptions resample_write_options(const std::filesystem::path& out) {
+    VolumeWriteOptions write;
+    write.always_write_mask = true;  // readers of a resample always find `valid`
+    // VTK XML as raw appended data (as VTK's own writers can): no base64
+    // pass over the bytes, a third fewer of them; ParaView reads it alike.
+    std::string ext = out.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".vti" || ext == ".vtr") write.encoding = VolumeEncoding::Appended;
+    return write;
+}
+
 RectilinearGrid sample_with_progress(const OutputBox& box, const std::string& field, const CurvilinearSampler& sampler,
                                      bool quiet) {
     ProgressBar bar("resampling", !quiet && ProgressBar::stderr_is_terminal());
@@ -233,9 +244,7 @@ int run_resample(const ResampleOptions& o) {
     t.setup = Clock::now();
     const RectilinearGrid grid = sample_with_progress(box, o.field, sampler, o.quiet);
     t.sampled = Clock::now();
-    VolumeWriteOptions write;
-    write.always_write_mask = true;  // readers of a resample always find `valid`
-    write_volume(out, grid, write);
+    write_volume(out, grid, resample_write_options(out));
     t.end = Clock::now();
 
     const bool all_empty =

@@ -183,8 +183,11 @@ void expect_like_vtk(const VtkFigures& vtk) {
     const auto& v = r.grid.field("density").values;
     for (std::size_t n = 0; n < v.size(); ++n)
         if (r.grid.is_valid(n)) lo = std::min(lo, double(v[n])), hi = std::max(hi, double(v[n]));
-    // Isoparametric is VTK's probe's interpolation; the extremes lie inside
-    // the grid, where both agree to float rounding (measured: TOLERANCE_NOTE).
+    // Isoparametric is VTK's probe's interpolation. Measured
+    // (bench/vtk_resample.py --compare): the masks agree at every node and
+    // the values at every node both call valid to 0 at both sizes, so the
+    // extremes are VTK's to the float; 1e-4 leaves room for Newton's
+    // tolerance should the sampler's change.
     EXPECT_NEAR(lo, vtk.min, 1e-4);
     EXPECT_NEAR(hi, vtk.max, 1e-4);
     // R's trilinear figures, to their two decimals and the interpolations' difference.

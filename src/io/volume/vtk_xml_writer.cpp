@@ -85,6 +85,11 @@ void VtkXmlWriter::write(const RectilinearGrid& grid, VtkXmlKind kind) {
     pugi::xml_node point_data = piece.append_child("PointData");
     point_data.append_attribute("Scalars") = arrays.front().name.c_str();
     const bool ascii = options_.encoding == VolumeEncoding::Ascii;
+    if (options_.encoding == VolumeEncoding::Appended && !options_.compress) {
+        std::size_t bytes = 0;  // one allocation for the whole appended section
+        for (const auto& array : arrays) bytes += 8 + array.values.size() * value_size(array.type);
+        appended_.reserve(bytes);
+    }
     for (const auto& array : arrays) {
         // Encoded even for ascii: encoding is what checks that the values fit the type.
         add_array(point_data, array.name, array.type,
@@ -104,7 +109,12 @@ void VtkXmlWriter::write(const RectilinearGrid& grid, VtkXmlKind kind) {
         }
     }
     const std::string text = document_text();
-    save_file(path_, {text});
+    if (options_.encoding != VolumeEncoding::Appended) return save_file(path_, {text});
+    // The raw bytes go to the file as they are, never copied into the text.
+    const std::size_t end = text.rfind("</VTKFile>");
+    const std::string_view xml(text);
+    save_file(path_, {xml.substr(0, end), "  <AppendedData encoding=\"raw\">\n   _", as_chars(appended_),
+                      "\n  </AppendedData>\n", xml.substr(end)});
 }
 
 pugi::xml_node VtkXmlWriter::add_dataset(pugi::xml_node root, const RectilinearGrid& grid, VtkXmlKind kind) {
@@ -136,14 +146,20 @@ void VtkXmlWriter::add_array(pugi::xml_node parent, const std::string& name, Val
         array.text().set(ascii.c_str());
         return;
     }
-    const Packed packed = pack(data);
     if (options_.encoding == VolumeEncoding::Appended) {
         array.append_attribute("format") = "appended";
         array.append_attribute("offset") = std::to_string(appended_.size()).c_str();
+        if (!options_.compress) {  // header and bytes straight in, no packed copy between
+            append_header_value(appended_, data.size());
+            appended_.insert(appended_.end(), data.begin(), data.end());
+            return;
+        }
+        const Packed packed = pack(data);
         appended_.insert(appended_.end(), packed.header.begin(), packed.header.end());
         appended_.insert(appended_.end(), packed.payload.begin(), packed.payload.end());
         return;
     }
+    const Packed packed = pack(data);
     // VTK's reader expects the header and the data base64-encoded separately.
     array.append_attribute("format") = "binary";
     array.text().set((base64_encode(packed.header) + base64_encode(packed.payload)).c_str());
@@ -183,12 +199,7 @@ Packed VtkXmlWriter::pack(std::span<const std::byte> data) const {
 std::string VtkXmlWriter::document_text() const {
     std::ostringstream out;
     doc_.save(out, "  ");
-    std::string text = out.str();
-    if (options_.encoding != VolumeEncoding::Appended) return text;
-    const std::size_t end = text.rfind("</VTKFile>");
-    const std::string section = "  <AppendedData encoding=\"raw\">\n   _" + std::string(as_chars(appended_)) +
-                                "\n  </AppendedData>\n";
-    return text.insert(end, section);
+    return out.str();
 }
 
 }  // namespace
