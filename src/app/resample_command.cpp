@@ -152,7 +152,6 @@ struct ResampleTimes {
 
 OutputBox output_box(const ResampleOptions& o, const std::vector<CurvilinearBlock>& blocks,
                      const CurvilinearSampler& sampler) {
-    if (!o.dims && !o.scale) throw InputError("resample: no output size (expected --dims NXxNYxNZ or --scale S)");
     const GridDims dims = o.dims ? parse_resample_dims(*o.dims) : scaled_dims(own_dims(blocks), *o.scale);
     if (!o.box) return sampled_bounds_box(sampler.bounds_min(), sampler.bounds_max(), dims, o.grid.string() + ": its bounds");
     const auto b = parse_resample_box(*o.box);
@@ -231,6 +230,7 @@ int run_resample(const ResampleOptions& o) {
     // Everything the command line alone can get wrong fails before any reading.
     const std::filesystem::path out = resample_output_path(o.output);
     check_output_folder(out);
+    if (!o.dims && !o.scale) throw InputError("resample: no output size (expected --dims NXxNYxNZ or --scale S)");
     if (o.dims) parse_resample_dims(*o.dims);
     if (o.box) parse_resample_box(*o.box);
     const std::optional<NodeRanges> carve = o.carve ? std::optional(parse_carve(*o.carve)) : std::nullopt;
