@@ -65,6 +65,41 @@ double half_mean_edge(const CurvilinearGrid& grid, const std::array<std::size_t,
     return 0.5 * sum / 12.0;
 }
 
+// +1 where triangle t's corners, ascending, wind outwards of the unit cube
+// (their normal (b − a) × (c − a) points out), −1 where inwards.
+const std::array<int, 12>& outward_winding() {
+    static const std::array<int, 12> table = [] {
+        std::array<int, 12> w{};
+        const auto corner = [](int c) { return glm::dvec3(c & 1, (c >> 1) & 1, (c >> 2) & 1); };
+        const auto& triangles = cell_corner_triangles();
+        for (std::size_t t = 0; t < 12; ++t) {
+            const auto [a, b, c] = triangles[t];
+            const glm::dvec3 n = glm::cross(corner(b) - corner(a), corner(c) - corner(a));
+            const std::size_t face = t / 2;
+            const double out = (face & 1) ? 1.0 : -1.0;
+            w[t] = n[static_cast<glm::length_t>(face / 2)] * out > 0.0 ? 1 : -1;
+        }
+        return w;
+    }();
+    return table;
+}
+
+// +1 for a cell whose (i, j, k) map is right-handed, −1 for a mirrored one
+// (a left-handed grid): the sign of its volume by the divergence theorem
+// over its 12 triangles.
+int cell_handedness(const CellCorners& corners) {
+    const auto& triangles = cell_corner_triangles();
+    double six_volume = 0.0;
+    for (std::size_t t = 0; t < 12; ++t) {
+        const auto [a, b, c] = triangles[t];
+        const glm::dvec3 pa = corners[static_cast<std::size_t>(a)] - corners[0];
+        const glm::dvec3 pb = corners[static_cast<std::size_t>(b)] - corners[0];
+        const glm::dvec3 pc = corners[static_cast<std::size_t>(c)] - corners[0];
+        six_volume += outward_winding()[t] * glm::dot(pa, glm::cross(pb, pc));
+    }
+    return six_volume < 0.0 ? -1 : 1;
+}
+
 // Where per-field tables keep a field: 0 the opacity field, 1 the colour field.
 std::size_t field_slot(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
 
@@ -185,8 +220,15 @@ void CurvilinearVolume::find_boundary_faces() {
     for (std::uint32_t c = 0; c < usable_.size(); ++c) {
         if (!cell_usable(c)) continue;
         for (int f = 0; f < 6; ++f) {
-            if (neighbour(c, f)) open_faces_[c] = static_cast<std::uint8_t>(open_faces_[c] | (1u << f));
-            else boundary_faces_.push_back({c, static_cast<std::uint8_t>(f)});
+            if (neighbour(c, f)) {
+                open_faces_[c] = static_cast<std::uint8_t>(open_faces_[c] | (1u << f));
+                continue;
+            }
+            const int hand = cell_handedness(corners_of(*grid_, corner_nodes(c)));
+            std::uint8_t outward = 0;
+            for (int h = 0; h < 2; ++h)
+                if (hand * outward_winding()[static_cast<std::size_t>(2 * f + h)] > 0) outward |= static_cast<std::uint8_t>(1u << h);
+            boundary_faces_.push_back({c, static_cast<std::uint8_t>(f), outward});
         }
     }
 }
@@ -236,9 +278,12 @@ void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t ce
     for (std::size_t t = first; t < end; ++t) {
         if (zero_area_[cell] & (1u << t)) continue;  // decided exactly, once
         const CornerTriangle& c = triangles[t];
-        const auto a = static_cast<std::size_t>(c[0]), b = static_cast<std::size_t>(c[1]), d = static_cast<std::size_t>(c[2]);
-        const auto hit = intersect_projected(frame, projected[a], projected[b], projected[d]);
-        if (hit) hits.push_back({hit->t, static_cast<int>(t)});
+        const ProjectedVertex &a = projected[static_cast<std::size_t>(c[0])], &b = projected[static_cast<std::size_t>(c[1])],
+                              &d = projected[static_cast<std::size_t>(c[2])];
+        const EdgeFunction u = edge_function(b, d), v = edge_function(d, a), w = edge_function(a, b);
+        if (u.sign == 0 || u.sign != v.sign || u.sign != w.sign) continue;
+        const auto hit = hit_from_edges(frame, a, b, d, u.value, v.value, w.value, u.sign);
+        if (hit) hits.push_back({hit->t, static_cast<int>(t), u.sign});
     }
     if (hits.size() > 1)
         std::sort(hits.begin(), hits.end(), [](const CellHit& x, const CellHit& y) { return x.t < y.t; });
@@ -274,12 +319,40 @@ CurvilinearVolume::WalkedCell CurvilinearVolume::walked_cell(const RayTriangleFr
     return walked;
 }
 
+// Where a ray crosses several triangles at one depth (through a vertex or an
+// edge), the order it crosses them in is the perturbed ray's (ray_triangle.h:
+// the origin moved by (ε, ε²) in the ray's frame): there each crossing's depth
+// moves by the slope of its triangle's plane, z = z0 + gx·x + gy·y, so ties
+// are broken by gx, then gy. Depths that agree to rounding (an edge's
+// crossing computed from different third corners) count as a tie.
+bool CurvilinearVolume::crossed_before(const WalkedCell& cell, const ExitHit& a, const ExitHit& b) {
+    double deepest = 0.0;
+    for (const ProjectedVertex& v : cell.corners) deepest = std::max(deepest, std::abs(v.z));
+    if (std::abs(a.t - b.t) > 1e-12 * deepest) return a.t < b.t;
+    const auto slope = [&](int triangle) {
+        if (triangle < 0) return std::array<double, 2>{-std::numeric_limits<double>::infinity(), 0.0};  // the ray's start
+        const CornerTriangle& c = cell_corner_triangles()[static_cast<std::size_t>(triangle)];
+        const ProjectedVertex &p = cell.corners[static_cast<std::size_t>(c[0])], &q = cell.corners[static_cast<std::size_t>(c[1])],
+                              &r = cell.corners[static_cast<std::size_t>(c[2])];
+        const glm::dvec3 n = glm::cross(glm::dvec3(q.x - p.x, q.y - p.y, q.z - p.z), glm::dvec3(r.x - p.x, r.y - p.y, r.z - p.z));
+        return std::array<double, 2>{-n.x / n.z, -n.y / n.z};
+    };
+    return slope(a.triangle) < slope(b.triangle);
+}
+
 // The exit may lie on the entry's face where a non-planar face folds, so
 // only the entry triangle itself is left out. A non-convex cell may be hit
-// more than twice: the nearest hit past the entry is where the ray leaves.
-// Each of the 18 edges' functions is evaluated once, lower corner to higher;
-// a triangle takes them with the sign its own orientation gives, the same
-// values intersect_projected would compute.
+// more than twice: the first crossing after the entry's, in the perturbed
+// ray's order, is where the ray leaves. The sign tests decide exactly, and
+// consistently between neighbours, which triangles the ray crosses; the
+// depths are only rounded, and ill-conditioned where a ray in a face's plane
+// sees the face nearly edge-on. So where no crossing follows the entry's the
+// latest one is the exit, at the entry's depth: the walk goes on rather than
+// lose the rest of the ray, and since each span starts where the last ended
+// their lengths add up to the distance between the ray's boundary entry and
+// exit, which are well conditioned. Each of the 18 edges' functions is
+// evaluated once, lower corner to higher; a triangle takes them with the sign
+// its own orientation gives, the same values intersect_projected would compute.
 std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const RayTriangleFrame& frame,
                                                                        const WalkedCell& cell, int entry_triangle,
                                                                        double t_entry) const {
@@ -290,8 +363,10 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     for (std::size_t i = 0; i < kCellEdgeCount; ++i)
         e[i] = edge_function(cell.corners[static_cast<std::size_t>(edges[i][0])],
                              cell.corners[static_cast<std::size_t>(edges[i][1])]);
-    const unsigned skipped = zero_area_[cell.id] | (1u << entry_triangle);  // zero area: decided exactly, once
-    std::optional<ExitHit> exit;
+    unsigned skipped = zero_area_[cell.id];  // zero area: decided exactly, once
+    if (entry_triangle >= 0) skipped |= 1u << entry_triangle;
+    std::array<ExitHit, 12> crossed;
+    std::size_t count = 0;
     for (std::size_t t = 0; t < 12; ++t) {
         if (skipped & (1u << t)) continue;
         const auto [ab, ac, bc] = of_triangle[t];
@@ -302,8 +377,18 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
                                         cell.corners[static_cast<std::size_t>(c[1])],
                                         cell.corners[static_cast<std::size_t>(c[2])], e[bc].value, -e[ac].value,
                                         e[ab].value, sign);
-        if (hit && hit->t >= t_entry && (!exit || hit->t < exit->t)) exit = ExitHit{hit->t, static_cast<int>(t)};
+        if (hit) crossed[count++] = ExitHit{hit->t, static_cast<int>(t)};
     }
+    if (count == 0) return std::nullopt;
+    const ExitHit entry{t_entry, entry_triangle};
+    std::optional<ExitHit> next;
+    ExitHit latest = crossed[0];
+    for (std::size_t i = 0; i < count; ++i) {
+        if (crossed_before(cell, entry, crossed[i]) && (!next || crossed_before(cell, crossed[i], *next))) next = crossed[i];
+        if (crossed_before(cell, latest, crossed[i])) latest = crossed[i];
+    }
+    ExitHit exit = next ? *next : latest;
+    exit.t = std::max(exit.t, t_entry);
     return exit;
 }
 
@@ -333,7 +418,7 @@ double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell c
     const auto& across = triangles_across_faces();
     for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
         const auto exit = find_exit(frame, cell, entry_triangle, t_entry);
-        if (!exit) return t_entry;  // entered through an exit face: nothing to walk
+        if (!exit) return t_entry;  // no way out (every other face seen edge-on): the walk ends
         add_span(t_entry, exit->t, self, cell.id, list);
         const int face = exit->triangle / 2;
         if (!(open_faces_[cell.id] & (1u << face))) return exit->t;  // out through a boundary face
@@ -342,6 +427,14 @@ double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell c
         t_entry = exit->t;
     }
     return t_entry;
+}
+
+// A ray crosses a triangle wound outwards from outside exactly where its
+// perturbed edge functions are positive (Woop's determinant is minus the
+// projected normal's depth component).
+bool CurvilinearVolume::enters(const BoundaryFace& face, const CellHit& hit) {
+    const bool wound_out = (face.outward >> (hit.triangle & 1)) & 1u;
+    return (hit.sign > 0) == wound_out;
 }
 
 void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
@@ -357,7 +450,10 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     for (ElementId f : faces) {
         const BoundaryFace& face = boundary_faces_[f];
         hit_cell(frame, face.cell, hits, face.face);
-        for (const CellHit& h : hits) entries.push_back({h, face.cell});
+        // Only entries start a walk: a ray leaving through a boundary face
+        // was walked out of it, and is never walked back into its cell.
+        for (const CellHit& h : hits)
+            if (enters(face, h)) entries.push_back({h, face.cell});
     }
     std::sort(entries.begin(), entries.end(), [](const BoundaryHit& a, const BoundaryHit& b) {
         return std::tie(a.hit.t, a.cell) < std::tie(b.hit.t, b.cell);

@@ -84,10 +84,12 @@ private:
     struct CellHit {
         double t;
         int triangle;  // 0..11 in the cell, two per face
+        int sign;      // the perturbed edge functions' common sign: the side the ray crosses from
     };
     struct BoundaryFace {
         std::uint32_t cell;
-        std::uint8_t face;  // 0..5, kHexFaceCorners order
+        std::uint8_t face;     // 0..5, kHexFaceCorners order
+        std::uint8_t outward;  // bit h: triangle 2·face + h, corners ascending, winds out of the grid
     };
     /// The cell a walking ray is in: its first node and its corners moved
     /// into the ray's frame (4 of them carried over from the previous cell).
@@ -118,12 +120,16 @@ private:
     void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) const;
     void intersect_cells(const Ray& ray, std::span<const ElementId> cells, std::uint32_t self,
                          IntersectionList& list) const;
+    /// Whether `hit` on boundary face `face` takes the ray into the grid.
+    static bool enters(const BoundaryFace& face, const CellHit& hit);
     void walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
                             IntersectionList& list) const;
     WalkedCell walked_cell(const RayTriangleFrame& frame, std::uint32_t cell) const;
     /// The first hit at or past `t_entry` other than the entry triangle.
     std::optional<ExitHit> find_exit(const RayTriangleFrame& frame, const WalkedCell& cell, int entry_triangle,
                                      double t_entry) const;
+    /// Whether the ray crosses `a` before `b` (find_exit); triangle −1 is the ray's start.
+    static bool crossed_before(const WalkedCell& cell, const ExitHit& a, const ExitHit& b);
     void step_across(const RayTriangleFrame& frame, int face, WalkedCell& cell) const;
     double walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle, double t_entry,
                       std::uint32_t self, IntersectionList& list) const;
