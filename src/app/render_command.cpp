@@ -119,6 +119,11 @@ int run_render(const RenderOptions& options) {
     ProgressBar bar("rendering", !options.quiet && ProgressBar::stderr_is_terminal());
     Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
+    // Likely a camera set up wrong (none given, or looking away): say so
+    // once, rather than leave the user wondering at an empty image.
+    if (!options.quiet && !scene.objects.empty() && frame.objects_in_view == 0)
+        std::fprintf(stderr, "hexray: warning: no object of %s is in view of the camera\n",
+                     options.scene.string().c_str());
     if (scene.image.legend) draw_scene_legend(scene, image);
 
     ensure_output_folder(out, !options.output);

@@ -44,21 +44,28 @@ Ray Camera::ray_through(double px, double py) const {
     return ray;
 }
 
-std::optional<ScreenPoint> Camera::project(const glm::dvec3& p) const {
+ViewPoint Camera::to_view(const glm::dvec3& p) const {
     const glm::dvec3 d = p - settings_.eye;
-    const double depth = glm::dot(d, forward_);
-    double sx = glm::dot(d, right_);
-    double sy = glm::dot(d, up_);
-    if (settings_.projection == Projection::perspective) {
-        if (!(depth > 0.0)) return std::nullopt;
-        sx /= depth;
-        sy /= depth;
+    return {glm::dot(d, right_), glm::dot(d, up_), glm::dot(d, forward_)};
+}
+
+ScreenPoint Camera::to_screen(const ViewPoint& v) const {
+    double sx = v.x, sy = v.y;
+    if (perspective()) {
+        sx /= v.depth;
+        sy /= v.depth;
     }
     ScreenPoint s;
     s.x = (sx / half_width_ + 1.0) * 0.5 * width_;
     s.y = (1.0 - sy / half_height_) * 0.5 * height_;
-    s.depth = depth;
+    s.depth = v.depth;
     return s;
+}
+
+std::optional<ScreenPoint> Camera::project(const glm::dvec3& p) const {
+    const ViewPoint v = to_view(p);
+    if (perspective() && !(v.depth > 0.0)) return std::nullopt;
+    return to_screen(v);
 }
 
 }  // namespace hexray

@@ -27,6 +27,14 @@ struct ScreenPoint {
     double depth = 0.0;
 };
 
+/// A point in the camera's own frame, world units: across the screen (x
+/// right, y up) and along the view direction (depth, positive in front).
+struct ViewPoint {
+    double x = 0.0;
+    double y = 0.0;
+    double depth = 0.0;
+};
+
 class Camera {
 public:
     /// Throws std::invalid_argument when the settings describe no camera
@@ -39,6 +47,12 @@ public:
     /// Projects a world point to the screen. For a perspective camera, points
     /// at or behind the eye plane have no screen position: std::nullopt.
     std::optional<ScreenPoint> project(const glm::dvec3& p) const;
+    /// The point in the camera's frame (defined everywhere).
+    ViewPoint to_view(const glm::dvec3& p) const;
+    /// Screen position of a point in the camera's frame; perspective: only
+    /// for depth > 0. project(p) is to_screen(to_view(p)) there.
+    ScreenPoint to_screen(const ViewPoint& v) const;
+    bool perspective() const { return settings_.projection == Projection::perspective; }
 
     const CameraSettings& settings() const { return settings_; }
     int width() const { return width_; }

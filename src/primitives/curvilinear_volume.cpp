@@ -100,6 +100,8 @@ int cell_handedness(const CellCorners& corners) {
     return six_volume < 0.0 ? -1 : 1;
 }
 
+constexpr double kHuge = std::numeric_limits<double>::infinity();
+
 // Where per-field tables keep a field: 0 the opacity field, 1 the colour field.
 std::size_t field_slot(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
 
@@ -233,29 +235,59 @@ void CurvilinearVolume::find_boundary_faces() {
     }
 }
 
+// Footprints are clipped at the eye plane (screen_footprint.h), so cells
+// and faces behind the eye or outside the view are never candidates. The
+// walk's elements are the boundary faces and, after them, the cells a ray
+// may start in (start_cells).
 std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
-    std::vector<std::optional<ScreenPoint>> projected;
-    projected.reserve(grid_->node_count());
-    for (const auto& p : grid_->points()) projected.push_back(camera.project(p));
+    std::vector<FootprintPoint> points;
+    points.reserve(grid_->node_count());
+    for (const auto& p : grid_->points()) points.push_back(footprint_point(camera, p));
+    const auto cell_footprint = [&](std::uint32_t c) {
+        FootprintBuilder b(camera);
+        for (std::size_t n : corner_nodes(c)) b.add(points[n]);
+        return b.finish();
+    };
     std::vector<ScreenFootprint> footprints;
     if (strategy_ == CellStrategy::scanline) {
         footprints.resize(usable_.size());
-        for (std::uint32_t c = 0; c < usable_.size(); ++c) {
-            if (!cell_usable(c)) continue;
-            FootprintBuilder b;
-            for (std::size_t n : cell_corner_nodes(*grid_, cell_index(c))) b.add(projected[n]);
-            footprints[c] = b.finish(camera.width(), camera.height());
-        }
+        for (std::uint32_t c = 0; c < usable_.size(); ++c)
+            if (cell_usable(c)) footprints[c] = cell_footprint(c);
         return footprints;
     }
     footprints.reserve(boundary_faces_.size());
     for (const BoundaryFace& face : boundary_faces_) {
-        const auto nodes = cell_corner_nodes(*grid_, cell_index(face.cell));
-        FootprintBuilder b;
-        for (int corner : kHexFaceCorners[face.face]) b.add(projected[nodes[static_cast<std::size_t>(corner)]]);
-        footprints.push_back(b.finish(camera.width(), camera.height()));
+        const auto nodes = corner_nodes(face.cell);
+        FootprintBuilder b(camera);
+        for (int corner : kHexFaceCorners[face.face]) b.add(points[nodes[static_cast<std::size_t>(corner)]]);
+        footprints.push_back(b.finish());
     }
+    find_start_cells(camera, points);
+    for (std::uint32_t c : start_cells_) footprints.push_back(cell_footprint(c));
     return footprints;
+}
+
+// Rays leave a perspective eye, or an orthographic camera's eye plane, so a
+// ray can only start inside a cell that reaches across that plane (and, for
+// a perspective camera, whose box holds the eye). Which of them holds a
+// ray's origin is decided per ray by the parity of its crossings, the rule
+// the scanline strategy's cells follow too.
+void CurvilinearVolume::find_start_cells(const Camera& camera, const std::vector<FootprintPoint>& points) {
+    start_cells_.clear();
+    for (std::uint32_t c = 0; c < usable_.size(); ++c) {
+        if (!cell_usable(c)) continue;
+        ViewPoint lo{kHuge, kHuge, kHuge}, hi{-kHuge, -kHuge, -kHuge};
+        for (std::size_t n : corner_nodes(c)) {
+            const ViewPoint& v = points[n].view;
+            lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.depth, v.depth)};
+            hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.depth, v.depth)};
+        }
+        // A margin of rounding: a cell that merely touches the plane or the eye is kept.
+        const double margin = 1e-9 * std::max({hi.x - lo.x, hi.y - lo.y, hi.depth - lo.depth});
+        if (!(lo.depth <= margin && hi.depth > 0.0)) continue;
+        if (camera.perspective() && !(lo.x <= margin && hi.x >= -margin && lo.y <= margin && hi.y >= -margin)) continue;
+        start_cells_.push_back(c);
+    }
 }
 
 void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
@@ -446,8 +478,14 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     };
     thread_local std::vector<BoundaryHit> entries;
     thread_local std::vector<CellHit> hits;
+    thread_local std::vector<ElementId> starts;
     entries.clear();
+    starts.clear();
     for (ElementId f : faces) {
+        if (f >= boundary_faces_.size()) {
+            starts.push_back(start_cells_[f - boundary_faces_.size()]);
+            continue;
+        }
         const BoundaryFace& face = boundary_faces_[f];
         hit_cell(frame, face.cell, hits, face.face);
         // Only entries start a walk: a ray leaving through a boundary face
@@ -459,10 +497,25 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
         return std::tie(a.hit.t, a.cell) < std::tie(b.hit.t, b.cell);
     });
     double done = -std::numeric_limits<double>::infinity();
+    if (const auto start = start_cell(frame, starts))  // the ray starts inside the grid
+        done = walk_cells(frame, walked_cell(frame, *start), -1, ray.t_min, self, list);
     for (const BoundaryHit& e : entries) {
         if (e.hit.t < done) continue;  // passed while walking (equal: across a seam, the other side)
         done = std::max(done, walk_cells(frame, walked_cell(frame, e.cell), e.hit.triangle, e.hit.t, self, list));
     }
+}
+
+// A ray starts in the cell it crosses an odd number of times (past t_min):
+// the perturbed crossings make that exactly one cell where the origin lies
+// on a shared face, edge or vertex, the one the ray goes into.
+std::optional<std::uint32_t> CurvilinearVolume::start_cell(const RayTriangleFrame& frame,
+                                                           std::span<const ElementId> starts) const {
+    thread_local std::vector<CellHit> hits;
+    for (ElementId cell : starts) {
+        hit_cell(frame, cell, hits);
+        if (hits.size() % 2 == 1) return cell;
+    }
+    return std::nullopt;
 }
 
 // What sampling needs of one cell, gathered once for all the samples, colour

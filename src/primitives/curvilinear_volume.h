@@ -134,6 +134,9 @@ private:
     double walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle, double t_entry,
                       std::uint32_t self, IntersectionList& list) const;
     void find_boundary_faces();
+    void find_start_cells(const Camera& camera, const std::vector<FootprintPoint>& points);
+    /// The cell of `starts` that holds the ray's origin, if any.
+    std::optional<std::uint32_t> start_cell(const RayTriangleFrame& frame, std::span<const ElementId> starts) const;
     struct SampledCell;
     SampledCell& sampled_cell(std::uint32_t cell) const;
     void carry_hint(VolumeRayState& state, std::uint32_t cell) const;
@@ -157,6 +160,7 @@ private:
     std::vector<float> cell_size_;              // per cell: cell_size, the scale of Newton's tolerance
     std::vector<std::uint32_t> first_node_;     // per cell: corner 0's node
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
+    std::vector<std::uint32_t> start_cells_;    // walk: elements after the faces, this frame's (prepare)
     mutable InterpolationCounters counters_;
     // Physical trilinear fits, made on first use (per field: opacity, colour).
     struct LazyFit {

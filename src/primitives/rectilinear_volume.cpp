@@ -75,10 +75,10 @@ std::vector<std::uint8_t> RectilinearVolume::classify_blocks() const {
 }
 
 std::vector<ScreenFootprint> RectilinearVolume::prepare(const Camera& camera) {
-    FootprintBuilder builder;
+    FootprintBuilder builder(camera);  // clipped at the eye plane: behind the eye or out of view, none
     for (int c = 0; c < 8; ++c)
-        builder.add(camera.project(placement_.point(box_corner(grid_->bounds_min(), grid_->bounds_max(), c))));
-    return {builder.finish(camera.width(), camera.height())};
+        builder.add(footprint_point(camera, placement_.point(box_corner(grid_->bounds_min(), grid_->bounds_max(), c))));
+    return {builder.finish()};
 }
 
 void RectilinearVolume::intersect(const Ray& ray, std::span<const ElementId>, std::uint32_t self,

@@ -52,15 +52,15 @@ std::size_t TriangleMesh::zero_area_count() const {
 }
 
 std::vector<ScreenFootprint> TriangleMesh::prepare(const Camera& camera) {
-    std::vector<std::optional<ScreenPoint>> projected;
+    std::vector<FootprintPoint> projected;
     projected.reserve(positions_.size());
-    for (const auto& p : positions_) projected.push_back(camera.project(p));
+    for (const auto& p : positions_) projected.push_back(footprint_point(camera, p));
     std::vector<ScreenFootprint> footprints(triangles_.size());
     for (std::size_t i = 0; i < triangles_.size(); ++i) {
         if (zero_area_[i]) continue;  // an empty footprint: never a candidate
-        FootprintBuilder builder;
+        FootprintBuilder builder(camera);  // clipped at the eye plane: behind the eye, none
         for (std::uint32_t v : triangles_[i]) builder.add(projected[v]);
-        footprints[i] = builder.finish(camera.width(), camera.height());
+        footprints[i] = builder.finish();
     }
     return footprints;
 }

@@ -208,8 +208,12 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
     const auto prepare_start = Clock::now();
     std::vector<ScanlineList> scanline_lists;
     std::vector<const Renderable*> objects;
+    std::uint64_t objects_in_view = 0;
     for (auto& object : scene.objects) {
-        scanline_lists.emplace_back(object->prepare(camera), settings.height);
+        auto footprints = object->prepare(camera);
+        if (std::any_of(footprints.begin(), footprints.end(), [](const ScreenFootprint& f) { return !f.empty(); }))
+            ++objects_in_view;
+        scanline_lists.emplace_back(std::move(footprints), settings.height);
         objects.push_back(object.get());
     }
     const double prepare_ms = milliseconds_since(prepare_start);
@@ -265,6 +269,7 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
         stats->rays = traced * static_cast<std::uint64_t>(settings.samples_per_pixel);
         stats->element_tests = tests;
         stats->nonfinite_samples = nonfinite;
+        stats->objects_in_view = objects_in_view;
     }
     return image;
 }

@@ -23,6 +23,9 @@ struct FrameStats {
     // no reader caught); each is replaced by the background, fully
     // transparent, so no image ever holds a NaN pixel.
     std::uint64_t nonfinite_samples = 0;
+    // Objects with at least one element whose footprint reaches the screen
+    // (the rest are wholly behind the eye or outside the view).
+    std::uint64_t objects_in_view = 0;
 };
 
 /// Called after each band with the rows finished so far; from any thread, one

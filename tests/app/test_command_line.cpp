@@ -446,3 +446,36 @@ TEST(CommandLine, DemoSceneRendersSmall) {
 
 }  // namespace
 }  // namespace hexray
+
+namespace hexray {
+namespace {
+
+// The small scene's box seen from behind an eye that looks away from it.
+std::string scene_looking_away() {
+    std::string scene = small_scene();
+    const std::string from = "look_at = [0.0, 0.0, 0.0]";
+    scene.replace(scene.find(from), from.size(), "look_at = [0.0, 0.0, 20.0]");
+    return scene;
+}
+
+TEST(CommandLine, ASceneWithNothingInViewWarnsOnce) {
+    const fs::path dir = fresh_test_dir();
+    write_file(dir / "work" / "scene.toml", scene_looking_away());
+    const Result r = hexray(dir, "render scene.toml -o picture.png");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "hexray: warning: no object of scene.toml is in view of the camera\n");
+    EXPECT_EQ(r.out, "wrote picture.png\n");
+    EXPECT_TRUE(fs::exists(dir / "work" / "picture.png"));
+}
+
+TEST(CommandLine, NothingInViewIsNotReportedWithQuiet) {
+    const fs::path dir = fresh_test_dir();
+    write_file(dir / "work" / "scene.toml", scene_looking_away());
+    const Result r = hexray(dir, "render scene.toml -o picture.png --quiet");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out, "");
+}
+
+}  // namespace
+}  // namespace hexray

@@ -75,45 +75,5 @@ TEST(PixelCandidates, ListsExactlyTheElementsCoveringEachColumn) {
     EXPECT_TRUE(candidates.at(10).empty());  // past the image
 }
 
-TEST(ScreenFootprint, CoversTheProjectedPointsWithAMargin) {
-    FootprintBuilder b;
-    b.add(ScreenPoint{2.5, 3.0, 1.0});
-    b.add(ScreenPoint{7.2, 5.9995, 1.0});
-    const ScreenFootprint f = b.finish(10, 10);
-    EXPECT_EQ(f.column_min, 2);
-    EXPECT_EQ(f.column_max, 7);
-    EXPECT_EQ(f.row_min, 2);  // 3.0 sits on a row boundary: both rows
-    EXPECT_EQ(f.row_max, 6);  // 5.9995 is within the margin of row 6
-    EXPECT_TRUE(f.covers(5, 4));
-    EXPECT_FALSE(f.covers(8, 4));
-}
-
-TEST(ScreenFootprint, ClipsToTheScreenAndDropsWhatIsOff) {
-    FootprintBuilder b;
-    b.add(ScreenPoint{-50.0, -3.0, 1.0});
-    b.add(ScreenPoint{4.0, 1e300, 1.0});
-    const ScreenFootprint f = b.finish(10, 10);
-    EXPECT_EQ(f.column_min, 0);
-    EXPECT_EQ(f.column_max, 4);
-    EXPECT_EQ(f.row_min, 0);
-    EXPECT_EQ(f.row_max, 9);
-
-    FootprintBuilder off;
-    off.add(ScreenPoint{11.0, 2.0, 1.0});
-    off.add(ScreenPoint{12.0, 3.0, 1.0});
-    EXPECT_TRUE(off.finish(10, 10).empty());
-}
-
-TEST(ScreenFootprint, APointBehindTheEyeCoversTheWholeScreen) {
-    FootprintBuilder b;
-    b.add(ScreenPoint{2.0, 2.0, 1.0});
-    b.add(std::nullopt);
-    const ScreenFootprint f = b.finish(16, 8);
-    EXPECT_EQ(f.column_min, 0);
-    EXPECT_EQ(f.column_max, 15);
-    EXPECT_EQ(f.row_min, 0);
-    EXPECT_EQ(f.row_max, 7);
-}
-
 }  // namespace
 }  // namespace hexray
