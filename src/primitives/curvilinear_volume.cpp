@@ -100,7 +100,7 @@ int cell_handedness(const CellCorners& corners) {
     return six_volume < 0.0 ? -1 : 1;
 }
 
-constexpr double kHuge = std::numeric_limits<double>::infinity();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Where per-field tables keep a field: 0 the opacity field, 1 the colour field.
 std::size_t field_slot(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
@@ -276,7 +276,7 @@ void CurvilinearVolume::find_start_cells(const Camera& camera, const std::vector
     start_cells_.clear();
     for (std::uint32_t c = 0; c < usable_.size(); ++c) {
         if (!cell_usable(c)) continue;
-        ViewPoint lo{kHuge, kHuge, kHuge}, hi{-kHuge, -kHuge, -kHuge};
+        ViewPoint lo{kInfinity, kInfinity, kInfinity}, hi{-kInfinity, -kInfinity, -kInfinity};
         for (std::size_t n : corner_nodes(c)) {
             const ViewPoint& v = points[n].view;
             lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.depth, v.depth)};

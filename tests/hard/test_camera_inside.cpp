@@ -40,11 +40,10 @@ CameraSettings inside_camera(Projection projection, const glm::dvec3& eye) {
     return c;
 }
 
-// Eyes inside the box: in a cell, on an interior vertex (where the warp
-// leaves it: the box's centre), and on the plane of a grid face.
-const std::vector<glm::dvec3>& inside_eyes() {
-    static const std::vector<glm::dvec3> eyes{{0.13, -0.21, 0.37}, {0.0, 0.0, 0.0}, {-0.6, 0.2, -1.0 + 0.25}};
-    return eyes;
+// Eyes inside the box: in a cell, and exactly on interior vertices where 8
+// warped cells meet (a ray from there starts in the one it goes into).
+std::vector<glm::dvec3> inside_eyes(const CurvilinearGrid& grid) {
+    return {{0.13, -0.21, 0.37}, grid.point(grid.node_index(4, 4, 4)), grid.point(grid.node_index(2, 5, 3))};
 }
 
 using Span = std::tuple<double, double, std::uint32_t>;
@@ -74,7 +73,7 @@ std::vector<Span> spans_of(CurvilinearVolume& volume, const Camera& camera, cons
 TEST(CameraInside, BothStrategiesFindTheSameSpansFromTheCellHoldingTheOrigin) {
     auto grid = warped_box_grid();
     for (Projection projection : {Projection::perspective, Projection::orthographic})
-        for (const glm::dvec3& eye : inside_eyes()) {
+        for (const glm::dvec3& eye : inside_eyes(*grid)) {
             const Camera camera(inside_camera(projection, eye), 12, 12);
             CurvilinearVolume walk(grid, settings(CellStrategy::walk), constant_style(0.5));
             CurvilinearVolume scanline(grid, settings(CellStrategy::scanline), constant_style(0.5));
@@ -93,7 +92,7 @@ TEST(CameraInside, BothStrategiesFindTheSameSpansFromTheCellHoldingTheOrigin) {
 TEST(CameraInside, BothStrategiesDrawTheSameImageFromInside) {
     auto grid = warped_box_grid();
     for (Projection projection : {Projection::perspective, Projection::orthographic})
-        for (const glm::dvec3& eye : inside_eyes())
+        for (const glm::dvec3& eye : inside_eyes(*grid))
             for (Interpolation method : {Interpolation::trilinear, Interpolation::isoparametric}) {
                 Image images[2];
                 for (CellStrategy strategy : {CellStrategy::walk, CellStrategy::scanline}) {
@@ -127,7 +126,7 @@ TEST(CameraInside, ConstantFieldFromInsideGathersTheDistanceToTheBoundary) {
     for (CellStrategy strategy : {CellStrategy::walk, CellStrategy::scanline}) {
         Scene s;
         s.image.width = s.image.height = 12;
-        s.camera = inside_camera(Projection::perspective, inside_eyes()[0]);
+        s.camera = inside_camera(Projection::perspective, inside_eyes(*grid)[0]);
         s.render.adaptive_tolerance = 0.0;
         s.render.opacity_threshold = 1.0;
         CurvilinearVolumeSettings v = settings(strategy);
