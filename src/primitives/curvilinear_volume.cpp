@@ -412,6 +412,7 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
         if (hit) crossed[count++] = ExitHit{hit->t, static_cast<int>(t)};
     }
     if (count == 0) return std::nullopt;
+    if (count == 1) return ExitHit{std::max(crossed[0].t, t_entry), crossed[0].triangle};  // a convex cell's one way out
     const ExitHit entry{t_entry, entry_triangle};
     std::optional<ExitHit> next;
     ExitHit latest = crossed[0];
