@@ -11,7 +11,11 @@
 //    face a ray enters through, it walks from cell to cell through the shared
 //    faces (Garrity 1990) until it leaves the grid, then takes the next
 //    boundary entry, so rays that leave and re-enter a non-convex grid are
-//    followed.
+//    followed. A ray that starts inside the grid (a camera inside it) starts
+//    in the cell holding its origin: the cells across the eye plane (for a
+//    perspective camera, around the eye) are elements too, found once a
+//    frame in prepare, and a ray starts in the one it crosses an odd number
+//    of times — the scanline strategy's rule, so both find the same spans.
 //
 // Cells touching an invalid node (iblank 0, non-finite coordinates) or a
 // NaN or infinite value of the field or colour field are holes: never
