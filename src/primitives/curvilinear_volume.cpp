@@ -53,6 +53,43 @@ double half_mean_edge(const CurvilinearGrid& grid, const std::array<std::size_t,
     return 0.5 * sum / 12.0;
 }
 
+// +1 where triangle t's corners, ascending, wind outwards of the unit cube
+// (their normal (b − a) × (c − a) points out), −1 where inwards.
+const std::array<int, 12>& outward_winding() {
+    static const std::array<int, 12> table = [] {
+        std::array<int, 12> w{};
+        const auto corner = [](int c) { return glm::dvec3(c & 1, (c >> 1) & 1, (c >> 2) & 1); };
+        const auto& triangles = cell_corner_triangles();
+        for (std::size_t t = 0; t < 12; ++t) {
+            const auto [a, b, c] = triangles[t];
+            const glm::dvec3 n = glm::cross(corner(b) - corner(a), corner(c) - corner(a));
+            const std::size_t face = t / 2;
+            const double out = (face & 1) ? 1.0 : -1.0;
+            w[t] = n[static_cast<glm::length_t>(face / 2)] * out > 0.0 ? 1 : -1;
+        }
+        return w;
+    }();
+    return table;
+}
+
+// +1 for a cell whose (i, j, k) map is right-handed, −1 for a mirrored one
+// (a left-handed grid): the sign of its volume by the divergence theorem
+// over its 12 triangles.
+int cell_handedness(const CellCorners& corners) {
+    const auto& triangles = cell_corner_triangles();
+    double six_volume = 0.0;
+    for (std::size_t t = 0; t < 12; ++t) {
+        const auto [a, b, c] = triangles[t];
+        const glm::dvec3 pa = corners[static_cast<std::size_t>(a)] - corners[0];
+        const glm::dvec3 pb = corners[static_cast<std::size_t>(b)] - corners[0];
+        const glm::dvec3 pc = corners[static_cast<std::size_t>(c)] - corners[0];
+        six_volume += outward_winding()[t] * glm::dot(pa, glm::cross(pb, pc));
+    }
+    return six_volume < 0.0 ? -1 : 1;
+}
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 // The sampler's field index: 0 the opacity field, 1 the colour field.
 std::size_t field_index(FieldRole role) { return role == FieldRole::color ? 1 : 0; }
 
@@ -158,35 +195,75 @@ void CurvilinearVolume::find_boundary_faces() {
     for (std::uint32_t c = 0; c < usable_.size(); ++c) {
         if (!cell_usable(c)) continue;
         for (int f = 0; f < 6; ++f) {
-            if (neighbour(c, f)) open_faces_[c] = static_cast<std::uint8_t>(open_faces_[c] | (1u << f));
-            else boundary_faces_.push_back({c, static_cast<std::uint8_t>(f)});
+            if (neighbour(c, f)) {
+                open_faces_[c] = static_cast<std::uint8_t>(open_faces_[c] | (1u << f));
+                continue;
+            }
+            CellCorners corners{};
+            const auto nodes = corner_nodes(c);
+            for (std::size_t k = 0; k < 8; ++k) corners[k] = grid_->point(nodes[k]);
+            const int hand = cell_handedness(corners);
+            std::uint8_t outward = 0;
+            for (int h = 0; h < 2; ++h)
+                if (hand * outward_winding()[static_cast<std::size_t>(2 * f + h)] > 0) outward |= static_cast<std::uint8_t>(1u << h);
+            boundary_faces_.push_back({c, static_cast<std::uint8_t>(f), outward});
         }
     }
 }
 
+// Footprints are clipped at the eye plane (screen_footprint.h), so cells
+// and faces behind the eye or outside the view are never candidates. The
+// walk's elements are the boundary faces and, after them, the cells a ray
+// may start in (start_cells).
 std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
-    std::vector<std::optional<ScreenPoint>> projected;
-    projected.reserve(grid_->node_count());
-    for (const auto& p : grid_->points()) projected.push_back(camera.project(p));
+    std::vector<FootprintPoint> points;
+    points.reserve(grid_->node_count());
+    for (const auto& p : grid_->points()) points.push_back(footprint_point(camera, p));
+    const auto cell_footprint = [&](std::uint32_t c) {
+        FootprintBuilder b(camera);
+        for (std::size_t n : corner_nodes(c)) b.add(points[n]);
+        return b.finish();
+    };
     std::vector<ScreenFootprint> footprints;
     if (strategy_ == CellStrategy::scanline) {
         footprints.resize(usable_.size());
-        for (std::uint32_t c = 0; c < usable_.size(); ++c) {
-            if (!cell_usable(c)) continue;
-            FootprintBuilder b;
-            for (std::size_t n : cell_corner_nodes(*grid_, cell_index(c))) b.add(projected[n]);
-            footprints[c] = b.finish(camera.width(), camera.height());
-        }
+        for (std::uint32_t c = 0; c < usable_.size(); ++c)
+            if (cell_usable(c)) footprints[c] = cell_footprint(c);
         return footprints;
     }
     footprints.reserve(boundary_faces_.size());
     for (const BoundaryFace& face : boundary_faces_) {
-        const auto nodes = cell_corner_nodes(*grid_, cell_index(face.cell));
-        FootprintBuilder b;
-        for (int corner : kHexFaceCorners[face.face]) b.add(projected[nodes[static_cast<std::size_t>(corner)]]);
-        footprints.push_back(b.finish(camera.width(), camera.height()));
+        const auto nodes = corner_nodes(face.cell);
+        FootprintBuilder b(camera);
+        for (int corner : kHexFaceCorners[face.face]) b.add(points[nodes[static_cast<std::size_t>(corner)]]);
+        footprints.push_back(b.finish());
     }
+    find_start_cells(camera, points);
+    for (std::uint32_t c : start_cells_) footprints.push_back(cell_footprint(c));
     return footprints;
+}
+
+// Rays leave a perspective eye, or an orthographic camera's eye plane, so a
+// ray can only start inside a cell that reaches across that plane (and, for
+// a perspective camera, whose box holds the eye). Which of them holds a
+// ray's origin is decided per ray by the parity of its crossings, the rule
+// the scanline strategy's cells follow too.
+void CurvilinearVolume::find_start_cells(const Camera& camera, const std::vector<FootprintPoint>& points) {
+    start_cells_.clear();
+    for (std::uint32_t c = 0; c < usable_.size(); ++c) {
+        if (!cell_usable(c)) continue;
+        ViewPoint lo{kInfinity, kInfinity, kInfinity}, hi{-kInfinity, -kInfinity, -kInfinity};
+        for (std::size_t n : corner_nodes(c)) {
+            const ViewPoint& v = points[n].view;
+            lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.depth, v.depth)};
+            hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.depth, v.depth)};
+        }
+        // A margin of rounding: a cell that merely touches the plane or the eye is kept.
+        const double margin = 1e-9 * std::max({hi.x - lo.x, hi.y - lo.y, hi.depth - lo.depth});
+        if (!(lo.depth <= margin && hi.depth > 0.0)) continue;
+        if (camera.perspective() && !(lo.x <= margin && hi.x >= -margin && lo.y <= margin && hi.y >= -margin)) continue;
+        start_cells_.push_back(c);
+    }
 }
 
 void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
@@ -209,9 +286,12 @@ void CurvilinearVolume::hit_cell(const RayTriangleFrame& frame, std::uint32_t ce
     for (std::size_t t = first; t < end; ++t) {
         if (zero_area_[cell] & (1u << t)) continue;  // decided exactly, once
         const CornerTriangle& c = triangles[t];
-        const auto a = static_cast<std::size_t>(c[0]), b = static_cast<std::size_t>(c[1]), d = static_cast<std::size_t>(c[2]);
-        const auto hit = intersect_projected(frame, projected[a], projected[b], projected[d]);
-        if (hit) hits.push_back({hit->t, static_cast<int>(t)});
+        const ProjectedVertex &a = projected[static_cast<std::size_t>(c[0])], &b = projected[static_cast<std::size_t>(c[1])],
+                              &d = projected[static_cast<std::size_t>(c[2])];
+        const EdgeFunction u = edge_function(b, d), v = edge_function(d, a), w = edge_function(a, b);
+        if (u.sign == 0 || u.sign != v.sign || u.sign != w.sign) continue;
+        const auto hit = hit_from_edges(frame, a, b, d, u.value, v.value, w.value, u.sign);
+        if (hit) hits.push_back({hit->t, static_cast<int>(t), u.sign});
     }
     if (hits.size() > 1)
         std::sort(hits.begin(), hits.end(), [](const CellHit& x, const CellHit& y) { return x.t < y.t; });
@@ -247,12 +327,40 @@ CurvilinearVolume::WalkedCell CurvilinearVolume::walked_cell(const RayTriangleFr
     return walked;
 }
 
+// Where a ray crosses several triangles at one depth (through a vertex or an
+// edge), the order it crosses them in is the perturbed ray's (ray_triangle.h:
+// the origin moved by (ε, ε²) in the ray's frame): there each crossing's depth
+// moves by the slope of its triangle's plane, z = z0 + gx·x + gy·y, so ties
+// are broken by gx, then gy. Depths that agree to rounding (an edge's
+// crossing computed from different third corners) count as a tie.
+bool CurvilinearVolume::crossed_before(const WalkedCell& cell, const ExitHit& a, const ExitHit& b) {
+    double deepest = 0.0;
+    for (const ProjectedVertex& v : cell.corners) deepest = std::max(deepest, std::abs(v.z));
+    if (std::abs(a.t - b.t) > 1e-12 * deepest) return a.t < b.t;
+    const auto slope = [&](int triangle) {
+        if (triangle < 0) return std::array<double, 2>{-std::numeric_limits<double>::infinity(), 0.0};  // the ray's start
+        const CornerTriangle& c = cell_corner_triangles()[static_cast<std::size_t>(triangle)];
+        const ProjectedVertex &p = cell.corners[static_cast<std::size_t>(c[0])], &q = cell.corners[static_cast<std::size_t>(c[1])],
+                              &r = cell.corners[static_cast<std::size_t>(c[2])];
+        const glm::dvec3 n = glm::cross(glm::dvec3(q.x - p.x, q.y - p.y, q.z - p.z), glm::dvec3(r.x - p.x, r.y - p.y, r.z - p.z));
+        return std::array<double, 2>{-n.x / n.z, -n.y / n.z};
+    };
+    return slope(a.triangle) < slope(b.triangle);
+}
+
 // The exit may lie on the entry's face where a non-planar face folds, so
 // only the entry triangle itself is left out. A non-convex cell may be hit
-// more than twice: the nearest hit past the entry is where the ray leaves.
-// Each of the 18 edges' functions is evaluated once, lower corner to higher;
-// a triangle takes them with the sign its own orientation gives, the same
-// values intersect_projected would compute.
+// more than twice: the first crossing after the entry's, in the perturbed
+// ray's order, is where the ray leaves. The sign tests decide exactly, and
+// consistently between neighbours, which triangles the ray crosses; the
+// depths are only rounded, and ill-conditioned where a ray in a face's plane
+// sees the face nearly edge-on. So where no crossing follows the entry's the
+// latest one is the exit, at the entry's depth: the walk goes on rather than
+// lose the rest of the ray, and since each span starts where the last ended
+// their lengths add up to the distance between the ray's boundary entry and
+// exit, which are well conditioned. Each of the 18 edges' functions is
+// evaluated once, lower corner to higher; a triangle takes them with the sign
+// its own orientation gives, the same values intersect_projected would compute.
 std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const RayTriangleFrame& frame,
                                                                        const WalkedCell& cell, int entry_triangle,
                                                                        double t_entry) const {
@@ -263,8 +371,10 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     for (std::size_t i = 0; i < kCellEdgeCount; ++i)
         e[i] = edge_function(cell.corners[static_cast<std::size_t>(edges[i][0])],
                              cell.corners[static_cast<std::size_t>(edges[i][1])]);
-    const unsigned skipped = zero_area_[cell.id] | (1u << entry_triangle);  // zero area: decided exactly, once
-    std::optional<ExitHit> exit;
+    unsigned skipped = zero_area_[cell.id];  // zero area: decided exactly, once
+    if (entry_triangle >= 0) skipped |= 1u << entry_triangle;
+    std::array<ExitHit, 12> crossed;
+    std::size_t count = 0;
     for (std::size_t t = 0; t < 12; ++t) {
         if (skipped & (1u << t)) continue;
         const auto [ab, ac, bc] = of_triangle[t];
@@ -275,8 +385,19 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
                                         cell.corners[static_cast<std::size_t>(c[1])],
                                         cell.corners[static_cast<std::size_t>(c[2])], e[bc].value, -e[ac].value,
                                         e[ab].value, sign);
-        if (hit && hit->t >= t_entry && (!exit || hit->t < exit->t)) exit = ExitHit{hit->t, static_cast<int>(t)};
+        if (hit) crossed[count++] = ExitHit{hit->t, static_cast<int>(t)};
     }
+    if (count == 0) return std::nullopt;
+    if (count == 1) return ExitHit{std::max(crossed[0].t, t_entry), crossed[0].triangle};  // a convex cell's one way out
+    const ExitHit entry{t_entry, entry_triangle};
+    std::optional<ExitHit> next;
+    ExitHit latest = crossed[0];
+    for (std::size_t i = 0; i < count; ++i) {
+        if (crossed_before(cell, entry, crossed[i]) && (!next || crossed_before(cell, crossed[i], *next))) next = crossed[i];
+        if (crossed_before(cell, latest, crossed[i])) latest = crossed[i];
+    }
+    ExitHit exit = next ? *next : latest;
+    exit.t = std::max(exit.t, t_entry);
     return exit;
 }
 
@@ -306,7 +427,7 @@ double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell c
     const auto& across = triangles_across_faces();
     for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
         const auto exit = find_exit(frame, cell, entry_triangle, t_entry);
-        if (!exit) return t_entry;  // entered through an exit face: nothing to walk
+        if (!exit) return t_entry;  // no way out (every other face seen edge-on): the walk ends
         add_span(t_entry, exit->t, self, cell.id, list);
         const int face = exit->triangle / 2;
         if (!(open_faces_[cell.id] & (1u << face))) return exit->t;  // out through a boundary face
@@ -315,6 +436,14 @@ double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell c
         t_entry = exit->t;
     }
     return t_entry;
+}
+
+// A ray crosses a triangle wound outwards from outside exactly where its
+// perturbed edge functions are positive (Woop's determinant is minus the
+// projected normal's depth component).
+bool CurvilinearVolume::enters(const BoundaryFace& face, const CellHit& hit) {
+    const bool wound_out = (face.outward >> (hit.triangle & 1)) & 1u;
+    return (hit.sign > 0) == wound_out;
 }
 
 void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
@@ -326,20 +455,44 @@ void CurvilinearVolume::walk_from_boundary(const Ray& ray, std::span<const Eleme
     };
     thread_local std::vector<BoundaryHit> entries;
     thread_local std::vector<CellHit> hits;
+    thread_local std::vector<ElementId> starts;
     entries.clear();
+    starts.clear();
     for (ElementId f : faces) {
+        if (f >= boundary_faces_.size()) {
+            starts.push_back(start_cells_[f - boundary_faces_.size()]);
+            continue;
+        }
         const BoundaryFace& face = boundary_faces_[f];
         hit_cell(frame, face.cell, hits, face.face);
-        for (const CellHit& h : hits) entries.push_back({h, face.cell});
+        // Only entries start a walk: a ray leaving through a boundary face
+        // was walked out of it, and is never walked back into its cell.
+        for (const CellHit& h : hits)
+            if (enters(face, h)) entries.push_back({h, face.cell});
     }
     std::sort(entries.begin(), entries.end(), [](const BoundaryHit& a, const BoundaryHit& b) {
         return std::tie(a.hit.t, a.cell) < std::tie(b.hit.t, b.cell);
     });
     double done = -std::numeric_limits<double>::infinity();
+    if (const auto start = start_cell(frame, starts))  // the ray starts inside the grid
+        done = walk_cells(frame, walked_cell(frame, *start), -1, ray.t_min, self, list);
     for (const BoundaryHit& e : entries) {
         if (e.hit.t < done) continue;  // passed while walking (equal: across a seam, the other side)
         done = std::max(done, walk_cells(frame, walked_cell(frame, e.cell), e.hit.triangle, e.hit.t, self, list));
     }
+}
+
+// A ray starts in the cell it crosses an odd number of times (past t_min):
+// the perturbed crossings make that exactly one cell where the origin lies
+// on a shared face, edge or vertex, the one the ray goes into.
+std::optional<std::uint32_t> CurvilinearVolume::start_cell(const RayTriangleFrame& frame,
+                                                           std::span<const ElementId> starts) const {
+    thread_local std::vector<CellHit> hits;
+    for (ElementId cell : starts) {
+        hit_cell(frame, cell, hits);
+        if (hits.size() % 2 == 1) return cell;
+    }
+    return std::nullopt;
 }
 
 glm::dvec3 CurvilinearVolume::gradient_at(const glm::dvec3& world, std::uint32_t element) const {

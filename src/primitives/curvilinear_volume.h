@@ -11,7 +11,11 @@
 //    face a ray enters through, it walks from cell to cell through the shared
 //    faces (Garrity 1990) until it leaves the grid, then takes the next
 //    boundary entry, so rays that leave and re-enter a non-convex grid are
-//    followed.
+//    followed. A ray that starts inside the grid (a camera inside it) starts
+//    in the cell holding its origin: the cells across the eye plane (for a
+//    perspective camera, around the eye) are elements too, found once a
+//    frame in prepare, and a ray starts in the one it crosses an odd number
+//    of times — the scanline strategy's rule, so both find the same spans.
 //
 // Cells touching an invalid node (iblank 0, non-finite coordinates) or a
 // NaN or infinite value of the field or colour field are holes: never
@@ -85,10 +89,12 @@ private:
     struct CellHit {
         double t;
         int triangle;  // 0..11 in the cell, two per face
+        int sign;      // the perturbed edge functions' common sign: the side the ray crosses from
     };
     struct BoundaryFace {
         std::uint32_t cell;
-        std::uint8_t face;  // 0..5, kHexFaceCorners order
+        std::uint8_t face;     // 0..5, kHexFaceCorners order
+        std::uint8_t outward;  // bit h: triangle 2·face + h, corners ascending, winds out of the grid
     };
     /// The cell a walking ray is in: its first node and its corners moved
     /// into the ray's frame (4 of them carried over from the previous cell).
@@ -118,16 +124,23 @@ private:
     void add_span(double t_entry, double t_exit, std::uint32_t self, std::uint32_t cell, IntersectionList& list) const;
     void intersect_cells(const Ray& ray, std::span<const ElementId> cells, std::uint32_t self,
                          IntersectionList& list) const;
+    /// Whether `hit` on boundary face `face` takes the ray into the grid.
+    static bool enters(const BoundaryFace& face, const CellHit& hit);
     void walk_from_boundary(const Ray& ray, std::span<const ElementId> faces, std::uint32_t self,
                             IntersectionList& list) const;
     WalkedCell walked_cell(const RayTriangleFrame& frame, std::uint32_t cell) const;
     /// The first hit at or past `t_entry` other than the entry triangle.
     std::optional<ExitHit> find_exit(const RayTriangleFrame& frame, const WalkedCell& cell, int entry_triangle,
                                      double t_entry) const;
+    /// Whether the ray crosses `a` before `b` (find_exit); triangle −1 is the ray's start.
+    static bool crossed_before(const WalkedCell& cell, const ExitHit& a, const ExitHit& b);
     void step_across(const RayTriangleFrame& frame, int face, WalkedCell& cell) const;
     double walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle, double t_entry,
                       std::uint32_t self, IntersectionList& list) const;
     void find_boundary_faces();
+    void find_start_cells(const Camera& camera, const std::vector<FootprintPoint>& points);
+    /// The cell of `starts` that holds the ray's origin, if any.
+    std::optional<std::uint32_t> start_cell(const RayTriangleFrame& frame, std::span<const ElementId> starts) const;
 
     std::shared_ptr<const CurvilinearGrid> grid_;
     CurvilinearSampler sampler_;                // the grid's one block: usable cells, values, gradients
@@ -142,6 +155,7 @@ private:
     std::vector<float> cell_step_;              // per cell; empty when `step` was given
     std::vector<std::uint32_t> first_node_;     // per cell: corner 0's node
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
+    std::vector<std::uint32_t> start_cells_;    // walk: elements after the faces, this frame's (prepare)
 };
 
 }  // namespace hexray
