@@ -12,8 +12,6 @@
 namespace hexray {
 namespace {
 
-std::size_t cells_along(std::size_t nodes) { return nodes > 1 ? nodes - 1 : 0; }
-
 // Offsets to the neighbour across each face, kHexFaceCorners order.
 constexpr int kFaceOffsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
 
@@ -112,29 +110,18 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
       grid_(std::move(grid)),
       sampler_({CurvilinearBlock{grid_.get(), std::nullopt}}, settings.field, settings.color_field,
                settings.interpolation),
+      cells_(&sampler_.cells(0)),
       strategy_(settings.strategy),
       step_(settings.step > 0.0 ? settings.step : 0.0) {
-    const GridDims d = grid_->dims();
-    cell_stride_ = {1, cells_along(d.nx), cells_along(d.nx) * cells_along(d.ny)};
-    node_stride_ = {1, d.nx, d.nx * d.ny};
-    for (std::size_t c = 0; c < 8; ++c)
-        corner_offset_[c] = (c & 1) * node_stride_[0] + ((c >> 1) & 1) * node_stride_[1] + ((c >> 2) & 1) * node_stride_[2];
     const std::size_t cells = grid_->cell_count();
     // Cell ids and first nodes are 32-bit (and ~0u means "no cell"): a grid
     // past that is refused by name rather than wrapped around.
     if (grid_->points().size() >= std::numeric_limits<std::uint32_t>::max())
         throw std::length_error("a curvilinear volume holds at most 4294967294 nodes; this grid has " +
                                 std::to_string(grid_->points().size()));
-    first_node_.resize(cells);
-    for (std::uint32_t c = 0; c < cells; ++c) {
-        const CellIndex ci = cell_index(c);
-        first_node_[c] = static_cast<std::uint32_t>(grid_->node_index(ci.i, ci.j, ci.k));
-    }
-    usable_.assign(cells, 0);
     zero_area_.assign(cells, 0);
     for (std::uint32_t c = 0; c < cells; ++c) {
-        usable_[c] = sampler_.cells(0).usable(c);
-        if (!usable_[c]) continue;
+        if (!cell_usable(c)) continue;
         const auto triangles = cell_triangles(*grid_, cell_index(c));
         for (std::size_t t = 0; t < 12; ++t)
             if (is_zero_area_triangle(grid_->point(triangles[t][0]), grid_->point(triangles[t][1]),
@@ -144,46 +131,33 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
     if (step_ == 0.0) {
         cell_step_.assign(cells, 0.0f);
         for (std::uint32_t c = 0; c < cells; ++c)
-            if (usable_[c]) cell_step_[c] = static_cast<float>(half_mean_edge(*grid_, cell_corner_nodes(*grid_, cell_index(c))));
+            if (cell_usable(c)) cell_step_[c] = static_cast<float>(half_mean_edge(*grid_, cell_corner_nodes(*grid_, cell_index(c))));
     }
     find_boundary_faces();
 }
 
 std::size_t CurvilinearVolume::table_bytes_per_cell() {
-    return 2 * sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + sizeof(std::uint32_t) +
-           2 * sizeof(BoundaryFace) + CurvilinearSampler::table_bytes_per_cell();
+    return sizeof(std::uint8_t) + sizeof(std::uint16_t) + sizeof(float) + 2 * sizeof(BoundaryFace) + CurvilinearSampler::table_bytes_per_cell();
 }
 
 std::size_t CurvilinearVolume::usable_cell_count() const {
-    return static_cast<std::size_t>(std::count(usable_.begin(), usable_.end(), std::uint8_t{1}));
-}
-
-CellIndex CurvilinearVolume::cell_index(std::uint32_t cell) const {
-    const GridDims d = grid_->dims();
-    const std::size_t cx = cells_along(d.nx), cy = cells_along(d.ny);
-    return {cell % cx, (cell / cx) % cy, cell / (cx * cy)};
+    return cells().usable_cell_count();
 }
 
 std::array<std::size_t, 8> CurvilinearVolume::corner_nodes(std::uint32_t cell) const {
     std::array<std::size_t, 8> nodes;
     const std::size_t first = first_node(cell);
-    for (std::size_t c = 0; c < 8; ++c) nodes[c] = first + corner_offset_[c];
+    for (std::size_t c = 0; c < 8; ++c) nodes[c] = first + cells().corner_offset(c);
     return nodes;
 }
 
-std::uint32_t CurvilinearVolume::cell_id(const CellIndex& c) const {
-    const GridDims d = grid_->dims();
-    return static_cast<std::uint32_t>(c.i + cells_along(d.nx) * (c.j + cells_along(d.ny) * c.k));
-}
-
 std::optional<std::uint32_t> CurvilinearVolume::neighbour(std::uint32_t cell, int face) const {
-    const GridDims d = grid_->dims();
     const CellIndex c = cell_index(cell);
     const long i = static_cast<long>(c.i) + kFaceOffsets[face][0];
     const long j = static_cast<long>(c.j) + kFaceOffsets[face][1];
     const long k = static_cast<long>(c.k) + kFaceOffsets[face][2];
-    if (i < 0 || j < 0 || k < 0 || i >= static_cast<long>(cells_along(d.nx)) ||
-        j >= static_cast<long>(cells_along(d.ny)) || k >= static_cast<long>(cells_along(d.nz)))
+    if (i < 0 || j < 0 || k < 0 || i >= static_cast<long>(cells().cells_along(0)) ||
+        j >= static_cast<long>(cells().cells_along(1)) || k >= static_cast<long>(cells().cells_along(2)))
         return std::nullopt;
     const std::uint32_t n = cell_id({static_cast<std::size_t>(i), static_cast<std::size_t>(j), static_cast<std::size_t>(k)});
     if (!cell_usable(n)) return std::nullopt;
@@ -191,8 +165,8 @@ std::optional<std::uint32_t> CurvilinearVolume::neighbour(std::uint32_t cell, in
 }
 
 void CurvilinearVolume::find_boundary_faces() {
-    open_faces_.assign(usable_.size(), 0);
-    for (std::uint32_t c = 0; c < usable_.size(); ++c) {
+    open_faces_.assign(cells().cell_count(), 0);
+    for (std::uint32_t c = 0; c < cells().cell_count(); ++c) {
         if (!cell_usable(c)) continue;
         for (int f = 0; f < 6; ++f) {
             if (neighbour(c, f)) {
@@ -226,8 +200,8 @@ std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
     };
     std::vector<ScreenFootprint> footprints;
     if (strategy_ == CellStrategy::scanline) {
-        footprints.resize(usable_.size());
-        for (std::uint32_t c = 0; c < usable_.size(); ++c)
+        footprints.resize(cells().cell_count());
+        for (std::uint32_t c = 0; c < cells().cell_count(); ++c)
             if (cell_usable(c)) footprints[c] = cell_footprint(c);
         return footprints;
     }
@@ -250,7 +224,7 @@ std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
 // the scanline strategy's cells follow too.
 void CurvilinearVolume::find_start_cells(const Camera& camera, const std::vector<FootprintPoint>& points) {
     start_cells_.clear();
-    for (std::uint32_t c = 0; c < usable_.size(); ++c) {
+    for (std::uint32_t c = 0; c < cells().cell_count(); ++c) {
         if (!cell_usable(c)) continue;
         ViewPoint lo{kInfinity, kInfinity, kInfinity}, hi{-kInfinity, -kInfinity, -kInfinity};
         for (std::size_t n : corner_nodes(c)) {
@@ -323,7 +297,7 @@ void CurvilinearVolume::intersect_cells(const Ray& ray, std::span<const ElementI
 CurvilinearVolume::WalkedCell CurvilinearVolume::walked_cell(const RayTriangleFrame& frame, std::uint32_t cell) const {
     WalkedCell walked{cell, first_node(cell), {}};
     for (std::size_t k = 0; k < 8; ++k)
-        walked.corners[k] = project_vertex(frame, grid_->point(walked.first_node + corner_offset_[k]));
+        walked.corners[k] = project_vertex(frame, grid_->point(walked.first_node + cells().corner_offset(k)));
     return walked;
 }
 
@@ -409,23 +383,23 @@ void CurvilinearVolume::step_across(const RayTriangleFrame& frame, int face, Wal
     const std::size_t bit = std::size_t{1} << axis;
     const bool up = (face & 1) != 0;
     if (up) {
-        cell.id += static_cast<std::uint32_t>(cell_stride_[axis]);
-        cell.first_node += node_stride_[axis];
+        cell.id += static_cast<std::uint32_t>(cells().cell_stride(axis));
+        cell.first_node += cells().node_stride(axis);
     } else {
-        cell.id -= static_cast<std::uint32_t>(cell_stride_[axis]);
-        cell.first_node -= node_stride_[axis];
+        cell.id -= static_cast<std::uint32_t>(cells().cell_stride(axis));
+        cell.first_node -= cells().node_stride(axis);
     }
     std::array<ProjectedVertex, 8> corners;
     for (std::size_t c = 0; c < 8; ++c)
         corners[c] = ((c & bit) != 0) != up ? cell.corners[c ^ bit]
-                                            : project_vertex(frame, grid_->point(cell.first_node + corner_offset_[c]));
+                                            : project_vertex(frame, grid_->point(cell.first_node + cells().corner_offset(c)));
     cell.corners = corners;
 }
 
 double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle,
                                      double t_entry, std::uint32_t self, IntersectionList& list) const {
     const auto& across = triangles_across_faces();
-    for (std::size_t steps = 0; steps <= usable_.size(); ++steps) {
+    for (std::size_t steps = 0; steps <= cells().cell_count(); ++steps) {
         const auto exit = find_exit(frame, cell, entry_triangle, t_entry);
         if (!exit) return t_entry;  // no way out (every other face seen edge-on): the walk ends
         add_span(t_entry, exit->t, self, cell.id, list);

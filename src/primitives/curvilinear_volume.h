@@ -100,7 +100,7 @@ private:
     /// into the ray's frame (4 of them carried over from the previous cell).
     struct WalkedCell {
         std::uint32_t id;
-        std::size_t first_node;  // corner 0's node; corner c's is first_node + corner_offset_[c]
+        std::size_t first_node;  // corner 0's node; corner c's is first_node + cells().corner_offset(c)
         std::array<ProjectedVertex, 8> corners;
     };
     struct ExitHit {
@@ -108,15 +108,17 @@ private:
         int triangle;
     };
 
-    CellIndex cell_index(std::uint32_t cell) const;
-    /// Corner 0's node; corner c's is that plus corner_offset_[c]. A table,
-    /// since the division cell_index needs costs more than the rest of a
-    /// sample's gather.
-    std::size_t first_node(std::uint32_t cell) const { return first_node_[cell]; }
+    /// The grid's cells as the sampler keeps them: usable cells (8 valid
+    /// corners, finite values), ids, strides and first nodes, one table for
+    /// traversal and sampling alike.
+    const BlockCells& cells() const { return *cells_; }
+    CellIndex cell_index(std::uint32_t cell) const { return cells().cell_index(cell); }
+    /// Corner 0's node; corner c's is that plus cells().corner_offset(c).
+    std::size_t first_node(std::uint32_t cell) const { return cells().first_node(cell); }
     std::array<std::size_t, 8> corner_nodes(std::uint32_t cell) const;
-    std::uint32_t cell_id(const CellIndex& c) const;
+    std::uint32_t cell_id(const CellIndex& c) const { return cells().cell_id(c); }
     std::optional<std::uint32_t> neighbour(std::uint32_t cell, int face) const;
-    bool cell_usable(std::uint32_t cell) const { return usable_[cell] != 0; }
+    bool cell_usable(std::uint32_t cell) const { return cells().usable(cell); }
     /// The ray's hits with the cell's non-degenerate triangles, by depth;
     /// only face `only_face`'s when it is 0..5.
     void hit_cell(const RayTriangleFrame& frame, std::uint32_t cell, std::vector<CellHit>& hits,
@@ -144,16 +146,12 @@ private:
 
     std::shared_ptr<const CurvilinearGrid> grid_;
     CurvilinearSampler sampler_;                // the grid's one block: usable cells, values, gradients
+    const BlockCells* cells_;                   // sampler_'s one block (stable: the sampler holds it by pointer)
     CellStrategy strategy_;
     double step_;
-    std::vector<std::uint8_t> usable_;          // per cell: the sampler's usable (8 valid corners, finite values)
     std::vector<std::uint8_t> open_faces_;      // per cell: bit f set where the neighbour across face f is usable
-    std::array<std::size_t, 3> cell_stride_{};  // cell id steps along i, j, k
-    std::array<std::size_t, 3> node_stride_{};  // node index steps along i, j, k
-    std::array<std::size_t, 8> corner_offset_{};
     std::vector<std::uint16_t> zero_area_;      // per cell: bit per triangle of exactly zero area
     std::vector<float> cell_step_;              // per cell; empty when `step` was given
-    std::vector<std::uint32_t> first_node_;     // per cell: corner 0's node
     std::vector<BoundaryFace> boundary_faces_;  // walk: the elements
     std::vector<std::uint32_t> start_cells_;    // walk: elements after the faces, this frame's (prepare)
 };
