@@ -106,7 +106,7 @@ void CurvilinearVolume::add_span(double t_entry, double t_exit, std::uint32_t se
 
 CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid,
                                      const CurvilinearVolumeSettings& settings, VolumeStyle style)
-    : VolumePrimitive(std::move(style), !settings.color_field.empty(), 2e-4 * half_median_smallest_edge(*grid)),
+    : BatchedVolume(std::move(style), !settings.color_field.empty(), 2e-4 * half_median_smallest_edge(*grid)),
       grid_(std::move(grid)),
       sampler_({CurvilinearBlock{grid_.get(), std::nullopt}}, settings.field, settings.color_field,
                settings.interpolation),

@@ -42,7 +42,7 @@ struct CurvilinearVolumeSettings {
     double step = 0.0;        // world units, shared by the whole ray; 0: each cell's own (cell_step)
 };
 
-class CurvilinearVolume final : public VolumePrimitive {
+class CurvilinearVolume final : public BatchedVolume<CurvilinearVolume> {
 public:
     CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid, const CurvilinearVolumeSettings& settings,
                       VolumeStyle style);
@@ -76,14 +76,6 @@ public:
     /// central differences for nearest and inverse distance.
     glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const override;
     bool spans_are_cells() const override { return true; }
-    void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
-                      VolumeRayState& state, std::span<double> out, std::span<std::uint8_t> skipped) const override {
-        fill_values(*this, ray, element, t, role, state, out, skipped);
-    }
-    void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
-                         std::span<glm::dvec3> out) const override {
-        fill_gradients(*this, ray, element, t, out);
-    }
 
 private:
     struct CellHit {

@@ -47,7 +47,7 @@ double default_volume_step(const RectilinearGrid& grid, const Transform& placeme
 RectilinearVolume::RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid,
                                      const RectilinearVolumeSettings& settings, const Transform& placement,
                                      VolumeStyle style)
-    : VolumePrimitive(std::move(style), !settings.color_field.empty(), default_volume_step(*grid, placement)),
+    : BatchedVolume(std::move(style), !settings.color_field.empty(), default_volume_step(*grid, placement)),
       grid_(std::move(grid)),
       sampler_(*grid_),
       field_(&grid_->field(settings.field)),

@@ -19,7 +19,7 @@ struct RectilinearVolumeSettings {
     bool skip_empty_space = true;
 };
 
-class RectilinearVolume final : public VolumePrimitive {
+class RectilinearVolume final : public BatchedVolume<RectilinearVolume> {
 public:
     /// Throws InputError (from the grid) when a field is missing.
     RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid, const RectilinearVolumeSettings& settings,
@@ -40,14 +40,6 @@ public:
         return central_differences(*this, world, element);
     }
     bool is_empty_space(const glm::dvec3& world, std::uint32_t element, double& representative) const override;
-    void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
-                      VolumeRayState& state, std::span<double> out, std::span<std::uint8_t> skipped) const override {
-        fill_values(*this, ray, element, t, role, state, out, skipped);
-    }
-    void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
-                         std::span<glm::dvec3> out) const override {
-        fill_gradients(*this, ray, element, t, out);
-    }
 
 private:
     std::vector<std::uint8_t> classify_blocks() const;

@@ -5,7 +5,7 @@
 // supplies the field at world points inside its elements: one per-point value
 // hook and one gradient hook, which the batch calls the integrator makes
 // (values_along, gradients_along) run through without a virtual call per
-// point (fill_values, fill_gradients, instantiated for the final class).
+// point (BatchedVolume, instantiated for the final class).
 
 #include <cmath>
 #include <limits>
@@ -48,26 +48,6 @@ protected:
     /// `gradient_step`: the world distance for central differences.
     VolumePrimitive(VolumeStyle style, bool has_color_field, double gradient_step);
 
-    /// values_along for the final class `Volume`, its hooks called directly.
-    template <typename Volume>
-    static void fill_values(const Volume& self, const Ray& ray, std::uint32_t element, std::span<const double> t,
-                            FieldRole role, VolumeRayState& state, std::span<double> out,
-                            std::span<std::uint8_t> skipped) {
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            const glm::dvec3 world = ray.at(t[i]);
-            if (!skipped.empty() && self.Volume::is_empty_space(world, element, out[i])) {
-                skipped[i] = 1;
-                continue;
-            }
-            const auto v = self.Volume::value_at(world, element, role, &state);
-            out[i] = v ? *v : std::numeric_limits<double>::quiet_NaN();
-        }
-    }
-    template <typename Volume>
-    static void fill_gradients(const Volume& self, const Ray& ray, std::uint32_t element, std::span<const double> t,
-                               std::span<glm::dvec3> out) {
-        for (std::size_t i = 0; i < t.size(); ++i) out[i] = self.Volume::gradient_at(ray.at(t[i]), element);
-    }
     /// Central differences of value_at, `gradient_step` apart; one-sided
     /// where a neighbour is empty, zero where both are.
     template <typename Volume>
@@ -89,6 +69,35 @@ protected:
 
 private:
     double gradient_step_;
+};
+
+/// A volume kind `Volume` (the final class, CRTP): the integrator's batch
+/// calls run its value and gradient hooks directly, with no virtual call per
+/// point.
+template <typename Volume>
+class BatchedVolume : public VolumePrimitive {
+public:
+    void values_along(const Ray& ray, std::uint32_t element, std::span<const double> t, FieldRole role,
+                      VolumeRayState& state, std::span<double> out, std::span<std::uint8_t> skipped) const override {
+        const Volume& self = static_cast<const Volume&>(*this);
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const glm::dvec3 world = ray.at(t[i]);
+            if (!skipped.empty() && self.Volume::is_empty_space(world, element, out[i])) {
+                skipped[i] = 1;
+                continue;
+            }
+            const auto v = self.Volume::value_at(world, element, role, &state);
+            out[i] = v ? *v : std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+    void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
+                         std::span<glm::dvec3> out) const override {
+        const Volume& self = static_cast<const Volume&>(*this);
+        for (std::size_t i = 0; i < t.size(); ++i) out[i] = self.Volume::gradient_at(ray.at(t[i]), element);
+    }
+
+protected:
+    using VolumePrimitive::VolumePrimitive;
 };
 
 }  // namespace hexray
