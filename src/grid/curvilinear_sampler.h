@@ -114,6 +114,12 @@ public:
     /// nullopt for nearest and inverse distance, or where Newton failed (the
     /// caller takes central differences).
     std::optional<glm::dvec3> cell_gradient(std::uint32_t block, std::uint32_t cell, const glm::dvec3& p) const;
+    /// R's physical trilinear fit of a cell's field (index 0 or 1), made on
+    /// first use; nullptr where it is singular or the method is not
+    /// `trilinear` (for evaluating it along a ray, grid/segment_cubic.h).
+    const PhysicalTrilinear* cell_fit(std::uint32_t block, std::uint32_t cell, std::size_t field) const {
+        return method_ == Interpolation::trilinear ? trilinear_fit(block, cell, field) : nullptr;
+    }
 
     /// Newton's hint, moved to `cell`: from a face neighbour the last point's
     /// local coordinates carry over shifted by one cell along the axis
