@@ -299,12 +299,26 @@ void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, 
     t_[3 * n] = points_[n];
     values_.resize(t_.size());
     skipped_.assign(t_.size(), 0);
-    source.values_along(ray_, span.element, t_, FieldRole::opacity, states_[span.object], values_, skipped_);
-    if (source.has_color_field()) {
-        colors_.resize(t_.size());
-        source.values_along(ray_, span.element, t_, FieldRole::color, states_[span.object], colors_, {});
-    }
+    if (source.has_color_field()) colors_.resize(t_.size());
     const double tolerance = kLinearityFraction * transfer.value_resolution();
+    // One cell: the field along it as a cubic where the volume has one, so
+    // values cost a few multiply-adds, not an interpolation each.
+    cubic_ = n == 1 && source.spans_are_cells() &&
+             source.cubics_along(ray_, span.element, points_[0], points_[1], kCubicFraction * transfer.value_resolution(),
+                                 states_[span.object], opacity_cubic_, color_cubic_);
+    if (cubic_) {
+        cubic_ta_ = points_[0];
+        cubic_length_ = points_[1] - points_[0];
+        for (std::size_t j = 0; j < 4; ++j) {
+            const double x = j == 3 ? 1.0 : static_cast<double>(j) / 3.0;
+            values_[j] = opacity_cubic_(x);
+            if (source.has_color_field()) colors_[j] = color_cubic_(x);
+        }
+    } else {
+        source.values_along(ray_, span.element, t_, FieldRole::opacity, states_[span.object], values_, skipped_);
+        if (source.has_color_field())
+            source.values_along(ray_, span.element, t_, FieldRole::color, states_[span.object], colors_, {});
+    }
     // Which stretches can show anything, and their middles' gradients.
     visible_.assign(n, 0);
     gradient_t_.clear();
@@ -350,19 +364,26 @@ void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, 
 // A piece whose values at its thirds lie within `tolerance` of the chord is
 // linear enough: it is integrated as the three linear stretches through its
 // four values (as accurate as three times the evaluations would be along
-// chords, for the price of the integrals). Otherwise each third is evaluated at its own thirds, in one
-// batch, and taken in turn, front to back.
+// chords, for the price of the integrals), or as one where they lie within
+// kOneStretchFraction of the transfer function's resolution of it (most
+// cells of a smooth field: a third of the integrals). Otherwise each third
+// is evaluated at its own thirds, in one batch, and taken in turn, front to
+// back.
 void RayIntegrator::subdivide(const VolumeSpan& span, const Piece& piece, int depth, double tolerance,
                               const AffineLight& light, SegmentColor& out) {
     const double* v = piece.v;
-    const bool linear = std::abs(v[1] - (2.0 * v[0] + v[3]) / 3.0) <= tolerance &&
-                        std::abs(v[2] - (v[0] + 2.0 * v[3]) / 3.0) <= tolerance;
-    if (linear || depth >= kMaxSubdivision) {
+    const double deviation =
+        std::max(std::abs(v[1] - (2.0 * v[0] + v[3]) / 3.0), std::abs(v[2] - (v[0] + 2.0 * v[3]) / 3.0));
+    const VolumeSource& source = *setup_->source(span.object);
+    if (deviation <= kOneStretchFraction * source.style().transfer.value_resolution()) {
+        integrate_linear(span, piece.t[0], v[0], piece.c[0], piece.t[3], v[3], piece.c[3], light, out);
+        return;
+    }
+    if (deviation <= tolerance || depth >= kMaxSubdivision) {
         for (int j = 0; j < 3; ++j)
             integrate_linear(span, piece.t[j], v[j], piece.c[j], piece.t[j + 1], v[j + 1], piece.c[j + 1], light, out);
         return;
     }
-    const VolumeSource& source = *setup_->source(span.object);
     std::array<double, 6> at{}, values{}, colors{};
     std::array<std::uint8_t, 6> skipped{};
     for (int j = 0; j < 3; ++j) {
@@ -370,10 +391,18 @@ void RayIntegrator::subdivide(const VolumeSpan& span, const Piece& piece, int de
         at[static_cast<std::size_t>(2 * j)] = piece.t[j] + h / 3.0;
         at[static_cast<std::size_t>(2 * j + 1)] = piece.t[j] + 2.0 * h / 3.0;
     }
-    source.values_along(ray_, span.element, at, FieldRole::opacity, states_[span.object], values, skipped);
-    if (source.has_color_field())
-        source.values_along(ray_, span.element, at, FieldRole::color, states_[span.object], colors, {});
-    else colors = values;
+    if (cubic_) {
+        for (std::size_t j = 0; j < at.size(); ++j) {
+            const double x = (at[j] - cubic_ta_) / cubic_length_;
+            values[j] = opacity_cubic_(x);
+            colors[j] = source.has_color_field() ? color_cubic_(x) : values[j];
+        }
+    } else {
+        source.values_along(ray_, span.element, at, FieldRole::opacity, states_[span.object], values, skipped);
+        if (source.has_color_field())
+            source.values_along(ray_, span.element, at, FieldRole::color, states_[span.object], colors, {});
+        else colors = values;
+    }
     for (int j = 0; j < 3; ++j) {
         const auto a = static_cast<std::size_t>(2 * j);
         const Piece third{{piece.t[j], at[a], at[a + 1], piece.t[j + 1]},

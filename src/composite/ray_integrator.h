@@ -89,6 +89,12 @@ public:
     static constexpr std::size_t kBatch = 16;
     static constexpr double kLinearityFraction = 1.0 / 32.0;
     static constexpr int kMaxSubdivision = 6;  // 64 pieces per stretch at most
+    /// A stretch whose values at its thirds lie this close to its chord (as
+    /// a fraction of the transfer function's resolution) is one linear piece.
+    static constexpr double kOneStretchFraction = 1.0 / 256.0;
+    /// How far (the same fraction) a cell's cubic may be off the interpolant
+    /// (VolumeSource::cubics_along) and still stand for it.
+    static constexpr double kCubicFraction = 1.0 / 256.0;
 
     explicit RayIntegrator(const IntegratorSetup& setup);
 
@@ -159,6 +165,10 @@ private:
     std::vector<Surface> surfaces_;
     std::vector<std::pair<double, const Isosurface*>> crossings_;
     double tolerance_t_ = 0.0;
+    // The span being pre-integrated, as cubics over [cubic_ta_, + cubic_length_], where its volume gave them.
+    bool cubic_ = false;
+    SegmentCubic opacity_cubic_, color_cubic_;
+    double cubic_ta_ = 0.0, cubic_length_ = 0.0;
     bool keep_crossings_ = false;
     std::vector<double> kept_crossings_;
 };

@@ -27,7 +27,6 @@ public:
         constant_ = std::abs(u1 - u0) <= 1e-7 * std::max(u0, u1);
         du_ = (u1 - u0) / length;
         g0_ = g(u0);
-        log_u0_ = u0 > 0.0 ? std::log(u0) : 0.0;
         log_mean_ = constant_ ? std::log(0.5 * (u0 + u1)) : 0.0;
     }
     double operator()(double s) const {
@@ -37,7 +36,7 @@ public:
 
 private:
     static double g(double u) { return u > 0.0 ? u * std::log(u) - u : 0.0; }  // ∫ ln u du
-    double u0_, unit_, du_ = 0.0, g0_ = 0.0, log_u0_ = 0.0, log_mean_ = 0.0;
+    double u0_, unit_, du_ = 0.0, g0_ = 0.0, log_mean_ = 0.0;
     bool constant_ = false;
 };
 

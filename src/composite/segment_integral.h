@@ -50,7 +50,10 @@ struct LinearPiece {
 };
 
 /// The piece's premultiplied colour and opacity: closed form where the
-/// opacity is constant, else quadrature accurate to about 1e-12.
+/// opacity is constant, else quadrature: relative error below 1e-6 of the
+/// colour where the opacity moves from 0.3 to 0.7 across the piece (about
+/// 3e-7 measured; the rule's error follows how far the extinction is from a
+/// polynomial over the piece, not its depth), far less on gentler pieces.
 SegmentColor integrate_piece(const LinearPiece& piece, double opacity_unit);
 
 /// A segment `length` long along which the value goes linearly from v0 to

@@ -160,11 +160,17 @@ double TransferFunction::steepest_change() const {
 }
 
 double TransferFunction::max_opacity(double lo, double hi) const {
-    // Over the table entries spanning [lo, hi], plus the ends themselves.
-    double m = std::max(opacity(lo), opacity(hi));
-    const auto first = static_cast<std::size_t>(std::ceil(table_position(lo)));
-    const auto last = static_cast<std::size_t>(std::floor(table_position(hi)));
-    for (std::size_t i = first; i <= last && i < opacity_table_.size(); ++i) m = std::max(m, opacity_table_[i]);
+    // The map is piecewise linear, so its largest value over [lo, hi] is at
+    // an end or a control point inside: a binary search and the few points
+    // between, not every table entry of the range (the integrator asks once
+    // for every cell a ray crosses). The ends are taken from the table, as
+    // samples are, and by the map, so the answer is never below the table
+    // anywhere in range, and zero where the table is.
+    double m = std::max({opacity(lo), opacity(hi), piecewise_linear(opacity_points_, lo, &OpacityPoint::opacity),
+                         piecewise_linear(opacity_points_, hi, &OpacityPoint::opacity)});
+    auto it = std::upper_bound(opacity_points_.begin(), opacity_points_.end(), lo,
+                               [](double x, const OpacityPoint& p) { return x < p.value; });
+    for (; it != opacity_points_.end() && it->value < hi; ++it) m = std::max(m, it->opacity);
     return m;
 }
 

@@ -40,8 +40,9 @@ public:
     /// The opacity of a sample standing for `length` of ray.
     double opacity_for_length(double value, double length) const;
 
-    /// The largest table opacity over [lo, hi]: zero means samples there are
-    /// invisible (empty-space skipping).
+    /// The largest opacity over [lo, hi] (the ends by the table, as samples
+    /// take them, and the map's control points between): zero means samples
+    /// there are invisible (empty-space skipping). O(log n), not O(range).
     double max_opacity(double lo, double hi) const;
 
     /// The steepest change, between consecutive control points, of the

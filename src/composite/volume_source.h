@@ -13,6 +13,7 @@
 #include "composite/volume_style.h"
 #include "core/ray.h"
 #include "grid/hex_interpolation.h"
+#include "grid/segment_cubic.h"
 
 namespace hexray {
 
@@ -43,6 +44,18 @@ public:
     /// The opacity field's gradients at ray.at(t[i]) inside `element`.
     virtual void gradients_along(const Ray& ray, std::uint32_t element, std::span<const double> t,
                                  std::span<glm::dvec3> out) const = 0;
+
+    /// The opacity and colour fields along [ta, tb] inside `element` as cubics
+    /// in the stretch's fraction (grid/segment_cubic.h), where the volume's
+    /// interpolant is one there to within `tolerance` in value; false where
+    /// it is not, or the volume cannot tell (the integrator then asks
+    /// values_along for every value it needs). Leaves the ray's state where
+    /// values_along would: at the stretch's back.
+    virtual bool cubics_along(const Ray& /*ray*/, std::uint32_t /*element*/, double /*ta*/, double /*tb*/,
+                              double /*tolerance*/, VolumeRayState& /*state*/, SegmentCubic& /*opacity*/,
+                              SegmentCubic& /*color*/) const {
+        return false;
+    }
 
     /// True where each span is one cell, bounded by its faces, inside which
     /// the field is one smooth interpolant: pre-integration then breaks the

@@ -85,6 +85,11 @@ public:
     static std::optional<PhysicalTrilinear> fit(const CellCorners& corners, const CornerValues& values);
     double operator()(const glm::dvec3& p) const;
     glm::dvec3 gradient(const glm::dvec3& p) const;
+    /// The point in the polynomial's own coordinates, (p − centre) / scale,
+    /// and its coefficients there (1, x, y, z, xy, xz, yz, xyz): for
+    /// evaluating it along a line (grid/segment_cubic.h).
+    glm::dvec3 scaled(const glm::dvec3& p) const { return (p - centre_) * inverse_scale_; }
+    const std::array<double, 8>& coefficients() const { return coefficients_; }
 
 private:
     glm::dvec3 centre_{0.0};

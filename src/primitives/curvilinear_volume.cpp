@@ -1,6 +1,7 @@
 #include "primitives/curvilinear_volume.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -108,9 +109,15 @@ CurvilinearVolume::CurvilinearVolume(std::shared_ptr<const CurvilinearGrid> grid
                                      const CurvilinearVolumeSettings& settings, VolumeStyle style)
     : BatchedVolume(std::move(style), !settings.color_field.empty(), 2e-4 * half_median_smallest_edge(*grid)),
       grid_(std::move(grid)),
+      serial_([] {
+          static std::atomic<std::uint64_t> made{0};
+          return ++made;
+      }()),
       sampler_({CurvilinearBlock{grid_.get(), std::nullopt}}, settings.field, settings.color_field,
                settings.interpolation),
       cells_(&sampler_.cells(0)),
+      fields_{&grid_->field(settings.field),
+              settings.color_field.empty() ? &grid_->field(settings.field) : &grid_->field(settings.color_field)},
       strategy_(settings.strategy),
       step_(settings.step > 0.0 ? settings.step : 0.0) {
     const std::size_t cells = grid_->cell_count();
@@ -478,6 +485,64 @@ std::optional<double> CurvilinearVolume::value_at(const glm::dvec3& world, std::
                                                   FieldRole role, VolumeRayState* state) const {
     if (!state) return sampler_.cell_value(0, element, world, field_index(role));
     return sampler_.cell_value(0, element, world, field_index(role), &state->hint_element, &state->hint);
+}
+
+const CurvilinearVolume::ChordCell& CurvilinearVolume::chord_cell(std::uint32_t cell) const {
+    thread_local ChordCell last;
+    if (last.volume == serial_ && last.cell == cell) return last;
+    last.volume = serial_;
+    last.cell = cell;
+    last.map = cells().map(cell);
+    last.fields[0] = corner_monomials(cells().values(cell, *fields_[0]));
+    last.fields[1] = fields_[1] != fields_[0] ? corner_monomials(cells().values(cell, *fields_[1])) : last.fields[0];
+    return last;
+}
+
+bool CurvilinearVolume::cubics_along(const Ray& ray, std::uint32_t element, double ta, double tb, double tolerance,
+                                     VolumeRayState& state, SegmentCubic& opacity, SegmentCubic& color) const {
+    if (sampler_.method() == Interpolation::isoparametric)
+        return isoparametric_cubics(ray, element, ta, tb, tolerance, state, opacity, color);
+    if (sampler_.method() != Interpolation::trilinear) return false;
+    const PhysicalTrilinear* f0 = sampler_.cell_fit(0, element, 0);
+    const PhysicalTrilinear* f1 = has_color_field() ? sampler_.cell_fit(0, element, 1) : f0;
+    if (!f0 || !f1) return false;  // singular: the isoparametric fallback, point by point
+    const glm::dvec3 p0 = ray.at(ta), p1 = ray.at(tb);
+    opacity = cubic_along(*f0, p0, p1);
+    color = has_color_field() ? cubic_along(*f1, p0, p1) : opacity;
+    return true;
+}
+
+namespace {
+
+// ∇ in local coordinates of a trilinear polynomial given by its monomials.
+glm::dvec3 local_gradient(const TrilinearMonomials& m, const glm::dvec3& l) {
+    return {m[1] + m[4] * l.y + m[5] * l.z + m[7] * l.y * l.z, m[2] + m[4] * l.x + m[6] * l.z + m[7] * l.x * l.z,
+            m[3] + m[5] * l.x + m[6] * l.y + m[7] * l.x * l.y};
+}
+
+}  // namespace
+
+bool CurvilinearVolume::isoparametric_cubics(const Ray& ray, std::uint32_t element, double ta, double tb,
+                                             double tolerance, VolumeRayState& state, SegmentCubic& opacity,
+                                             SegmentCubic& color) const {
+    const ChordCell& cell = chord_cell(element);
+    const glm::dvec3 p0 = ray.at(ta), p1 = ray.at(tb);
+    sampler_.carry_hint(0, element, state.hint_element, state.hint);
+    const auto l0 = cell.map.invert(p0, state.hint);
+    if (!l0) return false;
+    const auto l1 = cell.map.invert(p1, state.hint);
+    if (!l1) return false;
+    // How far the chord's middle is from the ray's: the first Newton step
+    // from it, through J⁻¹ at the back (close by), and what that step would
+    // change in each field.
+    const glm::dvec3 middle = 0.5 * (*l0 + *l1);
+    const glm::dvec3 step = state.hint.inverse_jacobian * (0.5 * (p0 + p1) - cell.map(middle));
+    for (int f = 0; f < (has_color_field() ? 2 : 1); ++f)
+        if (!(std::abs(glm::dot(local_gradient(cell.fields[static_cast<std::size_t>(f)], middle), step)) <= tolerance))
+            return false;
+    opacity = cubic_along(cell.fields[0], *l0, *l1 - *l0);
+    color = has_color_field() ? cubic_along(cell.fields[1], *l0, *l1 - *l0) : opacity;
+    return true;
 }
 
 }  // namespace hexray

@@ -76,6 +76,13 @@ public:
     /// central differences for nearest and inverse distance.
     glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const override;
     bool spans_are_cells() const override { return true; }
+    /// Physical trilinear: the fit along the ray, exact. Isoparametric: the
+    /// local coordinates at the stretch's ends (Newton, from the ray's hint),
+    /// the interpolant along the chord between them — exact where the cell
+    /// is affine along the stretch — accepted where one Newton step at the
+    /// chord's middle would move the value by at most `tolerance`.
+    bool cubics_along(const Ray& ray, std::uint32_t element, double ta, double tb, double tolerance,
+                      VolumeRayState& state, SegmentCubic& opacity, SegmentCubic& color) const override;
 
 private:
     struct CellHit {
@@ -136,9 +143,23 @@ private:
     /// The cell of `starts` that holds the ray's origin, if any.
     std::optional<std::uint32_t> start_cell(const RayTriangleFrame& frame, std::span<const ElementId> starts) const;
 
+    /// What isoparametric cubics need of a cell: its map and both fields'
+    /// monomials, kept per thread for the last cell asked about.
+    struct ChordCell {
+        std::uint64_t volume = 0;  // serial_; 0: none yet
+        std::uint32_t cell = 0;
+        TrilinearMap map;
+        std::array<TrilinearMonomials, 2> fields;
+    };
+    const ChordCell& chord_cell(std::uint32_t cell) const;
+    bool isoparametric_cubics(const Ray& ray, std::uint32_t element, double ta, double tb, double tolerance,
+                              VolumeRayState& state, SegmentCubic& opacity, SegmentCubic& color) const;
+
     std::shared_ptr<const CurvilinearGrid> grid_;
+    std::uint64_t serial_;                      // this volume among all made, for the per-thread ChordCell
     CurvilinearSampler sampler_;                // the grid's one block: usable cells, values, gradients
     const BlockCells* cells_;                   // sampler_'s one block (stable: the sampler holds it by pointer)
+    std::array<const NamedField*, 2> fields_;   // the opacity field and the colour field (the same where none)
     CellStrategy strategy_;
     double step_;
     std::vector<std::uint8_t> open_faces_;      // per cell: bit f set where the neighbour across face f is usable

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "composite/segment_integral.h"
@@ -109,6 +110,37 @@ TEST(SegmentIntegral, AnOpaquePieceShowsItsFrontColour) {
     EXPECT_EQ(s.alpha, 1.0);
     EXPECT_EQ(s.premultiplied, glm::dvec3(0.1, 0.2, 0.3));
     EXPECT_EQ(integrate_piece({0.0, 0.5, 0.5, glm::dvec3(1.0), glm::dvec3(1.0)}, 1.0).alpha, 0.0);
+}
+
+// integrate_piece's formula C = c0 − c1·T(L) + (c1 − c0)·∫T/L with ∫T by
+// Simpson's rule over 20000 parts (error ~1e-17) and the closed-form depth.
+SegmentColor piece_reference(const LinearPiece& p, double unit) {
+    const double u0 = 1.0 - p.alpha0, du = (p.alpha0 - p.alpha1) / p.length;
+    const auto g = [](double u) { return u * std::log(u) - u; };
+    const auto depth = [&](double s) { return -(g(u0 + du * s) - g(u0)) / du / unit; };
+    const int n = 20000;
+    double sum = 0.0;
+    for (int i = 0; i <= n; ++i) {
+        const double w = i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0);
+        sum += w * std::exp(-depth(p.length * i / n));
+    }
+    const double integral = sum * p.length / n / 3.0, t_end = std::exp(-depth(p.length));
+    return {p.color0 - p.color1 * t_end + (p.color1 - p.color0) * (integral / p.length), 1.0 - t_end};
+}
+
+TEST(SegmentIntegral, ThinAndThickPiecesMatchTheirQuadratureFreeReference) {
+    // Optical depths from 1e-4 through 0.2 (the 4-point rule) to 3 (8-point,
+    // in parts), opacity from 0.3 to 0.7 across the piece: within 1e-6 of the
+    // colour (the rules' error follows the extinction's shape, not the
+    // depth: about 3e-7 here however thin the piece).
+    const glm::dvec3 c0{0.9, 0.1, 0.4}, c1{0.1, 0.8, 0.6};
+    for (const double length : {1e-4, 0.01, 0.05, 0.2, 1.0, 3.0}) {
+        const LinearPiece piece{length, 0.3, 0.7, c0, c1};
+        const SegmentColor got = integrate_piece(piece, 1.0), want = piece_reference(piece, 1.0);
+        EXPECT_NEAR(got.alpha, want.alpha, 1e-13) << length;
+        const double allowed = 1e-6 * std::max({want.premultiplied.x, want.premultiplied.y, want.premultiplied.z});
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got.premultiplied[c], want.premultiplied[c], allowed) << length << " " << c;
+    }
 }
 
 }  // namespace

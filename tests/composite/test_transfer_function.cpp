@@ -271,16 +271,16 @@ TEST(TransferFunction, MaxOpacityCatchesANarrowSpikeInsideARange) {
     EXPECT_EQ(tf.opacity(0.3), 0.0);
     EXPECT_EQ(tf.opacity(0.7), 0.0);
     const double m = tf.max_opacity(0.3, 0.7);
-    // The table puts the closest control points about 4 entries apart (the
-    // size is truncated and counts entries, not intervals: a little under 4),
-    // so an entry lies within half_width / 7.8 of the peak.
-    EXPECT_GE(m, 0.9 * (1.0 - 1.0 / 7.8));
-    EXPECT_LE(m, 0.9 + kRounding);
+    // The map's own peak, a control point inside the range: exactly.
+    EXPECT_EQ(m, 0.9);
     // The largest table opacity bounds every interpolated opacity in the range.
     double swept = 0.0;
     for (double v = 0.3; v <= 0.7; v += 1e-6) swept = std::max(swept, tf.opacity(v));
     EXPECT_GE(m, swept);
-    EXPECT_NEAR(m, swept, 0.9 / half_width * 1e-6);  // the sweep's step times the slope
+    // The table puts the closest control points about 4 entries apart (the
+    // size is truncated and counts entries, not intervals: a little under 4),
+    // so an entry lies within half_width / 7.8 of the peak.
+    EXPECT_GE(swept, 0.9 * (1.0 - 1.0 / 7.8));
     // Beside the spike the range is clear again.
     EXPECT_EQ(tf.max_opacity(0.6, 0.9), 0.0);
     EXPECT_EQ(tf.max_opacity(0.0, 0.45), 0.0);
@@ -393,6 +393,21 @@ TEST(TransferFunction, InvalidInputsThrow) {
     EXPECT_THROW(make_shell_transfer({{1.0, -0.1, {1.0, 1.0, 1.0}, 1.0}}), std::invalid_argument);
     EXPECT_THROW(make_shell_transfer({{1.0, 0.1, {1.0, 1.0, 1.0}, 1.5}}), std::invalid_argument);
     EXPECT_THROW(make_shell_transfer({{1.0, 0.1, {1.0, 1.0, 1.0}, 1.0}}, -2.0), std::invalid_argument);
+}
+
+TEST(TransferFunction, MaxOpacityIsNeverBelowTheTableOverTheRange) {
+    // Against the table scanned finely: never below it (what decides that a
+    // stretch is invisible must not hide a visible one), and at most the
+    // table's rounding of the map above it.
+    const TransferFunction tf({{0.0, glm::dvec3(1.0)}},
+                              {{0.0, 0.0}, {2.0, 0.0}, {3.0, 0.8}, {3.5, 0.2}, {5.0, 1.0}, {6.0, 0.0}, {10.0, 0.0}});
+    for (double lo = -1.0; lo < 11.0; lo += 0.37)
+        for (double hi = lo; hi < 11.0; hi += 0.53) {
+            double scanned = 0.0;
+            for (int i = 0; i <= 2000; ++i) scanned = std::max(scanned, tf.opacity(lo + (hi - lo) * i / 2000.0));
+            EXPECT_GE(tf.max_opacity(lo, hi), scanned - kRounding) << lo << " " << hi;
+            EXPECT_LE(tf.max_opacity(lo, hi), scanned + 2e-3) << lo << " " << hi;
+        }
 }
 
 }  // namespace

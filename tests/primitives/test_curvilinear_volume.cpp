@@ -10,6 +10,7 @@
 
 #include <tbb/global_control.h>
 
+#include "grid/hex_cell.h"
 #include "primitives/curvilinear_volume.h"
 #include "support/curvilinear_scenes.h"
 #include "scanline/frame.h"
@@ -235,6 +236,68 @@ TEST(CurvilinearVolume, AnIsosurfaceOnTheFaceBetweenTwoBlocksOfOneGridIsFoundOnc
     for (const Integration integration : {Integration::sampled, Integration::preintegrated})
         EXPECT_NEAR(alpha_through_two_blocks(true, integration), 0.5, 1e-6) << (integration == Integration::sampled);
     EXPECT_NEAR(alpha_through_two_blocks(false, Integration::sampled), 0.0, 1e-6) << "the state kept per object";
+}
+
+double curved(const glm::dvec3& p) { return 0.3 + p.x * p.y + 0.5 * p.z * p.z; }
+
+// A stretch of ray inside one cell, from local coordinates a to b.
+struct CellChord {
+    std::uint32_t cell;
+    Ray ray;  // ray.at(0) and ray.at(1) are the ends
+};
+
+CellChord cell_chord(const CurvilinearGrid& grid, CellIndex index, const glm::dvec3& a, const glm::dvec3& b) {
+    const auto nodes = cell_corner_nodes(grid, index);
+    CellCorners corners;
+    for (std::size_t c = 0; c < 8; ++c) corners[c] = grid.point(nodes[c]);
+    const TrilinearMap map(corners);
+    const GridDims d = grid.dims();
+    CellChord chord{static_cast<std::uint32_t>(index.i + (d.nx - 1) * (index.j + (d.ny - 1) * index.k)), Ray{}};
+    chord.ray.origin = map(a);
+    chord.ray.direction = map(b) - map(a);
+    return chord;
+}
+
+TEST(CurvilinearVolume, CubicsAlongACellEqualTheInterpolantWhereTheyAreGiven) {
+    const glm::dvec3 a(0.1, 0.3, 0.2), b(0.9, 0.6, 0.8);
+    for (const double amplitude : {0.0, 0.35}) {
+        const auto grid = warped_box(5, amplitude, curved);
+        for (Interpolation method : {Interpolation::trilinear, Interpolation::isoparametric}) {
+            CurvilinearVolume v(grid, settings(CellStrategy::walk, method), constant_style(0.5));
+            int given = 0;
+            for (std::size_t c = 0; c < 27; ++c) {
+                const CellChord chord = cell_chord(*grid, {c % 3 + 1, c / 3 % 3, c / 9}, a, b);
+                VolumeRayState state;
+                SegmentCubic opacity, color;
+                // A loose tolerance on warped cells: the cubic stands within it.
+                const double tolerance = amplitude == 0.0 ? 1e-12 : 1e-3;
+                if (!v.cubics_along(chord.ray, chord.cell, 0.0, 1.0, tolerance, state, opacity, color)) continue;
+                ++given;
+                for (double x : {0.0, 0.2, 0.5, 0.9, 1.0}) {
+                    const double want = *v.value_at(chord.ray.at(x), chord.cell, FieldRole::opacity, nullptr);
+                    // Trilinear and affine cells: exact; warped isoparametric: the first-order estimate, 3× margin.
+                    const double allowed = method == Interpolation::trilinear || amplitude == 0.0 ? 1e-12 : 3.0 * tolerance;
+                    EXPECT_NEAR(opacity(x), want, allowed) << to_string(method) << " " << amplitude << " " << c;
+                    EXPECT_EQ(color(x), opacity(x));  // no colour field: the same cubic
+                }
+                // The ray's hint is left at the stretch's back.
+                EXPECT_EQ(state.hint_element, method == Interpolation::isoparametric ? chord.cell : ~0u);
+            }
+            // Affine cells and the physical fit always have one; strongly warped isoparametric cells some (10 of 27).
+            if (method == Interpolation::trilinear || amplitude == 0.0) EXPECT_EQ(given, 27) << to_string(method);
+            else EXPECT_GE(given, 5);
+        }
+    }
+}
+
+TEST(CurvilinearVolume, NoCubicWhereTheCellIsTooFarFromAffineForTheTolerance) {
+    const auto grid = warped_box(5, 0.35, curved);
+    CurvilinearVolume v(grid, settings(CellStrategy::walk, Interpolation::isoparametric), constant_style(0.5));
+    const CellChord chord = cell_chord(*grid, {1, 1, 1}, {0.0, 0.1, 0.2}, {1.0, 0.9, 0.7});
+    VolumeRayState state;
+    SegmentCubic opacity, color;
+    EXPECT_FALSE(v.cubics_along(chord.ray, chord.cell, 0.0, 1.0, 1e-9, state, opacity, color));
+    EXPECT_TRUE(v.cubics_along(chord.ray, chord.cell, 0.0, 1.0, 1.0, state, opacity, color));
 }
 
 }  // namespace
