@@ -528,7 +528,16 @@ bool CurvilinearVolume::isoparametric_cubics(const Ray& ray, std::uint32_t eleme
     const ChordCell& cell = chord_cell(element);
     const glm::dvec3 p0 = ray.at(ta), p1 = ray.at(tb);
     sampler_.carry_hint(0, element, state.hint_element, state.hint);
-    const auto l0 = cell.map.invert(p0, state.hint);
+    // Entering from a face neighbour's stretch that ended here, the hint
+    // already holds this point's local coordinates, carried across the face
+    // (Newton's answer there, within its tolerance): no solve, once the map
+    // confirms them (a stride apart is not always a neighbour).
+    const auto close = [&](const glm::dvec3& l) {
+        const glm::dvec3 r = p0 - cell.map(l);
+        return glm::dot(r, r) <= 1e-18 * cell.map.size() * cell.map.size();
+    };
+    const bool carried = state.hint.world == p0 && state.hint.inverse_jacobian != glm::dmat3(0.0) && close(state.hint.local);
+    const auto l0 = carried ? std::optional(state.hint.local) : cell.map.invert(p0, state.hint);
     if (!l0) return false;
     const auto l1 = cell.map.invert(p1, state.hint);
     if (!l1) return false;
