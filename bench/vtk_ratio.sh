@@ -3,10 +3,16 @@
 # in hexray against VTK 9.1's unstructured-grid ray caster, measured in the
 # same run and interleaved (hexray, VTK, hexray, VTK, ...), so the ratio is
 # not spoiled by what the machine did in between. hexray is timed twice a
-# round: as shipped (adaptive refinement, the default) and tracing every
-# pixel (render.adaptive_tolerance = 0). Prints one JSON line.
+# round: as shipped (adaptive refinement, the default), tracing every pixel
+# (render.adaptive_tolerance = 0; issue 13's like-for-like row), the same
+# with R's physical trilinear interpolation, and every pixel on one thread
+# (issue 13: 2 threads ≥ 1.8× one). Prints one JSON line.
 #
-#   bench/vtk_ratio.sh [ROUNDS] [HEXRAY]     defaults: 3, build/hexray
+#   bench/vtk_ratio.sh [ROUNDS] [HEXRAY] [SIZE]     defaults: 3, build/hexray, 512
+#
+# SIZE: the frame's width and height on both sides (issue 13: the ratio
+# must not grow from 256 to 1024). THREADS (default 2) sets hexray's
+# --threads for all but the one-thread row; VTK's mapper uses every core.
 #
 # Needs ../shared/data/bluntfin, python3-vtk9 and xvfb (see bench/README.md);
 # prints {"skipped": ...} and exits 0 where any of them is absent.
@@ -14,6 +20,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-3}
 hexray=${2:-build/hexray}
+size=${3:-512}
+threads=${THREADS:-2}
 data=../shared/data/bluntfin
 
 skip() { printf '{"skipped": "%s"}\n' "$1"; exit 0; }
@@ -24,23 +32,33 @@ command -v xvfb-run >/dev/null || skip "xvfb-run is not installed"
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-hexray_ms=() every_ms=() vtk_ms=()
+hexray_ms=() every_ms=() trilinear_ms=() one_thread_ms=() vtk_ms=()
 render_ms() {
     "$hexray" render scenes/bluntfin.toml --set "object.0.grid=$PWD/$data/bluntfinxyz.bin" \
-        --set "object.0.solution=$PWD/$data/bluntfinq.bin" -q --stats -o "$out/frame.exr" "$@" |
+        --set "object.0.solution=$PWD/$data/bluntfinq.bin" -q --stats -o "$out/frame.exr" \
+        --width "$size" --height "$size" --threads "$threads" "$@" |
         sed -n 's/.*"render_ms": \([0-9.]*\).*/\1/p'
 }
 for ((r = 0; r < rounds; r++)); do
     hexray_ms+=("$(render_ms)")
     every_ms+=("$(render_ms --set render.adaptive_tolerance=0)")
-    vtk=$(xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_reference.py --frames 3 | tail -n 1)
+    trilinear_ms+=("$(render_ms --set render.adaptive_tolerance=0 --set object.0.interpolation=trilinear)")
+    one_thread_ms+=("$(render_ms --set render.adaptive_tolerance=0 --threads 1)")
+    vtk=$(xvfb-run -a -s "-screen 0 1100x1100x24" /usr/bin/python3 bench/vtk_reference.py --frames 3 --size "$size" |
+        tail -n 1)
     vtk_ms+=("$(sed -n 's/.*"ms_median": \([0-9.]*\).*/\1/p' <<<"$vtk")")
 done
-/usr/bin/python3 - "${hexray_ms[*]}" "${every_ms[*]}" "${vtk_ms[*]}" <<'PY'
+/usr/bin/python3 - "$size" "$threads" "${hexray_ms[*]}" "${every_ms[*]}" "${trilinear_ms[*]}" "${one_thread_ms[*]}" \
+    "${vtk_ms[*]}" <<'PY'
 import json, statistics, sys
-h, e, v = ([float(x) for x in arg.split()] for arg in sys.argv[1:4])
-hm, em, vm = statistics.median(h), statistics.median(e), statistics.median(v)
-print(json.dumps({"hexray_render_ms": h, "hexray_every_pixel_ms": e, "vtk_ms_median": v,
-                  "hexray_median": hm, "hexray_every_pixel_median": em, "vtk_median": vm,
-                  "ratio": round(hm / vm, 3), "ratio_every_pixel": round(em / vm, 3), "target": 0.25}))
+size, threads = int(sys.argv[1]), int(sys.argv[2])
+h, e, t, o, v = ([float(x) for x in arg.split()] for arg in sys.argv[3:8])
+hm, em, tm, om, vm = (statistics.median(x) for x in (h, e, t, o, v))
+print(json.dumps({"size": size, "threads": threads, "hexray_render_ms": h, "hexray_every_pixel_ms": e,
+                  "hexray_trilinear_every_pixel_ms": t, "hexray_one_thread_every_pixel_ms": o, "vtk_ms_median": v,
+                  "hexray_median": hm, "hexray_every_pixel_median": em, "hexray_trilinear_every_pixel_median": tm,
+                  "hexray_one_thread_every_pixel_median": om, "vtk_median": vm,
+                  "ratio": round(hm / vm, 3), "ratio_every_pixel": round(em / vm, 3),
+                  "ratio_trilinear_every_pixel": round(tm / vm, 3), "thread_speedup": round(om / em, 2),
+                  "targets": {"ratio": 0.1, "ratio_every_pixel": 0.5, "thread_speedup": 1.8}}))
 PY

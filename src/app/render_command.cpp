@@ -81,6 +81,7 @@ void print_stats(const RenderOptions& options, const Scene& scene, const std::fi
     json.add("pixels_traced", static_cast<long long>(frame.pixels_traced));
     json.add("rays", static_cast<long long>(frame.rays));
     json.add("element_tests", static_cast<long long>(frame.element_tests));
+    json.add("volume_spans", static_cast<long long>(frame.volume_spans));
     json.add("nonfinite_samples", static_cast<long long>(frame.nonfinite_samples));
     json.add("load_ms", ms_between(times.start, times.loaded));
     json.add("prepare_ms", frame.prepare_ms);

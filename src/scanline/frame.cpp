@@ -110,6 +110,7 @@ public:
     std::uint64_t element_tests() const { return tests_; }
     std::uint64_t pixels_traced() const { return pixels_traced_; }
     std::uint64_t nonfinite_samples() const { return nonfinite_; }
+    std::uint64_t volume_spans() const { return spans_; }
 
 private:
     // Every pixel an object with sharp features may cover (its elements'
@@ -142,6 +143,7 @@ private:
                 in_.objects[o]->intersect(ray, here, static_cast<std::uint32_t>(o), list_);
             }
             list_.sort();
+            for (const Intersection& i : list_.entries()) spans_ += i.kind == IntersectionKind::volume_entry;
             Pixel pixel(in_.render.opacity_threshold);
             walk_intersections(ray, list_, in_.objects, in_.context, integrator_, pixel);
             add_sample(pixel.color(), pixel.alpha(), color_sum, alpha_sum);
@@ -173,6 +175,7 @@ private:
     std::uint64_t tests_ = 0;
     std::uint64_t pixels_traced_ = 0;
     std::uint64_t nonfinite_ = 0;
+    std::uint64_t spans_ = 0;
 };
 
 // The first and last rows of every band, and the columns traced there, with
@@ -235,10 +238,12 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
     std::atomic<std::uint64_t> tests{0};
     std::atomic<std::uint64_t> nonfinite{0};
     std::atomic<std::uint64_t> traced{0};
+    std::atomic<std::uint64_t> spans{0};
     const auto add_counts = [&](const BandRenderer& band) {
         tests += band.element_tests();
         traced += band.pixels_traced();
         nonfinite += band.nonfinite_samples();
+        spans += band.volume_spans();
     };
     BandEdgeCorners edge_corners;
     if (scene.render.adaptive_tolerance > 0.0) {
@@ -276,6 +281,7 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
         stats->pixels_traced = traced;
         stats->rays = traced * static_cast<std::uint64_t>(settings.samples_per_pixel);
         stats->element_tests = tests;
+        stats->volume_spans = spans;
         stats->nonfinite_samples = nonfinite;
         stats->objects_in_view = objects_in_view;
     }

@@ -19,6 +19,7 @@ struct FrameStats {
     std::uint64_t pixels_traced = 0;  // the rest interpolated (RenderSettings::adaptive_tolerance)
     std::uint64_t rays = 0;
     std::uint64_t element_tests = 0;  // ray–element intersection tests
+    std::uint64_t volume_spans = 0;   // spans volumes put on the rays (a curvilinear volume's: cells crossed)
     // Samples whose colour or alpha came out NaN or infinite (a bug or data
     // no reader caught); each is replaced by nothing (the background, fully
     // transparent), so no image ever holds a NaN pixel.
