@@ -33,17 +33,19 @@ command -v xvfb-run >/dev/null || skip "xvfb-run is not installed"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 hexray_ms=() every_ms=() trilinear_ms=() one_thread_ms=() vtk_ms=()
-render_ms() {
+render_ms() {  # THREADS [--set ...]
+    local n=$1
+    shift
     "$hexray" render scenes/bluntfin.toml --set "object.0.grid=$PWD/$data/bluntfinxyz.bin" \
         --set "object.0.solution=$PWD/$data/bluntfinq.bin" -q --stats -o "$out/frame.exr" \
-        --width "$size" --height "$size" --threads "$threads" "$@" |
+        --width "$size" --height "$size" --threads "$n" "$@" |
         sed -n 's/.*"render_ms": \([0-9.]*\).*/\1/p'
 }
 for ((r = 0; r < rounds; r++)); do
-    hexray_ms+=("$(render_ms)")
-    every_ms+=("$(render_ms --set render.adaptive_tolerance=0)")
-    trilinear_ms+=("$(render_ms --set render.adaptive_tolerance=0 --set object.0.interpolation=trilinear)")
-    one_thread_ms+=("$(render_ms --set render.adaptive_tolerance=0 --threads 1)")
+    hexray_ms+=("$(render_ms "$threads")")
+    every_ms+=("$(render_ms "$threads" --set render.adaptive_tolerance=0)")
+    trilinear_ms+=("$(render_ms "$threads" --set render.adaptive_tolerance=0 --set object.0.interpolation=trilinear)")
+    one_thread_ms+=("$(render_ms 1 --set render.adaptive_tolerance=0)")
     vtk=$(xvfb-run -a -s "-screen 0 1100x1100x24" /usr/bin/python3 bench/vtk_reference.py --frames 3 --size "$size" |
         tail -n 1)
     vtk_ms+=("$(sed -n 's/.*"ms_median": \([0-9.]*\).*/\1/p' <<<"$vtk")")

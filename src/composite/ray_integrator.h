@@ -26,8 +26,12 @@
 //    a ray, and a departure that small moves the value by a small fraction
 //    of the narrowest feature the map can show. A stretch whose value range
 //    (widened by that tolerance) is invisible and holds no isosurface level
-//    is not subdivided. Lit segments use the gradient at the stretch's
-//    middle. Isosurfaces are exact crossings inside each linear piece.
+//    is not subdivided. A cell whose volume gives its field along the ray as
+//    a cubic (VolumeSource::cubics_along) is evaluated and subdivided on the
+//    cubic, with no interpolation per value; a stretch within
+//    kOneStretchFraction of linear is one piece. Lit segments use the
+//    gradient at the stretch's middle. Isosurfaces are exact crossings
+//    inside each linear piece.
 //
 // No allocation per ray once the scratch has grown, and one virtual call per
 // batch of values (up to kBatch positions), none per sample.
