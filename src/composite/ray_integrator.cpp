@@ -84,11 +84,31 @@ bool RayIntegrator::integrate(double a, double b, Pixel& pixel) {
     const double dt = stretch_step();
     if (!(dt > 0.0) || open_.empty()) return false;
     tolerance_t_ = 1e-6 * dt;
+    if (const auto opaque = composite_alone(a, b, dt, pixel)) return *opaque;
     if (media_.size() < open_.size() * kBatch) media_.resize(open_.size() * kBatch);
     const bool any_preintegrated = std::any_of(open_.begin(), open_.end(), [&](const VolumeSpan& s) {
         return setup_->integration(s.object) == Integration::preintegrated;
     });
     return any_preintegrated ? integrate_preintegrated(a, b, dt, pixel) : integrate_sampled(a, b, dt, pixel);
+}
+
+// One sampled span alone on the ray: its volume may composite the stretch
+// itself (VolumeSource::composite_sampled), carrying the group's last sample.
+std::optional<bool> RayIntegrator::composite_alone(double a, double b, double dt, Pixel& pixel) {
+    if (open_.size() != 1) return std::nullopt;
+    const VolumeSpan& span = open_.front();
+    if (setup_->integration(span.object) != Integration::sampled) return std::nullopt;
+    Track& track = tracks_[setup_->group(span.object)];
+    PreviousSample previous{track.has_previous, track.t, track.value};
+    const SampledStretch stretch{a, b, setup_->samples().t0, dt, tolerance_t_};
+    const auto opaque = setup_->source(span.object)->composite_sampled(
+        ray_, span.element, stretch, setup_->lights(), previous, pixel, keep_crossings_ ? &kept_crossings_ : nullptr);
+    if (opaque) {
+        track.has_previous = previous.valid;
+        track.t = previous.t;
+        track.value = previous.value;
+    }
+    return opaque;
 }
 
 bool RayIntegrator::composite_batch(std::size_t n, Pixel& pixel) {

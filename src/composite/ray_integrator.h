@@ -33,6 +33,7 @@
 // batch of values (up to kBatch positions), none per sample.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -127,6 +128,7 @@ private:
     };
 
     double stretch_step() const;
+    std::optional<bool> composite_alone(double a, double b, double dt, Pixel& pixel);
     bool integrate_sampled(double a, double b, double dt, Pixel& pixel);
     bool integrate_preintegrated(double a, double b, double dt, Pixel& pixel);
     bool composite_batch(std::size_t n, Pixel& pixel);

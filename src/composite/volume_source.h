@@ -8,9 +8,12 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "composite/integration.h"
+#include "composite/pixel.h"
 #include "composite/volume_style.h"
+#include "core/light.h"
 #include "core/ray.h"
 #include "grid/hex_interpolation.h"
 
@@ -25,6 +28,23 @@ enum class FieldRole { opacity, color };
 struct VolumeRayState {
     std::uint32_t hint_element = ~0u;
     InversionHint hint;
+};
+
+/// One stretch [a, b] of a ray on the sampled integration with a single span
+/// open: positions t0 + k·dt in [a, b), each standing for the ray nearer to it
+/// than to its neighbours, cut at a and b; none inside: one sample at the
+/// middle standing for all of it. Crossings are refined to `crossing_tolerance`.
+struct SampledStretch {
+    double a = 0.0, b = 0.0;
+    double t0 = 0.0, dt = 0.0;
+    double crossing_tolerance = 0.0;
+};
+
+/// The last sample of the span's volume group along the ray, if any: an
+/// isosurface crossing between it and the next sample counts.
+struct PreviousSample {
+    bool valid = false;
+    double t = 0.0, value = 0.0;
 };
 
 class VolumeSource {
@@ -49,6 +69,21 @@ public:
     /// span at its faces only, not at the shared positions, and subdivides
     /// where the field is not linear enough.
     virtual bool spans_are_cells() const { return false; }
+
+    /// A volume may composite a stretch of its span itself, by the
+    /// integrator's own sampled rule (positions and cut lengths of
+    /// `stretch`, step-corrected opacity, lighting, isosurface crossings
+    /// since `previous`, which it updates), when that span is the only one
+    /// open and is sampled: a rectilinear volume marches its cells faster
+    /// than the batches can. Returns nullopt where it does not (the
+    /// integrator then does), else whether `pixel` became opaque; appends the
+    /// crossings' depths to `crossings` when given.
+    virtual std::optional<bool> composite_sampled(const Ray& /*ray*/, std::uint32_t /*element*/,
+                                                  const SampledStretch& /*stretch*/, std::span<const Light> /*lights*/,
+                                                  PreviousSample& /*previous*/, Pixel& /*pixel*/,
+                                                  std::vector<double>* /*crossings*/) const {
+        return std::nullopt;
+    }
 
     const VolumeStyle& style() const { return style_; }
     bool has_color_field() const { return has_color_field_; }
