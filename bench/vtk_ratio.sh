@@ -44,3 +44,6 @@ print(json.dumps({"hexray_render_ms": h, "hexray_every_pixel_ms": e, "vtk_ms_med
                   "hexray_median": hm, "hexray_every_pixel_median": em, "vtk_median": vm,
                   "ratio": round(hm / vm, 3), "ratio_every_pixel": round(em / vm, 3), "target": 0.25}))
 PY
+# Issue 13's rectilinear rows against vtkFixedPointVolumeRayCastMapper: one
+# more JSON line (bench/vtk_rectilinear.py).
+xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py --rounds "$rounds" --hexray "$hexray"

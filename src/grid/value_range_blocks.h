@@ -3,6 +3,7 @@
 // its nodes: a renderer can tell that a whole block maps to zero opacity
 // without interpolating inside it (empty-space skipping).
 
+#include <array>
 #include <vector>
 
 #include "grid/rectilinear_grid.h"
@@ -23,6 +24,9 @@ public:
     std::size_t block_of(std::size_t i, std::size_t j, std::size_t k) const;
     const ValueRange& range(std::size_t block) const { return ranges_[block]; }
     std::size_t block_count() const { return ranges_.size(); }
+    std::size_t cells_per_block() const { return cells_per_block_; }
+    /// Blocks along x, y and z: block (a, b, c) is a + bx·(b + by·c).
+    std::array<std::size_t, 3> blocks_along() const { return {bx_, by_, bz_}; }
 
 private:
     std::size_t cells_per_block_;

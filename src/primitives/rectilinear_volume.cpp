@@ -59,6 +59,17 @@ RectilinearVolume::RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid
         blocks_.emplace(*grid_, *field_);
         block_invisible_ = classify_blocks();
     }
+    const bool trilinear = interpolation_ == Interpolation::trilinear || interpolation_ == Interpolation::isoparametric;
+    if (settings.fast_march && trilinear && !has_color_field() && RectilinearMarcher::supports(*grid_))
+        marcher_ = std::make_unique<RectilinearMarcher>(*grid_, *field_, placement_, this->style(),
+                                                        settings.skip_empty_space);
+}
+
+std::optional<bool> RectilinearVolume::composite_sampled(const Ray& ray, std::uint32_t, const SampledStretch& stretch,
+                                                         std::span<const Light> lights, PreviousSample& previous,
+                                                         Pixel& pixel, std::vector<double>* crossings) const {
+    if (!marcher_) return std::nullopt;
+    return marcher_->composite(ray, stretch, lights, previous, pixel, crossings);
 }
 
 std::vector<std::uint8_t> RectilinearVolume::classify_blocks() const {

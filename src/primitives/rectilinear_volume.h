@@ -7,6 +7,7 @@
 #include "core/transform.h"
 #include "grid/rectilinear_sampler.h"
 #include "grid/value_range_blocks.h"
+#include "primitives/rectilinear_marcher.h"
 #include "primitives/volume_primitive.h"
 
 namespace hexray {
@@ -17,6 +18,9 @@ struct RectilinearVolumeSettings {
     Interpolation interpolation = Interpolation::trilinear;
     double step = 0.0;        // world units; 0: half the smallest spacing
     bool skip_empty_space = true;
+    /// The fast marcher (primitives/rectilinear_marcher.h) for sampled spans
+    /// where it applies; false: the general sampler always, for comparison.
+    bool fast_march = true;
 };
 
 class RectilinearVolume final : public BatchedVolume<RectilinearVolume> {
@@ -24,6 +28,8 @@ public:
     /// Throws InputError (from the grid) when a field is missing.
     RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid, const RectilinearVolumeSettings& settings,
                       const Transform& placement, VolumeStyle style);
+    RectilinearVolume(const RectilinearVolume&) = delete;  // the marcher points into it
+    RectilinearVolume& operator=(const RectilinearVolume&) = delete;
 
     std::string_view kind() const override { return "rectilinear_volume"; }
     std::vector<ScreenFootprint> prepare(const Camera& camera) override;
@@ -40,6 +46,13 @@ public:
         return central_differences(*this, world, element);
     }
     bool is_empty_space(const glm::dvec3& world, std::uint32_t element, double& representative) const override;
+    /// The marcher's, where there is one: a uniform grid, every node valid,
+    /// trilinear, one field, directional and ambient lights.
+    std::optional<bool> composite_sampled(const Ray& ray, std::uint32_t element, const SampledStretch& stretch,
+                                          std::span<const Light> lights, PreviousSample& previous, Pixel& pixel,
+                                          std::vector<double>* crossings) const override;
+    /// Null where the general sampler does all the work.
+    RectilinearMarcher* marcher() { return marcher_.get(); }
 
 private:
     std::vector<std::uint8_t> classify_blocks() const;
@@ -53,6 +66,7 @@ private:
     double step_;
     std::optional<ValueRangeBlocks> blocks_;
     std::vector<std::uint8_t> block_invisible_;
+    std::unique_ptr<RectilinearMarcher> marcher_;
 };
 
 /// Half the smallest world-space spacing of the grid's planes under `placement`.

@@ -1,0 +1,51 @@
+#pragma once
+// The transfer function for samples a fixed step apart, tabulated once per
+// step length: colour and the step-corrected opacity 1 − (1 − α)^(step/unit)
+// (composite/transfer_function.h), in float, so a sample of a fixed-step ray
+// marcher costs one table lookup instead of a pow (after VTK's fixed-point
+// ray caster, which tabulates its scalar opacity per sample distance).
+
+#include <cstddef>
+#include <vector>
+
+#include "composite/transfer_function.h"
+
+namespace hexray {
+
+class StepTransferTable {
+public:
+    struct Entry {
+        float r = 0.0f, g = 0.0f, b = 0.0f;
+        float alpha = 0.0f;  // opacity of a sample standing for `step` of ray
+    };
+
+    /// Throws std::invalid_argument unless step > 0.
+    StepTransferTable(const TransferFunction& transfer, double step);
+
+    double step() const { return step_; }
+    std::size_t size() const { return entries_.size(); }
+
+    /// Colour and step-corrected opacity at `value`: linear between the table
+    /// entries, constant beyond the domain.
+    Entry at(float value) const {
+        float p = (value - domain_min_) * scale_;
+        p = p > 0.0f ? (p < last_ ? p : last_) : 0.0f;
+        auto i = static_cast<std::size_t>(p);
+        if (i >= entries_.size() - 1) i = entries_.size() - 2;
+        const float f = p - static_cast<float>(i);
+        const Entry& a = entries_[i];
+        const Entry& b = entries_[i + 1];
+        return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b), a.alpha + f * (b.alpha - a.alpha)};
+    }
+
+    /// The largest tabulated opacity at any value in [lo, hi]: zero means at()
+    /// gives zero opacity for every value there (empty-space skipping).
+    float max_alpha(float lo, float hi) const;
+
+private:
+    double step_;
+    float domain_min_ = 0.0f, scale_ = 1.0f, last_ = 1.0f;
+    std::vector<Entry> entries_;
+};
+
+}  // namespace hexray

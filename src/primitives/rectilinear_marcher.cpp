@@ -1,0 +1,365 @@
+#include "primitives/rectilinear_marcher.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "composite/isosurface.h"
+#include "composite/shading.h"
+#include "grid/empty_block_radii.h"
+#include "grid/node_gradients.h"
+
+namespace hexray {
+namespace {
+
+constexpr int kMaxDirectionalLights = 8;
+constexpr std::size_t kMaxIsosurfaces = 8;  // more: the integrator's general path
+// Samples are jumped over only this far (in steps) inside a block's far
+// face, so float rounding of the positions can never jump a sample that lies
+// in the next block; one that lands in between is looked at again.
+constexpr float kExitMargin = 1e-3f;
+
+// The trilinear interpolant of the cell whose lowest corner is p[0], its
+// neighbours sx, sy and sz entries away along x, y and z.
+template <typename T, typename V>
+[[gnu::always_inline]] inline T trilinear8(const V* p, std::size_t sx, std::size_t sy, std::size_t sz, T fx, T fy, T fz) {
+    const T c00 = p[0] + fx * (p[sx] - p[0]);
+    const T c10 = p[sy] + fx * (p[sy + sx] - p[sy]);
+    const T c01 = p[sz] + fx * (p[sz + sx] - p[sz]);
+    const T c11 = p[sy + sz] + fx * (p[sy + sz + sx] - p[sy + sz]);
+    const T c0 = c00 + fy * (c10 - c00);
+    const T c1 = c01 + fy * (c11 - c01);
+    return c0 + fz * (c1 - c0);
+}
+
+}  // namespace
+
+// The per-ray part of Phong (composite/shading.h): the viewer, the
+// directional lights' directions and half vectors, the ambient sum.
+struct RectilinearMarcher::RayLighting {
+    bool lit = false;
+    glm::vec3 to_viewer{0.0f}, ambient{0.0f};
+    float diffuse = 0.0f, specular = 0.0f, shininess = 1.0f, threshold = 0.0f;
+    int lights = 0;
+    glm::vec3 l[kMaxDirectionalLights], h[kMaxDirectionalLights], radiance[kMaxDirectionalLights];
+
+    // The lit colour of albedo `c` at world gradient g, as shade_phong.
+    glm::vec3 shade(const glm::vec3& c, const glm::vec3& g) const {
+        const float magnitude = glm::length(g);
+        if (!(magnitude > threshold) || magnitude == 0.0f) return c;
+        glm::vec3 n = g / magnitude;
+        if (glm::dot(n, to_viewer) < 0.0f) n = -n;
+        glm::vec3 d(0.0f), s(0.0f);
+        for (int i = 0; i < lights; ++i) {
+            const float n_dot_l = glm::dot(n, l[i]);
+            if (n_dot_l <= 0.0f) continue;
+            d += radiance[i] * n_dot_l;
+            const float n_dot_h = glm::dot(n, h[i]);
+            if (n_dot_h > 0.0f) s += radiance[i] * std::pow(n_dot_h, shininess);
+        }
+        return c * (ambient + diffuse * d) + specular * s;
+    }
+};
+
+// Front-to-back "over" into local sums, put behind the pixel at the end; the
+// pixel is opaque once the two together reach its threshold.
+struct RectilinearMarcher::Accumulator {
+    double behind;  // 1 − the pixel's alpha: what reaches this volume
+    double threshold_left;
+    glm::dvec3 color{0.0};
+    double alpha = 0.0;
+
+    void add(const glm::dvec3& premultiplied, double a) {
+        const double remaining = 1.0 - alpha;
+        color += remaining * premultiplied;
+        alpha += remaining * a;
+    }
+    bool opaque() const { return 1.0 - behind * (1.0 - alpha) >= threshold_left; }
+};
+
+struct RectilinearMarcher::Cell {
+    int i, j, k;
+    glm::vec3 f;
+};
+
+bool RectilinearMarcher::supports(const RectilinearGrid& grid) {
+    const GridDims d = grid.dims();
+    return grid.is_uniform() && grid.all_valid() && d.nx >= 2 && d.ny >= 2 && d.nz >= 2;
+}
+
+RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedField& field,
+                                       const Transform& placement, const VolumeStyle& style,
+                                       bool skip_empty_space)
+    : grid_(&grid), values_(field.values.data()), style_(&style), placement_(placement) {
+    if (skip_empty_space) blocks_.emplace(grid, field, kCellsPerBlock);
+    const GridDims d = grid.dims();
+    n_[0] = static_cast<int>(d.nx), n_[1] = static_cast<int>(d.ny), n_[2] = static_cast<int>(d.nz);
+    stride_y_ = d.nx;
+    stride_z_ = d.nx * d.ny;
+    origin_ = grid.bounds_min();
+    inverse_spacing_ = 1.0 / grid.uniform_spacing();
+    if (style.shading || !style.isosurfaces.empty()) gradients_ = node_gradients(grid, field);
+    for (int a = 0; a < 3; ++a) top_[a] = static_cast<float>(n_[a] - 1);
+    if (blocks_) index_blocks(*blocks_);
+    const glm::dmat3 a_inverse_transpose = glm::transpose(glm::dmat3(placement.inverse_matrix()));
+    gradient_to_world_d_ = a_inverse_transpose * glm::dmat3(glm::dvec3(inverse_spacing_.x, 0.0, 0.0),
+                                                            glm::dvec3(0.0, inverse_spacing_.y, 0.0),
+                                                            glm::dvec3(0.0, 0.0, inverse_spacing_.z));
+    gradient_to_world_ = glm::mat3(gradient_to_world_d_);
+}
+
+// Per axis and cell, the block's share of its index (summed over the axes,
+// the block's index), so a sample finds its block without dividing.
+void RectilinearMarcher::index_blocks(const ValueRangeBlocks& blocks) {
+    const auto along = blocks.blocks_along();
+    const std::size_t weight[3] = {1, along[0], along[0] * along[1]};
+    for (int a = 0; a < 3; ++a) {
+        const auto cells = static_cast<std::size_t>(n_[a] - 1);
+        block_part_[a].resize(cells);
+        for (std::size_t c = 0; c < cells; ++c)
+            block_part_[a][c] = static_cast<std::uint32_t>(c / kCellsPerBlock * weight[a]);
+    }
+}
+
+IndexRay RectilinearMarcher::index_ray(const Ray& ray, double t_first, double dt) const {
+    const glm::dvec3 u = (placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_;
+    const glm::dvec3 du = placement_.inverse_vector(ray.direction) * inverse_spacing_ * dt;
+    return {glm::vec3(u), glm::vec3(du)};
+}
+
+RectilinearMarcher::Cell RectilinearMarcher::locate(const glm::vec3& u) const {
+    const float x = std::clamp(u.x, 0.0f, top_[0]), y = std::clamp(u.y, 0.0f, top_[1]),
+                z = std::clamp(u.z, 0.0f, top_[2]);
+    Cell c;
+    c.i = std::min(static_cast<int>(x), n_[0] - 2);
+    c.j = std::min(static_cast<int>(y), n_[1] - 2);
+    c.k = std::min(static_cast<int>(z), n_[2] - 2);
+    c.f = glm::vec3(x - static_cast<float>(c.i), y - static_cast<float>(c.j), z - static_cast<float>(c.k));
+    return c;
+}
+
+double RectilinearMarcher::value(const glm::dvec3& u) const {
+    int cell[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a) {
+        const double x = std::clamp(u[a], 0.0, static_cast<double>(n_[a] - 1));
+        cell[a] = std::min(static_cast<int>(x), n_[a] - 2);
+        f[a] = x - cell[a];
+    }
+    const float* p = values_ + (static_cast<std::size_t>(cell[0]) + stride_y_ * static_cast<std::size_t>(cell[1]) +
+                                stride_z_ * static_cast<std::size_t>(cell[2]));
+    return trilinear8<double>(p, 1, stride_y_, stride_z_, f[0], f[1], f[2]);
+}
+
+glm::dvec3 RectilinearMarcher::world_gradient(const glm::dvec3& u) const {
+    if (gradients_.empty()) return glm::dvec3(0.0);
+    const Cell c = locate(glm::vec3(u));
+    const std::size_t node = static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
+                             stride_z_ * static_cast<std::size_t>(c.k);
+    glm::dvec3 g;
+    for (int a = 0; a < 3; ++a) {
+        const float* p = gradients_.data() + 3 * node + a;
+        g[a] = trilinear8<double>(p, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
+    }
+    return gradient_to_world_d_ * g;
+}
+
+RectilinearMarcher::StepTables RectilinearMarcher::build_tables(double step) const {
+    StepTables t{StepTransferTable(style_->transfer, step), {}};
+    if (!blocks_) return t;
+    t.invisible.assign(blocks_->block_count(), 0);
+    for (std::size_t b = 0; b < t.invisible.size(); ++b) {
+        const ValueRange& r = blocks_->range(b);
+        bool hidden = t.table.max_alpha(r.min, r.max) <= 0.0f;
+        for (const Isosurface& iso : style_->isosurfaces)
+            hidden = hidden && (r.max < iso.value || r.min >= iso.value);  // entirely on one side
+        t.invisible[b] = hidden;
+    }
+    t.invisible = empty_block_radii(t.invisible, blocks_->blocks_along());
+    return t;
+}
+
+// A frame asks for one step; the table for it is built once, by the first
+// ray that needs it, and kept for the volume's life.
+const RectilinearMarcher::StepTables& RectilinearMarcher::tables_for(double step) const {
+    const StepTables* latest = latest_.load(std::memory_order_acquire);
+    if (latest && latest->table.step() == step) return *latest;
+    const std::lock_guard<std::mutex> lock(tables_mutex_);
+    const auto known = std::find_if(tables_.begin(), tables_.end(), [&](const auto& t) { return t->table.step() == step; });
+    const StepTables* found = nullptr;
+    if (known != tables_.end()) {
+        found = known->get();
+    } else {
+        tables_.push_back(std::make_unique<const StepTables>(build_tables(step)));
+        found = tables_.back().get();
+    }
+    latest_.store(found, std::memory_order_release);
+    return *found;
+}
+
+// The first sample after j that may lie outside the cube of hidden blocks
+// within `radius` − 1 of the block holding `cell`.
+int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell,
+                                   int radius) const {
+    const glm::vec3 u = ray.at(j);
+    const int at[3] = {cell.i, cell.j, cell.k};
+    constexpr int per = static_cast<int>(kCellsPerBlock);
+    float steps = std::numeric_limits<float>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        const int block = at[a] / per;
+        if (ray.du[a] > 0.0f) {
+            const int face = std::min((block + radius) * per, n_[a] - 1);
+            steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
+        } else if (ray.du[a] < 0.0f) {
+            const int face = std::max((block - radius + 1) * per, 0);
+            steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
+        }
+    }
+    const float exit = std::ceil(steps - kExitMargin);
+    if (!(exit < 1e9f)) return j + 1;
+    return std::max(j + 1, j + static_cast<int>(exit));
+}
+
+std::optional<RectilinearMarcher::RayLighting> RectilinearMarcher::lighting(const Ray& ray,
+                                                                             std::span<const Light> lights) const {
+    RayLighting r;
+    r.to_viewer = glm::vec3(-glm::normalize(ray.direction));
+    r.lit = style_->shading;
+    if (!r.lit) return r;
+    const Material& m = style_->material;
+    r.diffuse = static_cast<float>(m.diffuse);
+    r.specular = static_cast<float>(m.specular);
+    r.shininess = static_cast<float>(m.shininess);
+    r.threshold = static_cast<float>(style_->gradient_threshold);
+    glm::dvec3 ambient(0.0);
+    for (const Light& light : lights) {
+        const glm::dvec3 radiance = light.intensity * light.color;
+        if (light.type == Light::Type::ambient) {
+            ambient += radiance;
+            continue;
+        }
+        if (light.type != Light::Type::directional || r.lights == kMaxDirectionalLights) return std::nullopt;
+        const glm::dvec3 l = direction_to_light(light, glm::dvec3(0.0));
+        const glm::dvec3 half = l - glm::normalize(ray.direction);
+        const double half_length = glm::length(half);
+        r.l[r.lights] = glm::vec3(l);
+        r.h[r.lights] = half_length > 0.0 ? glm::vec3(half / half_length) : glm::vec3(0.0f);
+        r.radiance[r.lights] = glm::vec3(radiance);
+        ++r.lights;
+    }
+    r.ambient = glm::vec3(m.ambient * ambient);
+    return r;
+}
+
+// The isosurfaces crossed between the previous sample and this one (t, v),
+// each refined on the field and lit by the interpolated gradient there, put
+// into the sums nearest first.
+void RectilinearMarcher::add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                                       const PreviousSample& previous, double t, double v, Accumulator& acc,
+                                       std::vector<double>* crossings) const {
+    std::array<std::pair<double, const Isosurface*>, kMaxIsosurfaces> found{};
+    std::size_t count = 0;
+    const auto index_at = [&](double s) {
+        return (placement_.inverse_point(ray.at(s)) - origin_) * inverse_spacing_;
+    };
+    const auto along_ray = [&](double s) { return value(index_at(s)); };
+    for (const Isosurface& iso : style_->isosurfaces) {
+        if (!crosses_level(previous.value, v, iso.value)) continue;
+        const double tc =
+            refine_crossing(along_ray, previous.t, previous.value, t, v, iso.value, stretch.crossing_tolerance);
+        std::size_t at = count++;  // insertion, nearest first
+        for (; at > 0 && found[at - 1].first > tc; --at) found[at] = found[at - 1];
+        found[at] = {tc, &iso};
+    }
+    const glm::dvec3 to_viewer = -glm::normalize(ray.direction);
+    for (std::size_t c = 0; c < count; ++c) {
+        const auto [tc, iso] = found[c];
+        const glm::dvec3 g = world_gradient(index_at(tc));
+        const double magnitude = glm::length(g);
+        const glm::dvec3 color = magnitude > 0.0 ? shade_phong(iso->color, ray.at(tc), g / magnitude, to_viewer,
+                                                              lights, style_->material)
+                                                 : iso->color;
+        acc.add(color * iso->opacity, iso->opacity);
+        if (crossings) crossings->push_back(tc);
+    }
+}
+
+std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledStretch& stretch,
+                                                  std::span<const Light> lights, PreviousSample& previous,
+                                                  Pixel& pixel, std::vector<double>* crossings) const {
+    const auto light = lighting(ray, lights);
+    if (!light || style_->isosurfaces.size() > kMaxIsosurfaces) return std::nullopt;
+    const StepTables& tables = tables_for(stretch.dt);
+    const double first = std::ceil((stretch.a - stretch.t0) / stretch.dt);
+    const double last = std::ceil((stretch.b - stretch.t0) / stretch.dt) - 1.0;
+    // No position inside: one sample at the middle, standing for all of it.
+    const bool middle = last < first;
+    const int n = middle ? 1 : static_cast<int>(last - first) + 1;
+    const double t_first = middle ? 0.5 * (stretch.a + stretch.b) : stretch.t0 + first * stretch.dt;
+    const IndexRay index = index_ray(ray, t_first, stretch.dt);
+    const bool skipping = blocks_ && !tables.invisible.empty();
+    const bool lit = light->lit && !gradients_.empty();
+    const bool surfaces = !style_->isosurfaces.empty();
+    const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
+    PreviousSample mine = previous;  // in registers, written back at the end
+    Accumulator acc{1.0 - pixel.alpha(), pixel.threshold()};
+    std::uint64_t interpolated = 0, skipped = 0;
+    bool opaque = false;
+    for (int j = 0; j < n && !opaque;) {
+        const Cell c = locate(index.at(j));
+        const double t = t_first + j * stretch.dt;
+        if (skipping) {
+            const std::size_t b = block_part_[0][static_cast<std::size_t>(c.i)] +
+                                  block_part_[1][static_cast<std::size_t>(c.j)] +
+                                  block_part_[2][static_cast<std::size_t>(c.k)];
+            if (tables.invisible[b]) {
+                // Every value in the block lies on the same side of each
+                // level as its minimum: it stands for the skipped samples.
+                const double representative = blocks_->range(b).min;
+                if (surfaces && mine.valid)
+                    add_crossings(ray, stretch, lights, mine, t, representative, acc, crossings);
+                const int next = std::min(block_exit(index, inverse_du, j, c, tables.invisible[b]), n);
+                mine = {true, t_first + (next - 1) * stretch.dt, representative};
+                skipped += static_cast<std::uint64_t>(next - j);
+                j = next;
+                opaque = acc.opaque();
+                continue;
+            }
+        }
+        const std::size_t node = static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
+                                 stride_z_ * static_cast<std::size_t>(c.k);
+        const float v = trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        ++interpolated;
+        if (surfaces && mine.valid) add_crossings(ray, stretch, lights, mine, t, v, acc, crossings);
+        mine = {true, t, v};
+        const StepTransferTable::Entry e = tables.table.at(v);
+        float alpha = e.alpha;
+        if (middle || j == 0 || j == n - 1) {  // cut at the stretch's ends: its own length
+            const double from = (middle || j == 0) ? stretch.a : t - 0.5 * stretch.dt;
+            const double to = (middle || j == n - 1) ? stretch.b : t + 0.5 * stretch.dt;
+            alpha = e.alpha >= 1.0f ? 1.0f
+                                    : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (to - from) / stretch.dt));
+        }
+        ++j;
+        if (!(alpha > 0.0f)) continue;
+        glm::vec3 color(e.r, e.g, e.b);
+        if (lit) {
+            glm::vec3 g;
+            const float* p = gradients_.data() + 3 * node;
+            for (int a = 0; a < 3; ++a)
+                g[a] = trilinear8<float>(p + a, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
+            color = light->shade(color, gradient_to_world_ * g);
+        }
+        acc.add(glm::dvec3(color * alpha), alpha);
+        opaque = acc.opaque();
+    }
+    previous = mine;
+    if (counts_) {
+        counts_->interpolated += interpolated;
+        counts_->skipped += skipped;
+    }
+    pixel.composite_premultiplied(acc.color, acc.alpha);
+    return opaque || pixel.is_opaque();
+}
+
+}  // namespace hexray

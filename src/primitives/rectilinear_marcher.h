@@ -1,0 +1,121 @@
+#pragma once
+// The sampled integration (composite/ray_integrator.h) of a uniform
+// rectilinear volume alone on a ray, in few instructions a sample — the
+// rectilinear fast path of issue 13, after VTK's fixed-point ray caster:
+//  - the ray is stepped in the grid's index space, in float (IndexRay);
+//  - the step-corrected opacity and the colour are one table lookup
+//    (composite/step_transfer_table.h), tabulated once per step length;
+//  - gradients are interpolated from per-node central differences
+//    (grid/node_gradients.h), not six extra interpolations per sample;
+//  - blocks of cells whose value range maps to zero tabulated opacity and
+//    holds no isosurface level (grid/value_range_blocks.h, classified once
+//    per step length against the table) are jumped over, together with
+//    every hidden block around them (grid/empty_block_radii.h).
+// The rule is the integrator's: the same positions and cut lengths, lighting
+// (Phong, directional and ambient lights), isosurface crossings between
+// consecutive samples refined on the field, surfaces in front of the sample's
+// medium. Nothing here allocates per ray.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "composite/step_transfer_table.h"
+#include "composite/volume_source.h"
+#include "core/transform.h"
+#include "grid/value_range_blocks.h"
+
+namespace hexray {
+
+/// A ray in a uniform grid's index space (node (i, j, k) at (i, j, k)):
+/// sample j of a stretch at u0 + j·du, a product rather than a running sum,
+/// so the position's error stays at float rounding however many steps.
+struct IndexRay {
+    glm::vec3 u0{0.0f}, du{0.0f};
+    glm::vec3 at(int j) const { return u0 + static_cast<float>(j) * du; }
+};
+
+/// For tests and diagnostics: samples interpolated and samples jumped over.
+struct MarchCounts {
+    std::atomic<std::uint64_t> interpolated{0}, skipped{0};
+};
+
+class RectilinearMarcher {
+public:
+    /// True when the marcher can stand in for the general sampler: a uniform
+    /// grid of at least two planes per axis, every node valid.
+    static bool supports(const RectilinearGrid& grid);
+
+    /// Blocks of this many cells a side are skipped whole: finer than the
+    /// general sampler's, since a jump costs little more than a sample here.
+    static constexpr std::size_t kCellsPerBlock = 4;
+
+    /// The grid, field and style must outlive the marcher. Builds the node
+    /// gradients where `style` lights samples or draws isosurfaces, and the
+    /// blocks' value ranges where `skip_empty_space`.
+    RectilinearMarcher(const RectilinearGrid& grid, const NamedField& field, const Transform& placement,
+                       const VolumeStyle& style, bool skip_empty_space);
+
+    /// VolumeSource::composite_sampled's contract; nullopt for a point light.
+    std::optional<bool> composite(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                                  PreviousSample& previous, Pixel& pixel, std::vector<double>* crossings) const;
+
+    /// The ray's sample positions t_first + j·dt in index space.
+    IndexRay index_ray(const Ray& ray, double t_first, double dt) const;
+    /// The exact trilinear value at index-space point u (clamped onto the grid).
+    double value(const glm::dvec3& u) const;
+    /// The interpolated node gradient at index-space point u, in world units.
+    glm::dvec3 world_gradient(const glm::dvec3& u) const;
+
+    /// Whether block b is jumped over for samples `step` apart.
+    bool block_skipped(std::size_t b, double step) const { return tables_for(step).invisible[b] != 0; }
+    /// Null without skipping.
+    const ValueRangeBlocks* blocks() const { return blocks_ ? &*blocks_ : nullptr; }
+    const StepTransferTable& table(double step) const { return tables_for(step).table; }
+    void count_into(MarchCounts* counts) { counts_ = counts; }
+
+private:
+    struct StepTables {
+        StepTransferTable table;
+        // Per block of `blocks_`: 0 where it shows, else its empty_block_radii
+        // radius (grid/empty_block_radii.h): how far a ray may jump from it.
+        std::vector<std::uint8_t> invisible;
+    };
+    struct RayLighting;
+    struct Accumulator;
+    struct Cell;
+
+    const StepTables& tables_for(double step) const;
+    StepTables build_tables(double step) const;
+    [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
+    void index_blocks(const ValueRangeBlocks& blocks);
+    int block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell, int radius) const;
+    std::optional<RayLighting> lighting(const Ray& ray, std::span<const Light> lights) const;
+    void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                       const PreviousSample& previous, double t, double v, Accumulator& acc,
+                       std::vector<double>* crossings) const;
+
+    const RectilinearGrid* grid_;
+    const float* values_;
+    const VolumeStyle* style_;
+    std::optional<ValueRangeBlocks> blocks_;
+    int n_[3];
+    float top_[3];                                // n − 1: the last node's index
+    std::vector<std::uint32_t> block_part_[3];    // per cell: its block's index, this axis's part
+    std::size_t stride_y_, stride_z_;
+    std::vector<float> gradients_;  // node_gradients, when needed
+    glm::dvec3 origin_, inverse_spacing_;
+    Transform placement_;
+    glm::mat3 gradient_to_world_;  // index units -> world, A^-T · diag(1 / spacing)
+    glm::dmat3 gradient_to_world_d_;
+    MarchCounts* counts_ = nullptr;
+
+    mutable std::mutex tables_mutex_;
+    mutable std::vector<std::unique_ptr<const StepTables>> tables_;  // every step asked for
+    mutable std::atomic<const StepTables*> latest_{nullptr};
+};
+
+}  // namespace hexray

@@ -1,0 +1,236 @@
+// RectilinearMarcher, the rectilinear fast path: it must stand in for the
+// general sampler — same positions, same pixels within float rounding (and
+// the gradient's own difference when lit), the same isosurface crossings —
+// and its empty-space skipping must never jump a visible sample.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "composite/ray_integrator.h"
+#include "core/transform.h"
+#include "primitives/rectilinear_volume.h"
+#include "scanline/frame.h"
+
+namespace hexray {
+namespace {
+
+std::shared_ptr<RectilinearGrid> blobs(std::size_t n) {
+    const double h = 2.0 / static_cast<double>(n - 1);
+    auto grid = std::make_shared<RectilinearGrid>(RectilinearGrid::uniform({n, n, n}, glm::dvec3(-1.0), glm::dvec3(h)));
+    std::vector<float> values(grid->node_count());
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t i = 0; i < n; ++i) {
+                const glm::dvec3 p = grid->node_position(i, j, k);
+                const glm::dvec3 a = p - glm::dvec3(0.3, -0.2, 0.1), b = p + glm::dvec3(0.4, 0.3, 0.2);
+                values[grid->node_index(i, j, k)] =
+                    static_cast<float>(std::exp(-3.0 * glm::dot(a, a)) + 0.7 * std::exp(-6.0 * glm::dot(b, b)));
+            }
+    grid->add_field("value", std::move(values));
+    return grid;
+}
+
+VolumeStyle style(bool shading, bool isosurface) {
+    VolumeStyle s;
+    s.transfer = TransferFunction({{0.0, {0.2, 0.4, 1.0}}, {0.6, {1.0, 0.9, 0.2}}, {1.0, {1.0, 0.2, 0.1}}},
+                                  {{0.35, 0.0}, {0.6, 0.5}, {1.0, 0.9}}, 0.5);
+    s.shading = shading;
+    if (isosurface) s.isosurfaces = {Isosurface{0.5, {0.9, 0.9, 0.9}, 0.4}};
+    return s;
+}
+
+Scene scene(std::shared_ptr<RectilinearGrid> grid, const VolumeStyle& look, bool fast, bool skip,
+            const Transform& placement = Transform()) {
+    Scene s;
+    s.image.width = s.image.height = 32;
+    s.render.adaptive_tolerance = 0.0;
+    s.render.integration = Integration::sampled;
+    s.camera.eye = {2.2, 1.4, 3.1};
+    s.camera.fov_degrees = 40.0;
+    s.lights = {Light{Light::Type::directional, {-0.4, -1.0, -0.6}, {}, 0.9, glm::dvec3(1.0)},
+                Light{Light::Type::ambient, {}, {}, 0.3, glm::dvec3(1.0)}};
+    RectilinearVolumeSettings set;
+    set.field = "value";
+    set.fast_march = fast;
+    set.skip_empty_space = skip;
+    s.objects.push_back(std::make_unique<RectilinearVolume>(std::move(grid), set, placement, look));
+    return s;
+}
+
+double max_difference(const Image& a, const Image& b, double* coverage = nullptr) {
+    double worst = 0.0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            if (coverage) *coverage += b.at(x, y).w;
+            for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(a.at(x, y)[c] - b.at(x, y)[c])));
+        }
+    return worst;
+}
+
+Image render(Scene s) { return render_frame(s); }
+
+TEST(RectilinearMarcher, IndexStepsLandOnTheDirectlyEvaluatedPositions) {
+    const Transform placement(glm::dmat4(glm::dvec4(0.0, 1.3, 0.0, 0.0), glm::dvec4(-1.3, 0.0, 0.2, 0.0),
+                                         glm::dvec4(0.0, 0.0, 0.9, 0.0), glm::dvec4(40.0, -7.0, 3.0, 1.0)));
+    // A 256-node grid's index range, on a grid of any size: only the map matters.
+    RectilinearGrid big = RectilinearGrid::uniform({256, 2, 2}, glm::dvec3(-1.0), glm::dvec3(2.0 / 255.0));
+    big.add_field("value");
+    const RectilinearMarcher marcher(big, big.field("value"), placement, style(false, false), false);
+    Ray ray;
+    ray.origin = placement.point(glm::dvec3(-1.2, -0.9, -1.1));
+    ray.direction = glm::normalize(placement.vector(glm::dvec3(1.0, 0.8, 0.95)));
+    const double dt = 0.5 * 1.3 * 2.0 / 255.0 * 0.37, t_first = 0.123;
+    const IndexRay index = marcher.index_ray(ray, t_first, dt);
+    double worst = 0.0;
+    for (int j = 0; j < 4000; ++j) {
+        const glm::dvec3 direct =
+            (placement.inverse_point(ray.at(t_first + j * dt)) - big.bounds_min()) * (255.0 / 2.0);
+        const glm::dvec3 stepped(index.at(j));
+        // Float rounding of u0 + j·du: a few ulps of the index's size.
+        const double bound = 8.0 * 0x1p-24 * (glm::length(direct) + j * glm::length(glm::dvec3(index.du)));
+        EXPECT_LE(glm::length(stepped - direct), bound) << j;
+        worst = std::max(worst, glm::length(stepped - direct));
+    }
+    EXPECT_LT(worst, 1e-3);  // voxels, over 4000 steps (about 1500 voxels)
+}
+
+TEST(RectilinearMarcher, UnlitFramesMatchTheGeneralSampler) {
+    auto grid = blobs(33);
+    const Transform placement = Transform(glm::dmat4(glm::dvec4(1.2, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, -1.0, 0.0),
+                                                     glm::dvec4(0.0, 1.1, 0.0, 0.0), glm::dvec4(0.1, 0.0, 0.2, 1.0)));
+    for (const bool iso : {false, true}) {
+        const Image slow = render(scene(grid, style(false, iso), false, false, placement));
+        const Image fast = render(scene(grid, style(false, iso), true, true, placement));
+        double coverage = 0.0;
+        // Float samples and the tabulated opacity against double and pow; the
+        // isosurface's shading differs by the gradient's estimate.
+        EXPECT_LT(max_difference(slow, fast, &coverage), iso ? 2e-2 : 2e-4) << "isosurface " << iso;
+        EXPECT_GT(coverage, 20.0);
+    }
+}
+
+TEST(RectilinearMarcher, LitFramesMatchTheGeneralSamplerWithinTheGradientsDifference) {
+    auto grid = blobs(33);
+    const Image slow = render(scene(grid, style(true, false), false, false));
+    const Image fast = render(scene(grid, style(true, false), true, true));
+    // Node central differences, interpolated, against central differences of
+    // the interpolated field: both O(h²) estimates of the same gradient.
+    EXPECT_LT(max_difference(slow, fast), 2e-2);
+}
+
+TEST(RectilinearMarcher, SkippingChangesNothingAndJumpsSamples) {
+    auto grid = blobs(41);
+    MarchCounts counts[2];
+    Image images[2];
+    for (const bool skip : {false, true}) {
+        Scene s = scene(grid, style(true, true), true, skip);
+        auto& volume = static_cast<RectilinearVolume&>(*s.objects.front());
+        ASSERT_NE(volume.marcher(), nullptr);
+        volume.marcher()->count_into(&counts[skip]);
+        images[skip] = render_frame(s);
+    }
+    EXPECT_LT(max_difference(images[0], images[1]), 1e-6);
+    EXPECT_EQ(counts[0].skipped, 0u);
+    EXPECT_GT(counts[1].skipped, counts[1].interpolated / 4);
+    EXPECT_LT(counts[1].interpolated, counts[0].interpolated);
+}
+
+TEST(RectilinearMarcher, SkippedBlocksHoldNoValueWithOpacityOrALevel) {
+    auto grid = blobs(41);
+    const VolumeStyle look = style(false, true);
+    const RectilinearMarcher marcher(*grid, grid->field("value"), Transform(), look, true);
+    ASSERT_NE(marcher.blocks(), nullptr);
+    const ValueRangeBlocks& blocks = *marcher.blocks();
+    const double step = 0.02;
+    const auto along = blocks.blocks_along();
+    const std::size_t per = blocks.cells_per_block();
+    const std::size_t cells = grid->dims().nx - 1;
+    int skipped = 0, kept = 0;
+    for (std::size_t b = 0; b < blocks.block_count(); ++b) {
+        if (!marcher.block_skipped(b, step)) {
+            ++kept;
+            continue;
+        }
+        ++skipped;
+        // The block's nodes, found here from the grid, not from its ranges.
+        const std::size_t a[3] = {b % along[0], (b / along[0]) % along[1], b / (along[0] * along[1])};
+        float lo = INFINITY, hi = -INFINITY;
+        for (std::size_t k = a[2] * per; k <= std::min((a[2] + 1) * per, cells); ++k)
+            for (std::size_t j = a[1] * per; j <= std::min((a[1] + 1) * per, cells); ++j)
+                for (std::size_t i = a[0] * per; i <= std::min((a[0] + 1) * per, cells); ++i) {
+                    const float v = grid->field("value").values[grid->node_index(i, j, k)];
+                    lo = std::min(lo, v), hi = std::max(hi, v);
+                }
+        // Trilinear values in its cells lie in [lo, hi]: none visible, none
+        // across the isosurface's level.
+        for (int s = 0; s <= 256; ++s)
+            ASSERT_EQ(marcher.table(step).at(lo + (hi - lo) * static_cast<float>(s) / 256.0f).alpha, 0.0f) << b;
+        EXPECT_FALSE(lo < 0.5f && hi >= 0.5f) << b;
+    }
+    EXPECT_GT(skipped, 0);
+    EXPECT_GT(kept, 0);
+}
+
+TEST(RectilinearMarcher, CrossingsAreTheGeneralSamplersCrossings) {
+    auto grid = blobs(33);
+    VolumeStyle look = style(false, true);
+    look.transfer = TransferFunction({{0.0, glm::dvec3(1.0)}}, {{0.0, 0.0}});
+    RectilinearVolumeSettings set;
+    set.field = "value";
+    const RectilinearVolume fast(grid, set, Transform(), look);
+    set.fast_march = false;
+    const RectilinearVolume slow(grid, set, Transform(), look);
+    int found = 0;
+    for (int a = 0; a < 30; ++a) {
+        Ray ray;
+        const double angle = 0.21 * a;
+        ray.direction = glm::normalize(glm::dvec3(std::cos(angle), std::sin(angle), 0.4 * std::sin(2.0 * angle)));
+        ray.origin = glm::dvec3(0.05 * (a % 5), -0.04 * (a % 3), 0.02) - 3.0 * ray.direction;
+        std::vector<double> crossings[2];
+        for (const RectilinearVolume* v : {&slow, &fast}) {
+            IntersectionList list;
+            v->intersect(ray, std::vector<ElementId>{0}, 0, list);
+            list.sort();
+            ASSERT_EQ(list.size(), 2u);
+            const IntegratorSetup setup({v}, Integration::sampled, {}, SamplePositions{0.0, 0.017});
+            RayIntegrator integrator(setup);
+            integrator.keep_crossings(true);
+            integrator.begin_ray(ray);
+            integrator.enter({list.entries()[0].t, 0, 0, 0.0});
+            Pixel pixel(2.0);  // never opaque
+            integrator.integrate(list.entries()[0].t, list.entries()[1].t, pixel);
+            crossings[v == &fast] = integrator.crossings();
+        }
+        ASSERT_EQ(crossings[0].size(), crossings[1].size()) << a;
+        for (std::size_t c = 0; c < crossings[0].size(); ++c) EXPECT_NEAR(crossings[0][c], crossings[1][c], 1e-7);
+        found += static_cast<int>(crossings[0].size());
+    }
+    EXPECT_GT(found, 20);
+}
+
+TEST(RectilinearMarcher, APointLightLeavesTheStretchToTheIntegrator) {
+    auto grid = blobs(9);
+    const RectilinearMarcher marcher(*grid, grid->field("value"), Transform(), style(true, false), false);
+    const Light point{Light::Type::point, {}, glm::dvec3(3.0), 1.0, glm::dvec3(1.0)};
+    PreviousSample previous;
+    Pixel pixel;
+    Ray ray;
+    ray.origin = {0.0, 0.0, -3.0};
+    EXPECT_FALSE(marcher.composite(ray, {2.0, 4.0, 0.0, 0.1, 1e-7}, std::span(&point, 1), previous, pixel, nullptr));
+    EXPECT_TRUE(marcher.composite(ray, {2.0, 4.0, 0.0, 0.1, 1e-7}, {}, previous, pixel, nullptr));
+}
+
+TEST(RectilinearMarcher, OnlyUniformFullyValidGridsAreMarched) {
+    EXPECT_TRUE(RectilinearMarcher::supports(*blobs(5)));
+    RectilinearGrid stretched({0.0, 1.0, 3.0}, {0.0, 1.0}, {0.0, 1.0});
+    EXPECT_FALSE(RectilinearMarcher::supports(stretched));
+    RectilinearGrid holed = RectilinearGrid::uniform({3, 3, 3}, glm::dvec3(0.0), glm::dvec3(1.0));
+    holed.set_valid(4, false);
+    EXPECT_FALSE(RectilinearMarcher::supports(holed));
+    EXPECT_FALSE(RectilinearMarcher::supports(RectilinearGrid::uniform({3, 3, 1}, glm::dvec3(0.0), glm::dvec3(1.0))));
+}
+
+}  // namespace
+}  // namespace hexray
