@@ -297,6 +297,10 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
     const int n = middle ? 1 : static_cast<int>(last - first) + 1;
     const double t_first = middle ? 0.5 * (stretch.a + stretch.b) : stretch.t0 + first * stretch.dt;
     const IndexRay index = index_ray(ray, t_first, stretch.dt);
+    const glm::dvec3 u_first = (placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_;
+    const struct {
+        glm::dvec3 u0, du;
+    } index_d{u_first, placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt};
     const bool skipping = blocks_ && !tables.invisible.empty();
     const bool lit = light->lit && !gradients_.empty();
     const bool surfaces = !style_->isosurfaces.empty();
@@ -328,11 +332,15 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
         }
         const std::size_t node = static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
                                  stride_z_ * static_cast<std::size_t>(c.k);
-        const float v = trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        // With isosurfaces, the value in double from the double position, as
+        // the general sampler has it: a level that lies on a sample is then
+        // crossed exactly there.
+        const double v = surfaces ? value(index_d.u0 + static_cast<double>(j) * index_d.du)
+                                  : trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
         ++interpolated;
         if (surfaces && mine.valid) add_crossings(ray, stretch, lights, mine, t, v, acc, crossings);
         mine = {true, t, v};
-        const StepTransferTable::Entry e = tables.table.at(v);
+        const StepTransferTable::Entry e = tables.table.at(static_cast<float>(v));
         float alpha = e.alpha;
         if (middle || j == 0 || j == n - 1) {  // cut at the stretch's ends: its own length
             const double from = (middle || j == 0) ? stretch.a : t - 0.5 * stretch.dt;

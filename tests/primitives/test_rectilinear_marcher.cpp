@@ -77,7 +77,8 @@ TEST(RectilinearMarcher, IndexStepsLandOnTheDirectlyEvaluatedPositions) {
     // A 256-node grid's index range, on a grid of any size: only the map matters.
     RectilinearGrid big = RectilinearGrid::uniform({256, 2, 2}, glm::dvec3(-1.0), glm::dvec3(2.0 / 255.0));
     big.add_field("value");
-    const RectilinearMarcher marcher(big, big.field("value"), placement, style(false, false), false);
+    const VolumeStyle look = style(false, false);  // outlives the marcher, which points to it
+    const RectilinearMarcher marcher(big, big.field("value"), placement, look, false);
     Ray ray;
     ray.origin = placement.point(glm::dvec3(-1.2, -0.9, -1.1));
     ray.direction = glm::normalize(placement.vector(glm::dvec3(1.0, 0.8, 0.95)));
@@ -212,7 +213,8 @@ TEST(RectilinearMarcher, CrossingsAreTheGeneralSamplersCrossings) {
 
 TEST(RectilinearMarcher, APointLightLeavesTheStretchToTheIntegrator) {
     auto grid = blobs(9);
-    const RectilinearMarcher marcher(*grid, grid->field("value"), Transform(), style(true, false), false);
+    const VolumeStyle look = style(true, false);  // outlives the marcher, which points to it
+    const RectilinearMarcher marcher(*grid, grid->field("value"), Transform(), look, false);
     const Light point{Light::Type::point, {}, glm::dvec3(3.0), 1.0, glm::dvec3(1.0)};
     PreviousSample previous;
     Pixel pixel;
