@@ -43,6 +43,16 @@ struct RectilinearMarcher::RayLighting {
     int lights = 0;
     glm::vec3 l[kMaxDirectionalLights], h[kMaxDirectionalLights], radiance[kMaxDirectionalLights];
 
+    int integer_shininess = 0;  // > 0: shininess is this whole number, raised by squaring
+
+    float power(float x) const {
+        if (integer_shininess == 0) return std::pow(x, shininess);
+        float result = 1.0f;
+        for (int e = integer_shininess; e > 0; e >>= 1, x *= x)
+            if (e & 1) result *= x;
+        return result;
+    }
+
     // The lit colour of albedo `c` at world gradient g, as shade_phong.
     glm::vec3 shade(const glm::vec3& c, const glm::vec3& g) const {
         const float magnitude = glm::length(g);
@@ -55,7 +65,7 @@ struct RectilinearMarcher::RayLighting {
             if (n_dot_l <= 0.0f) continue;
             d += radiance[i] * n_dot_l;
             const float n_dot_h = glm::dot(n, h[i]);
-            if (n_dot_h > 0.0f) s += radiance[i] * std::pow(n_dot_h, shininess);
+            if (n_dot_h > 0.0f) s += radiance[i] * power(n_dot_h);
         }
         return c * (ambient + diffuse * d) + specular * s;
     }
@@ -100,6 +110,10 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
     inverse_spacing_ = 1.0 / grid.uniform_spacing();
     if (style.shading || !style.isosurfaces.empty()) gradients_ = node_gradients(grid, field);
     for (int a = 0; a < 3; ++a) top_[a] = static_cast<float>(n_[a] - 1);
+    float largest = 0.0f;
+    for (const float v : field.values) largest = std::max(largest, std::abs(v));
+    // Float trilinear interpolation errs by a few ulps of the largest value.
+    level_tolerance_ = 1e-5 * (static_cast<double>(largest) + 1e-30);
     if (blocks_) index_blocks(*blocks_);
     const glm::dmat3 a_inverse_transpose = glm::transpose(glm::dmat3(placement.inverse_matrix()));
     gradient_to_world_d_ = a_inverse_transpose * glm::dmat3(glm::dvec3(inverse_spacing_.x, 0.0, 0.0),
@@ -119,6 +133,18 @@ void RectilinearMarcher::index_blocks(const ValueRangeBlocks& blocks) {
         for (std::size_t c = 0; c < cells; ++c)
             block_part_[a][c] = static_cast<std::uint32_t>(c / kCellsPerBlock * weight[a]);
     }
+}
+
+bool RectilinearMarcher::near_level(double v) const {
+    for (const Isosurface& iso : style_->isosurfaces)
+        if (std::abs(v - iso.value) <= level_tolerance_) return true;
+    return false;
+}
+
+bool RectilinearMarcher::crosses_any(double a, double b) const {
+    for (const Isosurface& iso : style_->isosurfaces)
+        if (crosses_level(a, b, iso.value)) return true;
+    return false;
 }
 
 IndexRay RectilinearMarcher::index_ray(const Ray& ray, double t_first, double dt) const {
@@ -230,6 +256,8 @@ std::optional<RectilinearMarcher::RayLighting> RectilinearMarcher::lighting(cons
     r.diffuse = static_cast<float>(m.diffuse);
     r.specular = static_cast<float>(m.specular);
     r.shininess = static_cast<float>(m.shininess);
+    if (m.shininess >= 1.0 && m.shininess <= 1024.0 && m.shininess == std::floor(m.shininess))
+        r.integer_shininess = static_cast<int>(m.shininess);
     r.threshold = static_cast<float>(style_->gradient_threshold);
     glm::dvec3 ambient(0.0);
     for (const Light& light : lights) {
@@ -320,7 +348,7 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
                 // Every value in the block lies on the same side of each
                 // level as its minimum: it stands for the skipped samples.
                 const double representative = blocks_->range(b).min;
-                if (surfaces && mine.valid)
+                if (surfaces && mine.valid && crosses_any(mine.value, representative))
                     add_crossings(ray, stretch, lights, mine, t, representative, acc, crossings);
                 const int next = std::min(block_exit(index, inverse_du, j, c, tables.invisible[b]), n);
                 mine = {true, t_first + (next - 1) * stretch.dt, representative};
@@ -332,13 +360,14 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
         }
         const std::size_t node = static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
                                  stride_z_ * static_cast<std::size_t>(c.k);
-        // With isosurfaces, the value in double from the double position, as
-        // the general sampler has it: a level that lies on a sample is then
-        // crossed exactly there.
-        const double v = surfaces ? value(index_d.u0 + static_cast<double>(j) * index_d.du)
-                                  : trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        // Near a level, the value in double from the double position, as the
+        // general sampler has it: a level that lies on a sample is crossed
+        // exactly there, and float rounding never moves a value across one.
+        double v = trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        if (surfaces && near_level(v)) v = value(index_d.u0 + static_cast<double>(j) * index_d.du);
         ++interpolated;
-        if (surfaces && mine.valid) add_crossings(ray, stretch, lights, mine, t, v, acc, crossings);
+        if (surfaces && mine.valid && crosses_any(mine.value, v))
+            add_crossings(ray, stretch, lights, mine, t, v, acc, crossings);
         mine = {true, t, v};
         const StepTransferTable::Entry e = tables.table.at(static_cast<float>(v));
         float alpha = e.alpha;

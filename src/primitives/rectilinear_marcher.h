@@ -92,6 +92,8 @@ private:
     StepTables build_tables(double step) const;
     [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
     void index_blocks(const ValueRangeBlocks& blocks);
+    bool near_level(double v) const;
+    bool crosses_any(double a, double b) const;
     int block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell, int radius) const;
     std::optional<RayLighting> lighting(const Ray& ray, std::span<const Light> lights) const;
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
@@ -103,7 +105,8 @@ private:
     const VolumeStyle* style_;
     std::optional<ValueRangeBlocks> blocks_;
     int n_[3];
-    float top_[3];                                // n − 1: the last node's index
+    float top_[3];
+    double level_tolerance_ = 0.0;  // float values this near a level are taken again in double                                // n − 1: the last node's index
     std::vector<std::uint32_t> block_part_[3];    // per cell: its block's index, this axis's part
     std::size_t stride_y_, stride_z_;
     std::vector<float> gradients_;  // node_gradients, when needed
