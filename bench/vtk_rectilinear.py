@@ -202,6 +202,35 @@ class VtkRow:
         writer.Write()
 
 
+def box_samples(row, size):
+    """Sample positions inside the volume's box over all pixel-centre rays:
+    the work both casters face before skipping and early termination."""
+    eye, centre, fov = view(row["lo"], row["hi"])
+    import math
+    w = [c - e for c, e in zip(centre, eye)]
+    norm = lambda v: [x / math.sqrt(sum(y * y for y in v)) for x in v]
+    cross = lambda a, b: [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    w = norm(w)
+    u = norm(cross(w, [0.0, 1.0, 0.0]))
+    v = cross(u, w)
+    half = math.tan(math.radians(fov) / 2.0)
+    total = 0.0
+    for py in range(size):
+        sy = (1.0 - 2.0 * (py + 0.5) / size) * half
+        for px in range(size):
+            sx = (2.0 * (px + 0.5) / size - 1.0) * half
+            d = norm([w[i] + sx * u[i] + sy * v[i] for i in range(3)])
+            t0, t1 = 0.0, float("inf")
+            for a in range(3):
+                if d[a] == 0.0:
+                    continue
+                n, f = (row["lo"][a] - eye[a]) / d[a], (row["hi"][a] - eye[a]) / d[a]
+                t0, t1 = max(t0, min(n, f)), min(t1, max(n, f))
+            if t1 > t0:
+                total += (t1 - t0) / row["step"]
+    return total
+
+
 def hexray_ms(hexray, scene, threads, out, folder):
     run = subprocess.run([hexray, "render", scene, "-q", "--stats", "--threads", str(threads), "-o", out],
                          check=True, capture_output=True, text=True, cwd=folder)
@@ -243,8 +272,11 @@ def main():
               "rounds": args.rounds}
     for n in names:
         hm, vm = statistics.median(h[n]), statistics.median(v[n])
+        samples = box_samples(ROWS[n], args.size)
+        per = lambda ms: round(ms * 1e6 * args.threads / samples, 1)  # ns per box sample per core
         result[n] = {"hexray_ms": h[n], "vtk_ms": [round(x, 1) for x in v[n]], "hexray_median": hm,
-                     "vtk_median": round(vm, 1), "ratio": round(hm / vm, 3)}
+                     "vtk_median": round(vm, 1), "ratio": round(hm / vm, 3), "box_samples_M": round(samples / 1e6, 2),
+                     "hexray_ns_per_sample_core": per(hm), "vtk_ns_per_sample_core": per(vm)}
     print(json.dumps(result))
     return 0
 

@@ -74,17 +74,20 @@ struct RectilinearMarcher::RayLighting {
 // Front-to-back "over" into local sums, put behind the pixel at the end; the
 // pixel is opaque once the two together reach its threshold.
 struct RectilinearMarcher::Accumulator {
-    double behind;  // 1 − the pixel's alpha: what reaches this volume
-    double threshold_left;
-    glm::dvec3 color{0.0};
-    double alpha = 0.0;
+    // The pixel is opaque, 1 − (1 − its alpha)(1 − alpha) at its threshold,
+    // once alpha reaches this.
+    float stop;
+    glm::vec3 color{0.0f};
+    float alpha = 0.0f;
 
-    void add(const glm::dvec3& premultiplied, double a) {
-        const double remaining = 1.0 - alpha;
+    Accumulator(double pixel_alpha, double threshold)
+        : stop(pixel_alpha < 1.0 ? static_cast<float>(1.0 - (1.0 - threshold) / (1.0 - pixel_alpha)) : 0.0f) {}
+    void add(const glm::vec3& premultiplied, float a) {
+        const float remaining = 1.0f - alpha;
         color += remaining * premultiplied;
         alpha += remaining * a;
     }
-    bool opaque() const { return 1.0 - behind * (1.0 - alpha) >= threshold_left; }
+    bool opaque() const { return alpha >= stop; }
 };
 
 struct RectilinearMarcher::Cell {
@@ -307,7 +310,7 @@ void RectilinearMarcher::add_crossings(const Ray& ray, const SampledStretch& str
         const glm::dvec3 color = magnitude > 0.0 ? shade_phong(iso->color, ray.at(tc), g / magnitude, to_viewer,
                                                               lights, style_->material)
                                                  : iso->color;
-        acc.add(color * iso->opacity, iso->opacity);
+        acc.add(glm::vec3(color * iso->opacity), static_cast<float>(iso->opacity));
         if (crossings) crossings->push_back(tc);
     }
 }
@@ -324,17 +327,17 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
     const bool middle = last < first;
     const int n = middle ? 1 : static_cast<int>(last - first) + 1;
     const double t_first = middle ? 0.5 * (stretch.a + stretch.b) : stretch.t0 + first * stretch.dt;
-    const IndexRay index = index_ray(ray, t_first, stretch.dt);
-    const glm::dvec3 u_first = (placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_;
     const struct {
         glm::dvec3 u0, du;
-    } index_d{u_first, placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt};
+    } index_d{(placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_,
+              placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt};
+    const IndexRay index{glm::vec3(index_d.u0), glm::vec3(index_d.du)};
     const bool skipping = blocks_ && !tables.invisible.empty();
     const bool lit = light->lit && !gradients_.empty();
     const bool surfaces = !style_->isosurfaces.empty();
     const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
     PreviousSample mine = previous;  // in registers, written back at the end
-    Accumulator acc{1.0 - pixel.alpha(), pixel.threshold()};
+    Accumulator acc(pixel.alpha(), pixel.threshold());
     std::uint64_t interpolated = 0, skipped = 0;
     bool opaque = false;
     for (int j = 0; j < n && !opaque;) {
@@ -387,7 +390,7 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
                 g[a] = trilinear8<float>(p + a, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
             color = light->shade(color, gradient_to_world_ * g);
         }
-        acc.add(glm::dvec3(color * alpha), alpha);
+        acc.add(color * alpha, alpha);
         opaque = acc.opaque();
     }
     previous = mine;
@@ -395,7 +398,7 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
         counts_->interpolated += interpolated;
         counts_->skipped += skipped;
     }
-    pixel.composite_premultiplied(acc.color, acc.alpha);
+    pixel.composite_premultiplied(glm::dvec3(acc.color), acc.alpha);
     return opaque || pixel.is_opaque();
 }
 
