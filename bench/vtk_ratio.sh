@@ -64,3 +64,6 @@ print(json.dumps({"size": size, "threads": threads, "hexray_render_ms": h, "hexr
                   "ratio_trilinear_every_pixel": round(tm / vm, 3), "thread_speedup": round(om / em, 2),
                   "targets": {"ratio": 0.1, "ratio_every_pixel": 0.5, "thread_speedup": 1.8}}))
 PY
+# Issue 13's rectilinear rows against vtkFixedPointVolumeRayCastMapper: one
+# more JSON line (bench/vtk_rectilinear.py).
+xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py --rounds "$rounds" --hexray "$hexray"
