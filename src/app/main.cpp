@@ -32,6 +32,8 @@ void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
         ->check(CLI::Range(1, 1024));
     render->add_flag("--stats", options.stats, "Print timings and counts as one JSON line on stdout");
     render->add_flag("-q,--quiet", options.quiet, "No progress bar and no messages");
+    render->add_flag("--print-scene", options.print_scene,
+                     "Print the scene as read, every default filled in, as TOML on stdout, and render nothing");
     render->add_option("--max-memory", options.max_memory,
                        "Refuse work estimated to need more memory: 512M, 2G or bytes (default: the memory available)");
     render->add_option("--set", options.overrides,

@@ -4,10 +4,10 @@
 // (and the dims it asks generators for), and work that would not fit is
 // refused (exit 2) with the estimate and the limit.
 //
-// The estimate is an upper bound on purpose, kept in one place
-// (memory_budget.cpp, where each factor says where it comes from): every
-// buffer a reader or a renderable holds at its peak is counted as if all were
-// alive at once, and a file is taken to be in its densest layout (the most
+// The estimate is an upper bound on purpose: every buffer a reader or a
+// renderable holds at its peak is counted as if all were alive at once (each
+// scene object kind counts its own, from its description:
+// io/scene_description.h; the factors it shares are in io/memory_estimate.h), and a file is taken to be in its densest layout (the most
 // nodes per byte). It does not see inside compressed files (a gzip'd NRRD, a
 // zlib'd VTK XML volume): those are counted at their stored size.
 
@@ -18,22 +18,10 @@
 #include <string_view>
 #include <vector>
 
-#include "io/scene_inputs.h"
+#include "io/memory_estimate.h"
+#include "io/scene_description.h"
 
 namespace hexray {
-
-struct InfoOptions;
-
-/// One estimate, with its parts for messages and tests.
-struct MemoryEstimate {
-    struct Part {
-        std::string what;
-        std::uint64_t bytes = 0;
-    };
-    std::uint64_t bytes = 0;  // saturates instead of wrapping
-    std::vector<Part> parts;
-    void add(std::string what, std::uint64_t part_bytes);
-};
 
 /// "512M", "2G", "1.5GiB", "4096" (bytes); K, M, G, T are powers of 1024, an
 /// optional trailing "B" or "iB" is allowed, case does not matter. InputError
@@ -54,8 +42,9 @@ std::string memory_text(std::uint64_t bytes);
 MemoryEstimate estimate_info_memory(const std::filesystem::path& grid, const std::optional<std::filesystem::path>& solution,
                                     std::size_t field_count);
 
-/// `hexray render`: the image (width × height × 16 bytes) and every object.
-MemoryEstimate estimate_render_memory(const SceneInputs& scene, int width, int height);
+/// `hexray render`: the image (width × height × 16 bytes) and every object,
+/// as its description estimates it.
+MemoryEstimate estimate_render_memory(const SceneDescription& scene, int width, int height);
 
 /// InputError at `where` when `estimate` is above `limit`:
 /// "WHERE: the work needs an estimated N bytes (X GiB) of memory, more than the limit of M bytes (Y MiB)

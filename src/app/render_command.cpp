@@ -16,7 +16,7 @@
 #include "io/legend.h"
 #include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
-#include "io/scene_inputs.h"
+#include "io/scene_description.h"
 #include "scanline/frame.h"
 
 namespace hexray {
@@ -60,12 +60,12 @@ void draw_scene_legend(const Scene& scene, Image& image) {
         }
 }
 
-// Sized from the files the scene names before any of them is loaded.
-void check_render_memory(const RenderOptions& options, const std::vector<SceneOverride>& overrides) {
+// Sized from the scene's descriptions before anything they name is loaded.
+void check_render_memory(const RenderOptions& options, const SceneDescription& description) {
     const std::uint64_t limit = memory_limit(options.max_memory);
-    const SceneInputs inputs = read_scene_inputs(options.scene, overrides);
-    const int width = options.width.value_or(inputs.width), height = options.height.value_or(inputs.height);
-    check_memory_budget(estimate_render_memory(inputs, width, height), limit, options.scene);
+    const int width = options.width.value_or(description.image.width);
+    const int height = options.height.value_or(description.image.height);
+    check_memory_budget(estimate_render_memory(description, width, height), limit, options.scene);
 }
 
 void print_stats(const RenderOptions& options, const Scene& scene, const std::filesystem::path& out,
@@ -109,10 +109,15 @@ int run_render(const RenderOptions& options) {
 
     std::vector<SceneOverride> overrides;
     for (const std::string& o : options.overrides) overrides.push_back(parse_scene_override(o));
-    check_render_memory(options, overrides);
-    Scene scene = read_scene(options.scene, overrides);
-    if (options.width) scene.image.width = *options.width;
-    if (options.height) scene.image.height = *options.height;
+    SceneDescription description = parse_scene(options.scene, overrides);
+    if (options.width) description.image.width = *options.width;
+    if (options.height) description.image.height = *options.height;
+    if (options.print_scene) {
+        std::fputs(print_scene(description).c_str(), stdout);
+        return 0;
+    }
+    check_render_memory(options, description);
+    Scene scene = build_scene(description);
     const auto loaded = Clock::now();
 
     FrameStats frame;

@@ -13,6 +13,7 @@ struct RenderOptions {
     std::optional<int> threads;
     bool stats = false;
     bool quiet = false;
+    bool print_scene = false;  // print the parsed scene, every default filled in, and render nothing
     std::vector<std::string> overrides;  // --set KEY=VALUE
     std::optional<std::string> max_memory;  // --max-memory SIZE; default: the memory available
 };

@@ -5,99 +5,12 @@
 #include <algorithm>
 #include <limits>
 
-#include "grid/curvilinear_generators.h"
-#include "grid/derived_fields.h"
+#include "io/grid_source_reader.h"
 #include "io/object_readers.h"
-#include "io/plot3d_file.h"
-#include "io/structured_grid_file.h"
 #include "primitives/curvilinear_volume.h"
 
 namespace hexray {
 namespace {
-
-constexpr std::string_view kGeneratePrefix = "generate:";
-
-std::vector<std::string_view> allowed_keys() {
-    std::vector<std::string_view> keys{"type", "grid", "solution", "source", "dims", "block", "field", "color_field",
-                                       "interpolation", "strategy", "step", "gamma", "gas_constant", "byte_order",
-                                       "record_markers", "precision", "iblank", "multi_block", "transform"};
-    const auto style = volume_style_keys();
-    keys.insert(keys.end(), style.begin(), style.end());
-    return keys;
-}
-
-Plot3dOverrides read_overrides(const TomlTable& object) {
-    Plot3dOverrides o;
-    if (object.has("byte_order")) {
-        const std::string order = object.string("byte_order");
-        if (order != "little" && order != "big") object.fail("byte_order", "is '" + order + "'", "\"little\" or \"big\"");
-        o.byte_order = order == "big" ? ByteOrder::Big : ByteOrder::Little;
-    }
-    if (object.has("precision")) {
-        const std::string p = object.string("precision");
-        if (p != "float32" && p != "float64") object.fail("precision", "is '" + p + "'", "\"float32\" or \"float64\"");
-        o.precision = p == "float64" ? Plot3dPrecision::float64 : Plot3dPrecision::float32;
-    }
-    if (object.has("record_markers")) o.record_markers = object.boolean("record_markers", false);
-    if (object.has("iblank")) o.iblank = object.boolean("iblank", false);
-    if (object.has("multi_block")) o.multi_block = object.boolean("multi_block", false);
-    return o;
-}
-
-struct LoadedGrids {
-    std::vector<CurvilinearGrid> blocks;
-    std::vector<FlowSolution> solutions;  // empty, or one per block
-};
-
-LoadedGrids generate(const TomlTable& object) {
-    const std::string source = object.string("source");
-    if (!source.starts_with(kGeneratePrefix))
-        object.fail("source", "is '" + source + "'", "\"generate:NAME\", NAME a curvilinear generator");
-    CurvilinearRequest request{source.substr(kGeneratePrefix.size()), std::nullopt};
-    if (object.has("dims")) request.dims = read_grid_dims(object, "dims");
-    try {
-        GeneratedCurvilinear made = make_curvilinear(request);
-        LoadedGrids out;
-        out.blocks.push_back(std::move(made.grid));
-        if (made.solution) out.solutions.push_back(std::move(*made.solution));
-        return out;
-    } catch (const std::invalid_argument& e) {
-        object.fail("source", e.what());
-    }
-}
-
-LoadedGrids load(const TomlTable& object, const std::filesystem::path& folder) {
-    if (object.has("grid") == object.has("source"))
-        throw InputError(object.location(), object.name() + " needs exactly one of 'grid' and 'source'",
-                         "grid = \"fin.xyz\" or source = \"generate:NAME\"");
-    if (object.has("source")) return generate(object);
-    const auto grid_path = resolve_existing_file(object, "grid", folder);
-    const std::string ext = grid_path.extension().string();
-    if (ext == ".vtk" || ext == ".vts") return {read_structured_grid(grid_path), {}};
-    const Plot3dOverrides overrides = read_overrides(object);
-    LoadedGrids out{read_plot3d_grid(grid_path, overrides).blocks, {}};
-    if (object.has("solution")) {
-        std::vector<GridDims> dims;
-        for (const auto& b : out.blocks) dims.push_back(b.dims());
-        out.solutions = read_plot3d_solution(resolve_existing_file(object, "solution", folder), dims, overrides).blocks;
-    }
-    return out;
-}
-
-// The named field on the grid: its own, or derived from the solution (only
-// the fields a scene names are derived).
-void provide_field(const TomlTable& object, std::string_view key, const std::string& name, CurvilinearGrid& grid,
-                   const FlowSolution* solution, const GasConstants& gas) {
-    if (name.empty() || grid.has_field(name)) return;
-    if (!is_derived_field(name)) {
-        std::string known;
-        for (const auto& f : grid.fields()) known += f.name + ", ";
-        for (const auto& d : derived_field_names()) known += d + ", ";
-        object.fail(key, "names no field: '" + name + "'", "one of: " + known.substr(0, known.size() - 2));
-    }
-    if (!solution) object.fail(key, "'" + name + "' is derived from a flow solution", "solution = \"flow.q\"");
-    grid.add_field(name, derive_field(name, grid, *solution, gas));
-}
 
 CurvilinearVolumeSettings read_settings(const TomlTable& object) {
     CurvilinearVolumeSettings s;
@@ -138,47 +51,99 @@ CurvilinearGrid placed(CurvilinearGrid grid, const Transform& placement) {
     return moved;
 }
 
-}  // namespace
+// The kind's own keys; the grid source's are io/grid_source_reader.h's.
+std::vector<std::string_view> kind_keys() {
+    std::vector<std::string_view> keys{"type", "field", "color_field", "interpolation", "strategy", "step", "transform"};
+    const auto style = volume_style_keys();
+    keys.insert(keys.end(), style.begin(), style.end());
+    return keys;
+}
 
-std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const TomlTable& object,
-                                                                         const std::filesystem::path& scene_folder) {
-    object.allow_only(allowed_keys());
-    LoadedGrids loaded = load(object, scene_folder);
-    const GasConstants gas{object.number("gamma", 1.4), object.number("gas_constant", 1.0)};
-    if (!(gas.gamma > 1.0)) object.fail("gamma", "is not above 1", "a ratio of specific heats > 1");
-    const std::int64_t only = object.integer("block", -1);
-    if (only >= static_cast<std::int64_t>(loaded.blocks.size()) || only < -1)
-        object.fail("block", "is " + std::to_string(only), "a block index below " + std::to_string(loaded.blocks.size()));
-    CurvilinearVolumeSettings settings = read_settings(object);
-    const Transform placement = read_transform(object);
-    std::vector<std::unique_ptr<Renderable>> volumes;
+class CurvilinearVolumeDescription final : public ObjectDescription {
+public:
+    CurvilinearVolumeDescription(const TomlTable& object, const std::filesystem::path& folder)
+        : keys_(object), source_(object, folder, kind_keys()) {
+        field_ = object.has("field") ? std::optional(object.string("field")) : source_.default_field();
+        color_field_ = object.string("color_field", "");
+        settings_ = read_settings(object);
+        placement_ = read_transform(object);
+        style_ = read_volume_style(object, folder);
+    }
+
+    // The grid, its fields, a placed copy when it has a transform, and
+    // CurvilinearVolume's per-cell tables.
+    void estimate_memory(MemoryEstimate& estimate) const override {
+        const std::uint64_t nodes = source_.estimate_memory(estimate);
+        const std::uint64_t fields = 2 + (color_field_.empty() ? 0 : 1);  // the grid's own, field, color_field
+        estimate.add("fields", saturating_multiply(nodes, fields * kFieldBytesPerNode));
+        if (placement_.matrix() != glm::dmat4(1.0))
+            estimate.add("placed copy", saturating_multiply(nodes, kGridBytesPerNode + fields * kFieldBytesPerNode));
+        estimate.add("per-cell tables", saturating_multiply(nodes, CurvilinearVolume::table_bytes_per_cell()));
+    }
+
+    void build(std::vector<std::unique_ptr<Renderable>>& objects) const override;
+
+    toml::table to_toml() const override {
+        toml::table out{{"type", "curvilinear_volume"}};
+        source_.print(out);
+        if (field_) out.insert("field", *field_);
+        if (!color_field_.empty()) out.insert("color_field", color_field_);
+        out.insert("interpolation", std::string(to_string(settings_.interpolation)));
+        out.insert("strategy", settings_.strategy == CellStrategy::walk ? "walk" : "scanline");
+        if (settings_.step > 0.0) out.insert("step", settings_.step);
+        print_transform(keys_, out);
+        style_.print(out);
+        return out;
+    }
+
+private:
+    TomlTable keys_;
+    GridSourceDescription source_;
+    std::optional<std::string> field_;  // none: the VTK grid's first field
+    std::string color_field_;
+    CurvilinearVolumeSettings settings_;
+    Transform placement_;
+    VolumeStyleDescription style_;
+};
+
+void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& objects) const {
+    GridSourceDescription::Loaded loaded = source_.load();
+    CurvilinearVolumeSettings settings = settings_;
+    std::vector<std::unique_ptr<CurvilinearVolume>> volumes;
     std::size_t usable_cells = 0;
     for (std::size_t b = 0; b < loaded.blocks.size(); ++b) {
-        if (only >= 0 && static_cast<std::size_t>(only) != b) continue;
+        if (!source_.selects(b)) continue;
         CurvilinearGrid& grid = loaded.blocks[b];
         const FlowSolution* solution = loaded.solutions.empty() ? nullptr : &loaded.solutions[b];
-        settings.field = object.string("field", grid.fields().empty() ? "density" : grid.fields().front().name);
-        settings.color_field = object.string("color_field", "");
-        provide_field(object, "field", settings.field, grid, solution, gas);
-        provide_field(object, "color_field", settings.color_field, grid, solution, gas);
+        settings.field = field_.value_or(grid.fields().empty() ? "density" : grid.fields().front().name);
+        settings.color_field = color_field_;
+        source_.provide_field("field", settings.field, grid, solution);
+        source_.provide_field("color_field", settings.color_field, grid, solution);
         const auto [lo, hi] = valid_range(grid, grid.field(settings.field));
-        auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement));
-        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, read_volume_style(object, lo, hi, scene_folder));
+        auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement_));
+        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, style_.build(lo, hi));
         usable_cells += volume->usable_cell_count();
         // The blocks of one grid are one volume group: the ray integrator
         // keeps one isosurface state for them all, so a crossing between
         // two blocks is found.
-        if (!volumes.empty()) volume->set_volume_group(static_cast<const CurvilinearVolume&>(*volumes.front()).volume_group());
+        if (!volumes.empty()) volume->set_volume_group(volumes.front()->volume_group());
         volumes.push_back(std::move(volume));
     }
     // A block may be blanked whole (overset grids do that); a grid with
     // nothing left to draw is a mistake worth stopping for.
     if (usable_cells == 0)
-        object.fail(object.has("grid") ? "grid" : "source",
-                    "has no cell to draw: every cell touches a blanked node, a non-finite coordinate or a "
-                    "non-finite value of '" + settings.field + "'",
-                    "at least one cell whose 8 corners are valid");
-    return volumes;
+        keys_.fail(source_.grid_key(),
+                   "has no cell to draw: every cell touches a blanked node, a non-finite coordinate or a "
+                   "non-finite value of '" + settings.field + "'",
+                   "at least one cell whose 8 corners are valid");
+    for (auto& volume : volumes) objects.push_back(std::move(volume));
+}
+
+}  // namespace
+
+std::unique_ptr<ObjectDescription> parse_curvilinear_volume_object(const TomlTable& object,
+                                                                   const std::filesystem::path& scene_folder) {
+    return std::make_unique<CurvilinearVolumeDescription>(object, scene_folder);
 }
 
 }  // namespace hexray

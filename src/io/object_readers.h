@@ -1,54 +1,106 @@
 #pragma once
-// Builders for the [[object]] tables of a scene file, one per object type,
-// and the pieces they share.
+// The [[object]] kinds of a scene file, one reader file each
+// (mesh_object_reader.cpp, rectilinear_volume_reader.cpp,
+// curvilinear_volume_reader.cpp, grid_surface_reader.cpp), and the pieces
+// they share. Each parse_* reads and checks its table into an
+// ObjectDescription (io/scene_description.h) without loading anything.
 
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "composite/volume_style.h"
 #include "core/transform.h"
 #include "grid/rectilinear_grid.h"
+#include "io/scene_description.h"
 #include "io/toml_table.h"
-#include "primitives/renderable.h"
 
 namespace hexray {
 
 /// `type = "mesh"`: a file, a built-in shape or inline arrays.
-std::unique_ptr<Renderable> read_mesh_object(const TomlTable& object, const std::filesystem::path& scene_folder);
+std::unique_ptr<ObjectDescription> parse_mesh_object(const TomlTable& object, const std::filesystem::path& scene_folder);
 
 /// `type = "rectilinear_volume"`: a volume file or a generated analytic field.
-std::unique_ptr<Renderable> read_rectilinear_volume_object(const TomlTable& object,
-                                                           const std::filesystem::path& scene_folder);
+std::unique_ptr<ObjectDescription> parse_rectilinear_volume_object(const TomlTable& object,
+                                                                   const std::filesystem::path& scene_folder);
 
 /// `type = "curvilinear_volume"`: PLOT3D or VTK structured grids, or a
 /// generated one; one volume per block.
-std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const TomlTable& object,
-                                                                         const std::filesystem::path& scene_folder);
+std::unique_ptr<ObjectDescription> parse_curvilinear_volume_object(const TomlTable& object,
+                                                                   const std::filesystem::path& scene_folder);
 
-/// The keys read_volume_style reads, for the volume readers' allow_only.
+/// A `transfer` table, read before the field's range is known: the forms
+/// that need no range (points, shells, colormap) are built when read; the
+/// preset waits for the range (its own `range`, else the field's).
+struct TransferDescription {
+    std::optional<TransferFunction> fixed;
+    std::string preset = "paper";
+    std::optional<std::pair<double, double>> range;
+    double opacity_unit = 1.0;
+    toml::table keys;  // as written, with its defaults, for printing
+
+    TransferFunction build(double field_min, double field_max) const;
+};
+
+/// The object's table `key` (`transfer`); the default, the paper preset over
+/// the field's range, when absent.
+TransferDescription read_transfer(const TomlTable& object, std::string_view key, const std::filesystem::path& scene_folder);
+
+/// A volume's look: `transfer`, `isosurfaces`, `shading`, `gradient_threshold`,
+/// `material` and `integration`, read before the field's range is known.
+struct VolumeStyleDescription {
+    TransferDescription transfer;
+    std::vector<Isosurface> isosurfaces;
+    bool shading = false;
+    double gradient_threshold = 0.0;
+    Material material;
+    std::optional<Integration> integration;  // none: [render]'s
+
+    /// The style over a field running from field_min to field_max.
+    VolumeStyle build(double field_min, double field_max) const;
+    /// Adds its keys to an object's table.
+    void print(toml::table& object) const;
+};
+
+/// The keys read_volume_style reads, for the volume kinds' key lists.
 std::span<const std::string_view> volume_style_keys();
 /// `integration = "preintegrated" | "sampled"` (composite/integration.h) of
 /// an object or of [render]; the key must be present.
 Integration read_integration(const TomlTable& table);
+std::string_view integration_name(Integration integration);
 
-/// A volume's look: `transfer`, `isosurfaces`, `shading`, `gradient_threshold`
-/// and `material`. [field_min, field_max] is the field's range, the default
-/// for a transfer function's range.
-VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
-                              const std::filesystem::path& scene_folder);
+VolumeStyleDescription read_volume_style(const TomlTable& object, const std::filesystem::path& scene_folder);
 
 /// The object's `transform` key (identity when absent): a table
 /// { scale, rotate = { axis, angle }, translate } applied in that order, or an
 /// array of one-key tables applied in the order written.
 Transform read_transform(const TomlTable& object);
+/// Copies the object's `transform` into `out` as written (`{}` when absent).
+void print_transform(const TomlTable& object, toml::table& out);
 
 /// Three node counts from 2 to 1024 under `key`, which must be present.
 GridDims read_grid_dims(const TomlTable& object, std::string_view key);
 
-/// The file named by `key`, resolved against the scene's folder; an error at
-/// the key when it does not exist.
+/// The file named by `key`, resolved against the scene's folder (or, for a
+/// value given with --set, the current directory); an error at the key when
+/// it does not exist.
 std::filesystem::path resolve_existing_file(const TomlTable& object, std::string_view key,
                                             const std::filesystem::path& scene_folder);
+
+/// "generate:NAME": NAME; nullopt for anything else.
+std::optional<std::string> generator_name(std::string_view source);
+inline constexpr std::string_view kGeneratePrefix = "generate:";
+
+/// A kind's keys by source: `applicable` are this source's; a key of
+/// `kind_keys` that is not among them is an error saying it does not apply to
+/// `source_name`; any other key is unknown (the message lists `applicable`).
+void check_keys(const TomlTable& object, std::span<const std::string_view> applicable,
+                std::span<const std::string_view> kind_keys, std::string_view source_name);
+
+/// TOML values for printing.
+toml::array toml_vec3(const glm::dvec3& v);
+toml::array toml_dims(const GridDims& dims);
 
 }  // namespace hexray

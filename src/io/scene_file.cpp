@@ -1,5 +1,7 @@
 #include "io/scene_file.h"
 
+#include <charconv>
+#include <sstream>
 #include <stdexcept>
 
 #include "io/object_readers.h"
@@ -115,16 +117,11 @@ std::vector<Light> default_lights(const CameraSettings& camera) {
     return {head, ambient};
 }
 
-// One [[object]] may make several renderables (a multi-block grid).
-void read_object(const TomlTable& t, const std::filesystem::path& folder,
-                 std::vector<std::unique_ptr<Renderable>>& objects) {
+std::unique_ptr<ObjectDescription> parse_object(const TomlTable& t, const std::filesystem::path& folder) {
     const std::string type = t.string("type");
-    if (type == "mesh") return objects.push_back(read_mesh_object(t, folder));
-    if (type == "rectilinear_volume") return objects.push_back(read_rectilinear_volume_object(t, folder));
-    if (type == "curvilinear_volume") {
-        for (auto& volume : read_curvilinear_volume_objects(t, folder)) objects.push_back(std::move(volume));
-        return;
-    }
+    if (type == "mesh") return parse_mesh_object(t, folder);
+    if (type == "rectilinear_volume") return parse_rectilinear_volume_object(t, folder);
+    if (type == "curvilinear_volume") return parse_curvilinear_volume_object(t, folder);
     t.fail("type", "object type '" + type + "' is not supported",
            "\"mesh\", \"rectilinear_volume\" or \"curvilinear_volume\"");
 }
@@ -143,24 +140,132 @@ void for_each_table(const TomlTable& root, std::string_view key, Read&& read) {
         read(TomlTable(*element.as_table(), root.file(), "[[" + std::string(key) + "]] #" + std::to_string(++index)));
 }
 
+// --- Printing back, every default filled in. ---
+
+// TOML text for a value: numbers in the fewest digits that read back the
+// same (toml++'s own writer gives 17), tables inline.
+std::string toml_text(const toml::node& node) {
+    if (const auto* d = node.as_floating_point()) {
+        const double v = d->get();
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+        std::string out(text, end);
+        if (out.find_first_of(".en") == std::string::npos) out += ".0";  // 1.0, not the integer 1
+        return out;
+    }
+    if (const toml::array* array = node.as_array()) {
+        std::string out = "[";
+        for (const toml::node& e : *array) out += (out.size() > 1 ? ", " : "") + toml_text(e);
+        return out + "]";
+    }
+    if (const toml::table* table = node.as_table()) {
+        std::string out = "{";
+        for (auto&& [k, v] : *table) out += (out.size() > 1 ? ", " : " ") + std::string(k.str()) + " = " + toml_text(v);
+        return out + (out.size() > 1 ? " }" : "}");
+    }
+    std::ostringstream out;  // strings, integers, booleans as toml++ writes them
+    node.visit([&](const auto& value) { out << value; });
+    return out.str();
+}
+
+// A [header] or [[header]] section, `type` first.
+void write_section(std::string& out, const std::string& header, const toml::table& table) {
+    out += header + "\n";
+    if (const toml::node* type = table.get("type")) out += "type = " + toml_text(*type) + "\n";
+    for (auto&& [k, v] : table)
+        if (k.str() != "type") out += std::string(k.str()) + " = " + toml_text(v) + "\n";
+    out += "\n";
+}
+
+toml::table print_image(const ImageSettings& s) {
+    return toml::table{{"width", s.width},
+                       {"height", s.height},
+                       {"samples_per_pixel", s.samples_per_pixel},
+                       {"background", toml_vec3(s.background)},
+                       {"legend", s.legend},
+                       {"legend_title", s.legend_title}};
+}
+
+toml::table print_camera(const CameraSettings& c) {
+    return toml::table{{"projection", c.projection == Projection::perspective ? "perspective" : "orthographic"},
+                       {"eye", toml_vec3(c.eye)},
+                       {"look_at", toml_vec3(c.look_at)},
+                       {"up", toml_vec3(c.up)},
+                       {"fov", c.fov_degrees},
+                       {"view_height", c.view_height}};
+}
+
+toml::table print_render(const RenderSettings& r) {
+    toml::table t{{"opacity_threshold", r.opacity_threshold},
+                  {"step_scale", r.step_scale},
+                  {"adaptive_tolerance", r.adaptive_tolerance},
+                  {kIntegrationKey, std::string(integration_name(r.integration))}};
+    if (r.step > 0.0) t.insert("step", r.step);  // none: the volumes' own
+    return t;
+}
+
+toml::table print_light(const Light& light) {
+    toml::table t{{"intensity", light.intensity}, {"color", toml_vec3(light.color)}};
+    if (light.type == Light::Type::directional) {
+        t.insert("type", "directional");
+        t.insert("direction", toml_vec3(light.direction));
+    } else if (light.type == Light::Type::point) {
+        t.insert("type", "point");
+        t.insert("position", toml_vec3(light.position));
+    } else {
+        t.insert("type", "ambient");
+    }
+    return t;
+}
+
 }  // namespace
 
-Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides) {
-    toml::table document = parse_toml_file(path);
-    apply_scene_overrides(document, overrides);
-    const TomlTable root(document, path, "the scene");
+SceneDescription parse_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides) {
+    SceneDescription scene;
+    scene.source = path;
+    scene.document = std::make_unique<toml::table>(parse_toml_file(path));
+    apply_scene_overrides(*scene.document, overrides);
+    const TomlTable root(*scene.document, path, "the scene");
     root.allow_only({"image", "camera", "render", "light", "object"});
 
-    Scene scene;
-    scene.source = path;
     if (auto t = root.table("image")) scene.image = read_image_settings(*t);
     if (auto t = root.table("camera")) scene.camera = read_camera(*t);
     if (auto t = root.table("render")) scene.render = read_render_settings(*t);
     for_each_table(root, "light", [&](const TomlTable& t) { scene.lights.push_back(read_light(t)); });
     if (!root.has("light")) scene.lights = default_lights(scene.camera);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-    for_each_table(root, "object", [&](const TomlTable& t) { read_object(t, folder, scene.objects); });
+    for_each_table(root, "object", [&](const TomlTable& t) { scene.objects.push_back(parse_object(t, folder)); });
     return scene;
+}
+
+Scene build_scene(const SceneDescription& description) {
+    Scene scene;
+    scene.source = description.source;
+    scene.image = description.image;
+    scene.camera = description.camera;
+    scene.render = description.render;
+    scene.lights = description.lights;
+    for (const auto& object : description.objects) object->build(scene.objects);
+    return scene;
+}
+
+Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides) {
+    return build_scene(parse_scene(path, overrides));
+}
+
+std::string print_scene(const SceneDescription& description) {
+    std::string out = "# " + description.source.string() + " as hexray reads it, every default filled in\n\n";
+    if (description.lights.empty()) out += "light = []  # no lights\n\n";  // a root key: before any [table]
+    write_section(out, "[image]", print_image(description.image));
+    write_section(out, "[camera]", print_camera(description.camera));
+    write_section(out, "[render]", print_render(description.render));
+    for (const Light& light : description.lights) write_section(out, "[[light]]", print_light(light));
+    for (const auto& object : description.objects) write_section(out, "[[object]]", object->to_toml());
+    return out;
+}
+
+void estimate_objects_memory(const SceneDescription& description, MemoryEstimate& estimate) {
+    for (const auto& object : description.objects) object->estimate_memory(estimate);
 }
 
 }  // namespace hexray

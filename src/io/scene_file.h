@@ -12,8 +12,11 @@ namespace hexray {
 /// line, column and key.
 ///
 /// `overrides` (`--set KEY=VALUE`) replace keys of the file before it is read;
-/// a mistake in an overridden value is reported at the scene file's line of
-/// the key it replaced, or at its table when the key is new.
+/// a mistake in an overridden value is reported at the option
+/// ("--set object.0.transfer: ...").
+///
+/// The same as build_scene(parse_scene(path, overrides))
+/// (io/scene_description.h).
 Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});
 
 }  // namespace hexray

@@ -1,6 +1,7 @@
 #include "io/scene_overrides.h"
 
 #include <charconv>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -26,14 +27,38 @@ std::optional<std::size_t> as_index(const std::string& part) {
     return index;
 }
 
-// VALUE as TOML where it parses as one, else as a string.
-toml::table value_holder(const std::string& value) {
+constexpr std::string_view kOverrideSource = "--set ";
+
+// TOML's basic string holding `text` exactly.
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (unsigned char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c < 0x20 || c == 0x7f) {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\u%04x", c);
+            out += escape;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+// VALUE as TOML where it parses as one, else as a string; its nodes' source
+// is the option, "--set KEY".
+toml::table value_holder(const SceneOverride& o) {
+    const std::string source = std::string(kOverrideSource) + o.key;
     try {
-        return toml::parse("v = " + value);
+        return toml::parse("v = " + o.value, source);
     } catch (const toml::parse_error&) {
-        toml::table t;
-        t.insert("v", value);
-        return t;
+        try {
+            return toml::parse("v = " + quoted(o.value), source);
+        } catch (const toml::parse_error& e) {  // not UTF-8, say
+            throw InputError(SourceLocation("--set " + o.key), std::string(e.description()), "a TOML value or UTF-8 text");
+        }
     }
 }
 
@@ -59,14 +84,16 @@ void apply(toml::table& document, const SceneOverride& o) {
     }
     toml::table* parent = node->as_table();
     if (!parent) fail(o, "the key's parent is not a table");
-    toml::table holder = value_holder(o.value);
-    // A copy, not a move: a copied node carries no source region, so a
-    // mistake in it is reported at the key it replaced (or its table), not
-    // at the line and column of the "v = VALUE" text it was parsed from.
-    parent->insert_or_assign(parts.back(), *holder.get("v"));
+    toml::table holder = value_holder(o);
+    // Moved, not copied: a moved node keeps its source ("--set KEY"), a copy none.
+    parent->insert_or_assign(parts.back(), std::move(*holder.get("v")));
 }
 
 }  // namespace
+
+bool is_override_source(const toml::source_region& region) {
+    return region.path && region.path->starts_with(kOverrideSource);
+}
 
 SceneOverride parse_scene_override(const std::string& text) {
     const std::size_t eq = text.find('=');

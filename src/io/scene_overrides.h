@@ -5,6 +5,11 @@
 // a TOML value where it is one (`512`, `[1, 2, 3]`, `true`, `"text"`) and as
 // a plain string otherwise, so `--set object.0.grid=/data/fin.xyz` needs no
 // quotes.
+//
+// An overridden value keeps where it came from: its nodes' source is the
+// option ("--set object.0.grid"), so a mistake in it is reported there, not
+// at a line of the scene file, and a relative path in it is relative to the
+// current directory (TomlTable::from_command_line).
 
 #include <string>
 #include <vector>
@@ -17,6 +22,9 @@ struct SceneOverride {
     std::string key;
     std::string value;
 };
+
+/// Whether a node came from an override: its source is "--set KEY".
+bool is_override_source(const toml::source_region& region);
 
 /// Parses "KEY=VALUE"; InputError when there is no '=' or the key is empty.
 SceneOverride parse_scene_override(const std::string& text);

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/scene_overrides.h"
+
 namespace hexray {
 
 std::string describe_type(const toml::node& node) {
@@ -41,14 +43,28 @@ TomlTable::TomlTable(const toml::table& table, std::filesystem::path file, std::
     : table_(&table), file_(std::move(file)), name_(std::move(name)) {}
 
 SourceLocation TomlTable::locate(const toml::source_region& region) const {
+    // A value given with --set is located at the option that gave it.
+    if (is_override_source(region)) return SourceLocation(*region.path);
     if (region.begin.line == 0) return SourceLocation(file_);
     return SourceLocation(file_, region.begin.line, region.begin.column);
 }
 
 SourceLocation TomlTable::location_of(std::string_view key) const {
+    if (from_command_line(key)) return locate(table_->get(key)->source());
     for (auto&& [k, v] : *table_)
         if (k.str() == key) return locate(k.source());
     return location();
+}
+
+std::vector<std::string> TomlTable::keys() const {
+    std::vector<std::string> out;
+    for (auto&& [k, v] : *table_) out.emplace_back(k.str());
+    return out;
+}
+
+bool TomlTable::from_command_line(std::string_view key) const {
+    const toml::node* n = table_->get(key);
+    return n && is_override_source(n->source());
 }
 
 void TomlTable::fail(std::string_view key, const std::string& what, const std::string& expected) const {
@@ -72,7 +88,7 @@ void TomlTable::allow_only(std::span<const std::string_view> known) const {
         if (found) continue;
         std::string list;
         for (std::string_view name : known) list += (list.empty() ? "" : ", ") + std::string(name);
-        throw InputError(locate(k.source()), "unknown key '" + std::string(k.str()) + "' in " + name_,
+        throw InputError(location_of(k.str()), "unknown key '" + std::string(k.str()) + "' in " + name_,
                          "one of: " + list);
     }
 }

@@ -30,6 +30,11 @@ public:
     void allow_only(std::span<const std::string_view> known) const;
 
     bool has(std::string_view key) const { return table_->contains(key); }
+    /// Its keys (in key order, as toml++ keeps them).
+    std::vector<std::string> keys() const;
+    /// Whether the value of `key` was given on the command line (`--set`,
+    /// io/scene_overrides.h) rather than written in the file.
+    bool from_command_line(std::string_view key) const;
     const std::string& name() const { return name_; }
     const std::filesystem::path& file() const { return file_; }
 

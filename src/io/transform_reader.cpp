@@ -73,3 +73,17 @@ Transform read_transform(const TomlTable& object) {
 }
 
 }  // namespace hexray
+
+namespace hexray {
+
+void print_transform(const TomlTable& object, toml::table& out) {
+    const toml::node* node = object.node("transform");
+    if (!node) {
+        out.insert_or_assign("transform", toml::table{});  // identity
+        return;
+    }
+    if (const toml::table* table = node->as_table()) out.insert_or_assign("transform", *table);
+    else if (const toml::array* array = node->as_array()) out.insert_or_assign("transform", *array);
+}
+
+}  // namespace hexray

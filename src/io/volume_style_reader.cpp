@@ -30,11 +30,11 @@ std::vector<std::vector<double>> rows_of(const TomlTable& t, std::string_view ke
     return rows;
 }
 
-std::pair<double, double> read_range(const TomlTable& t, double lo, double hi) {
-    if (!t.has("range")) return {lo, hi < lo ? lo : hi};
+std::optional<std::pair<double, double>> read_range(const TomlTable& t) {
+    if (!t.has("range")) return std::nullopt;
     const auto r = t.numbers_of(*t.node("range"), "range", 2);
     if (!(r[1] > r[0])) t.fail("range", "is not increasing", "[lo, hi] with lo < hi");
-    return {r[0], r[1]};
+    return std::pair{r[0], r[1]};
 }
 
 std::vector<Shell> read_shells(const TomlTable& t) {
@@ -70,39 +70,45 @@ TransferFunction read_colormap_transfer(const TomlTable& t, double unit, const s
     return TransferFunction(std::move(colors), std::move(opacities), unit);
 }
 
-TransferFunction read_transfer_table(const TomlTable& t, double field_min, double field_max,
-                                     const std::filesystem::path& folder) {
+TransferFunction read_points_transfer(const TomlTable& t, double unit) {
+    t.allow_only({"points", "opacity_unit"});
+    std::vector<ColorPoint> colors;
+    std::vector<OpacityPoint> opacities;
+    for (const auto& r : rows_of(t, "points", 5)) {
+        if (!(r[4] >= 0.0 && r[4] <= 1.0)) t.fail("points", "has an opacity outside [0, 1]", "0 ≤ opacity ≤ 1");
+        colors.push_back({r[0], {r[1], r[2], r[3]}});
+        opacities.push_back({r[0], r[4]});
+    }
+    return TransferFunction(std::move(colors), std::move(opacities), unit);
+}
+
+// The `transfer` table into `style`: the forms that need no field range are
+// built now; the preset keeps its name and range for build().
+void read_transfer_table(const TomlTable& t, const std::filesystem::path& folder, TransferDescription& style) {
     const int forms = int(t.has("preset")) + int(t.has("points")) + int(t.has("shells")) + int(t.has("colormap"));
     if (forms > 1)
         throw InputError(t.location(), t.name() + " mixes transfer-function forms",
                          "one of preset, points, shells or colormap");
     const double unit = t.number("opacity_unit", 1.0);
     if (!(unit > 0.0)) t.fail("opacity_unit", "is not positive", "a positive length");
-    if (t.has("colormap")) return read_colormap_transfer(t, unit, folder);
-    if (t.has("points")) {
-        t.allow_only({"points", "opacity_unit"});
-        std::vector<ColorPoint> colors;
-        std::vector<OpacityPoint> opacities;
-        for (const auto& r : rows_of(t, "points", 5)) {
-            if (!(r[4] >= 0.0 && r[4] <= 1.0)) t.fail("points", "has an opacity outside [0, 1]", "0 ≤ opacity ≤ 1");
-            colors.push_back({r[0], {r[1], r[2], r[3]}});
-            opacities.push_back({r[0], r[4]});
-        }
-        return TransferFunction(std::move(colors), std::move(opacities), unit);
-    }
-    if (t.has("shells")) {
+    style.opacity_unit = unit;
+    if (t.has("colormap")) {
+        style.fixed = read_colormap_transfer(t, unit, folder);
+    } else if (t.has("points")) {
+        style.fixed = read_points_transfer(t, unit);
+    } else if (t.has("shells")) {
         t.allow_only({"shells", "opacity_unit"});
         try {
-            return make_shell_transfer(read_shells(t), unit);
+            style.fixed = make_shell_transfer(read_shells(t), unit);
         } catch (const std::invalid_argument& e) {
             t.fail("shells", e.what());
         }
+    } else {
+        t.allow_only({"preset", "range", "opacity_unit"});
+        style.preset = t.string("preset", "paper");
+        if (style.preset != "paper") t.fail("preset", "is '" + style.preset + "'", "\"paper\"");
+        style.range = read_range(t);
     }
-    t.allow_only({"preset", "range", "opacity_unit"});
-    const std::string preset = t.string("preset", "paper");
-    if (preset != "paper") t.fail("preset", "is '" + preset + "'", "\"paper\"");
-    const auto [lo, hi] = read_range(t, field_min, field_max);
-    return TransferFunction::paper(lo, hi > lo ? hi : lo + 1.0, unit);
 }
 
 std::vector<Isosurface> read_isosurfaces(const TomlTable& object) {
@@ -150,18 +156,34 @@ Integration read_integration(const TomlTable& table) {
     return *parsed;
 }
 
-VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
-                              const std::filesystem::path& scene_folder) {
-    VolumeStyle style;
-    if (const auto t = object.table("transfer")) {
+std::string_view integration_name(Integration integration) {
+    return integration == Integration::sampled ? "sampled" : "preintegrated";
+}
+
+TransferDescription read_transfer(const TomlTable& object, std::string_view key, const std::filesystem::path& folder) {
+    TransferDescription transfer;
+    if (const auto t = object.table(key)) {
         try {
-            style.transfer = read_transfer_table(*t, field_min, field_max, scene_folder);
+            read_transfer_table(*t, folder, transfer);
         } catch (const std::invalid_argument& e) {
-            object.fail("transfer", e.what());
+            object.fail(key, e.what());
         }
-    } else {
-        style.transfer = TransferFunction::paper(field_min, field_max > field_min ? field_max : field_min + 1.0);
+        transfer.keys = *object.node(key)->as_table();
     }
+    if (!transfer.fixed) transfer.keys.insert_or_assign("preset", transfer.preset);
+    transfer.keys.insert_or_assign("opacity_unit", transfer.opacity_unit);
+    return transfer;
+}
+
+TransferFunction TransferDescription::build(double field_min, double field_max) const {
+    if (fixed) return *fixed;
+    const auto [lo, hi] = range.value_or(std::pair{field_min, field_max < field_min ? field_min : field_max});
+    return TransferFunction::paper(lo, hi > lo ? hi : lo + 1.0, opacity_unit);
+}
+
+VolumeStyleDescription read_volume_style(const TomlTable& object, const std::filesystem::path& scene_folder) {
+    VolumeStyleDescription style;
+    style.transfer = read_transfer(object, "transfer", scene_folder);
     style.isosurfaces = read_isosurfaces(object);
     style.shading = object.boolean("shading", style.shading);
     style.gradient_threshold = object.number("gradient_threshold", style.gradient_threshold);
@@ -169,6 +191,30 @@ VolumeStyle read_volume_style(const TomlTable& object, double field_min, double 
     style.material = read_material(object);
     if (object.has(kIntegrationKey)) style.integration = read_integration(object);
     return style;
+}
+
+VolumeStyle VolumeStyleDescription::build(double field_min, double field_max) const {
+    VolumeStyle style;
+    style.transfer = transfer.build(field_min, field_max);
+    style.isosurfaces = isosurfaces;
+    style.shading = shading;
+    style.gradient_threshold = gradient_threshold;
+    style.material = material;
+    style.integration = integration;
+    return style;
+}
+
+void VolumeStyleDescription::print(toml::table& object) const {
+    object.insert_or_assign("transfer", transfer.keys);
+    toml::array isos;
+    for (const Isosurface& iso : isosurfaces)
+        isos.push_back(toml::table{{"value", iso.value}, {"color", toml_vec3(iso.color)}, {"opacity", iso.opacity}});
+    object.insert_or_assign("isosurfaces", std::move(isos));
+    object.insert_or_assign("shading", shading);
+    object.insert_or_assign("gradient_threshold", gradient_threshold);
+    object.insert_or_assign("material", toml::table{{"ambient", material.ambient}, {"diffuse", material.diffuse},
+                                                    {"specular", material.specular}, {"shininess", material.shininess}});
+    if (integration) object.insert_or_assign(std::string(kIntegrationKey), std::string(integration_name(*integration)));
 }
 
 }  // namespace hexray

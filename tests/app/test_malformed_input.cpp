@@ -314,7 +314,7 @@ TEST_F(MalformedInput, InfoOverTheMemoryLimit) {
 TEST_F(MalformedInput, RenderOverTheMemoryLimitCountsGeneratedGrids) {
     folder.write("scene.toml", scene_with("type = \"curvilinear_volume\"\nsource = \"generate:warped_box\"\n"
                                           "dims = [40, 40, 40]\n"));
-    const auto estimate = estimate_render_memory(read_scene_inputs(folder.work() / "scene.toml"), 8, 8).bytes;
+    const auto estimate = estimate_render_memory(parse_scene(folder.work() / "scene.toml"), 8, 8).bytes;
     ASSERT_GT(estimate, 40u * 40 * 40 * CurvilinearVolume::table_bytes_per_cell()) << "the per-cell tables count";
     expect_refused("render scene.toml -o out.png --max-memory 1M", memory_message("scene.toml", estimate, 1 << 20));
 }
@@ -322,7 +322,7 @@ TEST_F(MalformedInput, RenderOverTheMemoryLimitCountsGeneratedGrids) {
 TEST_F(MalformedInput, RenderOverTheMemoryLimitCountsTheImage) {
     folder.write("scene.toml", scene_with(kGoodMesh));
     const std::uint64_t estimate =
-        estimate_render_memory(read_scene_inputs(folder.work() / "scene.toml"), 4000, 4000).bytes;
+        estimate_render_memory(parse_scene(folder.work() / "scene.toml"), 4000, 4000).bytes;
     ASSERT_GE(estimate, 4000u * 4000 * 16);
     expect_refused("render scene.toml -o out.png --width 4000 --height 4000 --max-memory 200M",
                    memory_message("scene.toml", estimate, 200 << 20));
@@ -399,10 +399,10 @@ TEST_F(MalformedInput, NonFiniteSceneNumbers) {
 }
 
 TEST_F(MalformedInput, BadOverride) {
-    // Reported at the key the override replaced, not at the text it came from.
+    // Reported at the option that gave the value, not at the line of the key it replaced.
     folder.write("scene.toml", "[image]\nwidth = 8\nheight = 8\n[camera]\nfov = 30.0\n");
     expect_refused("render scene.toml -o out.png --set camera.fov=nan",
-                   "scene.toml:5:1: key 'fov' in [camera]: is not finite (expected a finite number)");
+                   "--set camera.fov: key 'fov' in [camera]: is not finite (expected a finite number)");
 }
 
 // --- Volume files named by a scene ---

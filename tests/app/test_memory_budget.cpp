@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "gtest/gtest.h"
 #include "primitives/curvilinear_volume.h"
+#include "support/test_files.h"
 
 namespace hexray {
 namespace {
@@ -45,24 +46,34 @@ TEST(MemoryBudget, DefaultLimitIsMemAvailable) {
 }
 
 TEST(MemoryBudget, AnImageCostsSixteenBytesAPixel) {
-    const MemoryEstimate estimate = estimate_render_memory(SceneInputs{}, 640, 480);
+    const MemoryEstimate estimate = estimate_render_memory(SceneDescription{}, 640, 480);
     EXPECT_EQ(estimate.bytes, 640u * 480 * 16);
 }
 
+// The estimate comes from the scene's descriptions, parsed without loading anything.
+SceneDescription described(const std::string& object) {
+    return parse_scene(test::write_file(test::fresh_test_dir() / "s.toml", "[[object]]\n" + object));
+}
+
 TEST(MemoryBudget, GeneratedCurvilinearGridsCountTheirCellTables) {
-    SceneInputs scene;
-    SceneObjectInput grid;
-    grid.type = "curvilinear_volume";
-    grid.generator = "warped_box";
-    grid.dims = GridDims{100, 100, 100};
-    scene.objects.push_back(grid);
+    const SceneDescription scene =
+        described("type = \"curvilinear_volume\"\nsource = \"generate:warped_box\"\ndims = [100, 100, 100]\n");
     const std::uint64_t nodes = 100 * 100 * 100;
     const MemoryEstimate estimate = estimate_render_memory(scene, 1, 1);
     // Positions as doubles (24 bytes a node) plus the volume's own tables at least.
     EXPECT_GE(estimate.bytes, nodes * (24 + CurvilinearVolume::table_bytes_per_cell()));
     EXPECT_GE(CurvilinearVolume::table_bytes_per_cell(), 2 * sizeof(double) * 8) << "two lazy trilinear fits";
-    scene.objects[0].dims.reset();  // the generator's default, 17^3
-    EXPECT_LT(estimate_render_memory(scene, 1, 1).bytes, estimate.bytes);
+    // The generator's default, 17^3.
+    const SceneDescription small = described("type = \"curvilinear_volume\"\nsource = \"generate:warped_box\"\n");
+    EXPECT_LT(estimate_render_memory(small, 1, 1).bytes, estimate.bytes);
+}
+
+TEST(MemoryBudget, MeshesAndGeneratedVolumesCountFromTheirDescriptions) {
+    const SceneDescription sphere = described("type = \"mesh\"\nshape = \"sphere\"\nsegments = 100\n");
+    EXPECT_EQ(estimate_render_memory(sphere, 1, 1).bytes, 16u + 100u * 100 * 256);  // segments² triangles
+    const SceneDescription volume =
+        described("type = \"rectilinear_volume\"\nsource = \"generate:linear\"\ndims = [10, 20, 30]\n");
+    EXPECT_EQ(estimate_render_memory(volume, 1, 1).bytes, 16u + 10u * 20 * 30 * 5);  // float and mask a node
 }
 
 TEST(MemoryBudget, RefusesWorkAboveTheLimitWithTheEstimate) {
