@@ -31,6 +31,10 @@ std::unique_ptr<ObjectDescription> parse_rectilinear_volume_object(const TomlTab
 std::unique_ptr<ObjectDescription> parse_curvilinear_volume_object(const TomlTable& object,
                                                                    const std::filesystem::path& scene_folder);
 
+/// `type = "grid_surface"`: faces of a structured grid picked by index.
+std::unique_ptr<ObjectDescription> parse_grid_surface_object(const TomlTable& object,
+                                                             const std::filesystem::path& scene_folder);
+
 /// A `transfer` table, read before the field's range is known: the forms
 /// that need no range (points, shells, colormap) are built when read; the
 /// preset waits for the range (its own `range`, else the field's).

@@ -29,8 +29,11 @@ std::vector<glm::dvec3> area_weighted_normals(const std::vector<glm::dvec3>& pos
 
 }  // namespace
 
-TriangleMesh::TriangleMesh(const MeshData& mesh, const Transform& placement, const glm::dvec3& color)
-    : triangles_(mesh.triangles), color_(color) {
+TriangleMesh::TriangleMesh(const MeshData& mesh, const Transform& placement, const glm::dvec3& color,
+                           std::vector<glm::dvec3> vertex_colors)
+    : triangles_(mesh.triangles), color_(color), vertex_colors_(std::move(vertex_colors)) {
+    if (!vertex_colors_.empty() && vertex_colors_.size() != mesh.positions.size())
+        throw std::invalid_argument("a mesh's vertex colours are one per vertex");
     positions_.reserve(mesh.positions.size());
     for (const auto& p : mesh.positions) positions_.push_back(placement.point(p));
     for (const auto& t : triangles_)
@@ -86,7 +89,10 @@ void TriangleMesh::shade(const Ray& ray, const Intersection& hit, const DepthInt
     glm::dvec3 normal = normalized_or_zero(b0 * normals_[t[0]] + hit.u * normals_[t[1]] + hit.v * normals_[t[2]]);
     if (normal == glm::dvec3(0.0)) normal = geometric;
     if (glm::dot(normal, geometric) < 0.0) normal = -normal;
-    pixel.composite(shade_lambert(color_, ray.at(hit.t), normal, context.lights), 1.0);
+    const glm::dvec3 color = vertex_colors_.empty() ? color_
+                                                    : b0 * vertex_colors_[t[0]] + hit.u * vertex_colors_[t[1]] +
+                                                          hit.v * vertex_colors_[t[2]];
+    pixel.composite(shade_lambert(color, ray.at(hit.t), normal, context.lights), 1.0);
 }
 
 }  // namespace hexray

@@ -16,7 +16,10 @@ public:
     /// `mesh` in object space, placed in the world by `placement`. Without
     /// normals (or with the wrong number of them) the vertex normals are the
     /// area-weighted sums of the adjacent triangles' normals.
-    TriangleMesh(const MeshData& mesh, const Transform& placement, const glm::dvec3& color);
+    /// `vertex_colors` (one per position, or empty for `color` everywhere)
+    /// are interpolated across each triangle with the hit's barycentrics.
+    TriangleMesh(const MeshData& mesh, const Transform& placement, const glm::dvec3& color,
+                 std::vector<glm::dvec3> vertex_colors = {});
 
     std::string_view kind() const override { return "mesh"; }
     std::vector<ScreenFootprint> prepare(const Camera& camera) override;
@@ -37,6 +40,7 @@ private:
     std::vector<std::array<std::uint32_t, 3>> triangles_;
     std::vector<bool> zero_area_;
     glm::dvec3 color_;
+    std::vector<glm::dvec3> vertex_colors_;
 };
 
 }  // namespace hexray

@@ -43,7 +43,7 @@ TEST(ShippedScenes, EveryFileInScenesIsCovered) {
     int count = 0;
     for (const auto& entry : fs::directory_iterator(fs::path(HEXRAY_SOURCE_DIR) / "scenes"))
         count += entry.path().extension() == ".toml";
-    EXPECT_EQ(count, 5);  // the four above and bluntfin.toml
+    EXPECT_EQ(count, 6);  // the four above, bluntfin.toml and bluntfin_wall.toml
 }
 
 TEST(ShippedScenes, BluntFinWithTheSharedData) {
@@ -53,6 +53,25 @@ TEST(ShippedScenes, BluntFinWithTheSharedData) {
     EXPECT_GT(coverage_of_scene(file, {{"object.0.grid", (data / "bluntfinxyz.bin").string()},
                                        {"object.0.solution", (data / "bluntfinq.bin").string()}}),
               0.05);
+}
+
+TEST(ShippedScenes, BluntFinWallWithTheSharedData) {
+    const fs::path data = fs::path(HEXRAY_SHARED_DATA) / "bluntfin";
+    if (!fs::exists(data / "bluntfinxyz.bin")) GTEST_SKIP() << "skipped: " << data << " is absent";
+    const fs::path file = fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "bluntfin_wall.toml";
+    const std::string grid = (data / "bluntfinxyz.bin").string(), solution = (data / "bluntfinq.bin").string();
+    const std::vector<SceneOverride> set{{"object.0.grid", grid}, {"object.0.solution", solution},
+                                         {"object.1.grid", grid}, {"object.1.solution", solution}};
+    const Scene scene = read_scene(file, set);
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_EQ(scene.objects[1]->kind(), "grid_surface");
+    EXPECT_GT(coverage_of_scene(file, set), 0.05);
+}
+
+TEST(ShippedScenes, TheOGridsWallIsAGridSurface) {
+    const Scene scene = read_scene(fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "ogrid.toml");
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_EQ(scene.objects[1]->kind(), "grid_surface");
 }
 
 }  // namespace

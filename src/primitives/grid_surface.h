@@ -1,0 +1,71 @@
+#pragma once
+// Faces of a structured grid as a surface (`type = "grid_surface"`): the
+// walls CFD users draw — a fin, a post, a cylinder — picked by index (the
+// nodes of one i, j or k plane, within node ranges on the other two axes).
+// Each quad is split along the diagonal through its smallest node index, the
+// rule the curvilinear volume's cells use (grid/hex_cell.h: split_quad), so
+// the surface lies exactly on the volume's cell faces. A quad with a blanked
+// or invalid corner (or a non-finite colour value there) is left out, as the
+// volume leaves out the cells touching it. Shading is the mesh's (R §3.2):
+// one colour per node (from a field through a transfer function, or flat)
+// interpolated across each triangle as Gouraud does, normals interpolated
+// from the area-weighted node normals.
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/transform.h"
+#include "grid/curvilinear_grid.h"
+#include "primitives/renderable.h"
+#include "primitives/triangle_mesh.h"
+
+namespace hexray {
+
+/// The nodes lo ≤ (i, j, k) ≤ hi (inclusive) with lo[axis] == hi[axis]: one
+/// plane of nodes on `axis` (0 i, 1 j, 2 k), a rectangle of quads in it.
+struct GridFaceRange {
+    int axis = 2;
+    std::array<std::size_t, 3> lo{}, hi{};
+};
+
+/// The triangles of the picked faces, in grid coordinates; vertex v is grid
+/// node `nodes[v]`. `field` (when given, one value a node) must be finite at
+/// a quad's corners for the quad to be kept.
+struct GridSurfaceGeometry {
+    MeshData mesh;
+    std::vector<std::size_t> nodes;
+    std::size_t quads = 0;          // picked
+    std::size_t omitted_quads = 0;  // left out: a blanked, invalid or non-finite corner
+};
+
+/// Throws std::invalid_argument when a range is not inside the grid or not
+/// one plane.
+GridSurfaceGeometry grid_surface_geometry(const CurvilinearGrid& grid, std::span<const GridFaceRange> faces,
+                                          const std::vector<float>* field = nullptr);
+
+class GridSurface final : public Renderable {
+public:
+    /// `node_colors`: one per vertex of `geometry` (its `nodes`), placed by `placement`.
+    GridSurface(const GridSurfaceGeometry& geometry, const Transform& placement, std::vector<glm::dvec3> node_colors);
+
+    std::string_view kind() const override { return "grid_surface"; }
+    std::vector<ScreenFootprint> prepare(const Camera& camera) override { return mesh_.prepare(camera); }
+    void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
+                   IntersectionList& list) const override {
+        mesh_.intersect(ray, candidates, self, list);
+    }
+    void shade(const Ray& ray, const Intersection& hit, const DepthInterval& interval, const ShadeContext& context,
+               Pixel& pixel) const override {
+        mesh_.shade(ray, hit, interval, context, pixel);
+    }
+
+    std::size_t triangle_count() const { return mesh_.triangle_count(); }
+    const TriangleMesh& mesh() const { return mesh_; }
+
+private:
+    TriangleMesh mesh_;
+};
+
+}  // namespace hexray
