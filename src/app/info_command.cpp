@@ -9,6 +9,7 @@
 
 #include "app/memory_budget.h"
 #include "core/error.h"
+#include "io/structured_grid_file.h"
 #include "io/volume_file.h"
 
 namespace hexray {
@@ -24,6 +25,8 @@ Json float32_number(double value) {
     *end = '\0';
     return Json(std::strtod(text, nullptr));
 }
+
+std::string lower_extension(const std::filesystem::path& path);
 
 Json coordinate(double value, const Plot3dFormat& format) {
     const bool stored_as_float = !format.ascii && format.precision == Plot3dPrecision::float32;
@@ -66,14 +69,21 @@ Json block_json(const BlockReport& b, const Plot3dFormat& format) {
     for (const FieldRange& f : b.fields)  // no valid value: null, not a made-up number
         fields[f.name] = f.count == 0 ? Json{{"min", nullptr}, {"max", nullptr}}
                                       : Json{{"min", float32_number(f.min)}, {"max", float32_number(f.max)}};
-    return Json{{"dims", {b.dims.nx, b.dims.ny, b.dims.nz}},
-                {"bounds", bounds},
-                {"edge_length", edges_json(b.edges)},
-                {"edge_length_by_axis", by_axis},
-                {"cells", cells_json(b.cells)},
-                {"blanked_nodes", b.blanked_nodes},
-                {"non_finite_nodes", b.non_finite_nodes},
-                {"fields", fields}};
+    Json block{{"dims", {b.dims.nx, b.dims.ny, b.dims.nz}},
+               {"bounds", bounds},
+               {"edge_length", edges_json(b.edges)},
+               {"edge_length_by_axis", by_axis},
+               {"cells", cells_json(b.cells)},
+               {"blanked_nodes", b.blanked_nodes},
+               {"fringe_nodes", b.fringe_nodes},
+               {"non_finite_nodes", b.non_finite_nodes},
+               {"fields", fields}};
+    if (b.conditions)  // the Q header, stored as float32
+        block["solution"] = Json{{"mach", float32_number(b.conditions->mach)},
+                                 {"alpha", float32_number(b.conditions->alpha)},
+                                 {"reynolds", float32_number(b.conditions->reynolds)},
+                                 {"time", float32_number(b.conditions->time)}};
+    return block;
 }
 
 std::string number(double value) {
@@ -113,8 +123,13 @@ void write_block_table(std::ostringstream& out, const BlockReport& b) {
         << "    non-planar face " << c.nonplanar_faces << "\n"
         << "    non-convex      " << c.nonconvex << "\n"
         << "    touch invalid   " << c.touches_invalid << "\n"
-        << "  blanked nodes     " << b.blanked_nodes << "\n"
+        << "  blanked nodes     " << b.blanked_nodes << " (iblank 0)\n"
+        << "  fringe nodes      " << b.fringe_nodes << " (iblank < 0: overset fringe, drawn)\n"
         << "  non-finite nodes  " << b.non_finite_nodes << "\n";
+    if (b.conditions)
+        out << "  solution          free-stream Mach " << number(b.conditions->mach) << ", alpha "
+            << number(b.conditions->alpha) << " deg, Reynolds " << number(b.conditions->reynolds) << ", time "
+            << number(b.conditions->time) << "\n";
     for (const FieldRange& f : b.fields)
         out << "  field " << f.name << std::string(f.name.size() < 12 ? 12 - f.name.size() : 1, ' ')
             << (f.count == 0 ? std::string("no valid values")
@@ -136,7 +151,7 @@ std::string info_table(const std::filesystem::path& grid, const Plot3dFormat& fo
     out << grid.string() << ": PLOT3D grid, " << format_line(format) << ", " << blocks.size()
         << (blocks.size() == 1 ? " block\n" : " blocks\n");
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-        out << "block " << b + 1 << " of " << blocks.size() << "\n";
+        out << "block " << b << " of " << blocks.size() << "\n";
         write_block_table(out, blocks[b]);
     }
     return out.str();
@@ -189,7 +204,7 @@ std::string rectilinear_info_json(const std::filesystem::path& file, const Recti
 std::string rectilinear_info_table(const std::filesystem::path& file, const RectilinearReport& r) {
     std::ostringstream out;
     out << file.string() << ": rectilinear volume (" << lower_extension(file) << "), 1 block\n"
-        << "block 1 of 1\n"
+        << "block 0 of 1\n"
         << "  dims              " << r.dims.nx << " x " << r.dims.ny << " x " << r.dims.nz << "\n"
         << "  samples           " << r.samples << " (" << r.empty_nodes << " empty)\n"
         << "  bounds            x [" << number(r.bounds_min.x) << ", " << number(r.bounds_max.x) << "]  y ["
@@ -239,9 +254,49 @@ void check_some_cell_usable(const std::filesystem::path& grid, std::span<const B
                          "at least one cell whose 8 corners are valid");
 }
 
+// A VTK structured grid: PLOT3D's block report, every field of the file
+// unless --field names some.
+std::string structured_grid_info_report(const InfoOptions& options) {
+    if (options.solution)
+        throw InputError(SourceLocation(*options.solution), "a VTK structured grid holds its fields itself",
+                         "no solution file with a .vts or .vtk grid");
+    check_memory_budget(estimate_info_memory(options.grid, std::nullopt, std::max<std::size_t>(options.fields.size(), 1)),
+                        memory_limit(options.max_memory), options.grid);
+    const std::vector<CurvilinearGrid> blocks = read_structured_grid(options.grid);
+    std::vector<BlockReport> reports;
+    for (const CurvilinearGrid& grid : blocks) {
+        std::vector<std::string> fields = options.fields;
+        if (fields.empty())
+            for (const NamedField& f : grid.fields()) fields.push_back(f.name);
+        try {
+            reports.push_back(make_block_report(grid, nullptr, fields, options.gas));
+        } catch (const InputError& e) {
+            throw InputError(SourceLocation(options.grid), e.what());
+        }
+    }
+    const std::string ext = lower_extension(options.grid);
+    if (options.json) {
+        Plot3dFormat doubles;
+        doubles.ascii = true;  // coordinates written as they were read, not as float32
+        Json doc{{"format", {{"kind", "structured_grid"}, {"extension", ext}, {"blocks", reports.size()}}},
+                 {"blocks", Json::array()}};
+        for (const BlockReport& b : reports) doc["blocks"].push_back(block_json(b, doubles));
+        return doc.dump() + "\n";
+    }
+    std::ostringstream out;
+    out << options.grid.string() << ": VTK structured grid (" << ext << "), " << reports.size()
+        << (reports.size() == 1 ? " block\n" : " blocks\n");
+    for (std::size_t b = 0; b < reports.size(); ++b) {
+        out << "block " << b << " of " << reports.size() << "\n";
+        write_block_table(out, reports[b]);
+    }
+    return out.str();
+}
+
 }  // namespace
 
 std::string info_report(const InfoOptions& options) {
+    if (is_structured_grid_file(options.grid)) return structured_grid_info_report(options);
     if (is_rectilinear_volume_file(options.grid)) return rectilinear_info_report(options);
     check_memory_budget(estimate_info_memory(options.grid, options.solution, options.fields.size()),
                         memory_limit(options.max_memory), options.grid);

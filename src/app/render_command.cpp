@@ -118,6 +118,8 @@ int run_render(const RenderOptions& options) {
     }
     check_render_memory(options, description);
     Scene scene = build_scene(description);
+    if (!options.quiet)
+        for (const std::string& w : scene.warnings) std::fprintf(stderr, "hexray: warning: %s\n", w.c_str());
     const auto loaded = Clock::now();
 
     FrameStats frame;

@@ -1,5 +1,7 @@
 #include "grid/derived_fields.h"
 
+#include <limits>
+
 #include <array>
 #include <cmath>
 
@@ -215,6 +217,52 @@ std::vector<float> derive_field(std::string_view name, const CurvilinearGrid& gr
     for (const PointField& f : kPointFields)
         if (f.name == name) return point_field(f.formula, q, gas);
     return {};  // unreachable: is_derived_field said yes
+}
+
+namespace {
+
+// The fields that divide by the speed of sound, or take the log of the pressure.
+bool needs_positive_internal_energy(std::string_view name) {
+    return name == "mach" || name == "stagnation_pressure" || name == "entropy";
+}
+
+bool must_be_positive(std::string_view name) {
+    return name == "pressure" || name == "density" || name == "temperature";
+}
+
+}  // namespace
+
+DerivedFieldNotes examine_derived_field(std::string_view name, const CurvilinearGrid& grid, const FlowSolution& q,
+                                        const std::vector<float>& values) {
+    DerivedFieldNotes notes;
+    std::size_t cold = 0, non_positive = 0;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t n = 0; n < values.size(); ++n) {
+        if (!grid.is_valid(n)) continue;
+        ++notes.valid_nodes;
+        if (node_state(q, n).specific_internal_energy() <= 0.0) ++cold;
+        if (!std::isfinite(values[n])) {
+            ++notes.undefined_nodes;
+            continue;
+        }
+        non_positive += values[n] <= 0.0f;
+        lo = std::min(lo, double(values[n]));
+        hi = std::max(hi, double(values[n]));
+    }
+    const std::string of = " of " + std::to_string(notes.valid_nodes) + " nodes";
+    if (notes.undefined_nodes > 0)
+        notes.why_undefined = needs_positive_internal_energy(name) && cold > 0
+                                  ? "the internal energy e/ρ − ½|V|² is ≤ 0 at " + std::to_string(cold) + of
+                                  : "its formula gives no finite value at " + std::to_string(notes.undefined_nodes) + of;
+    if (notes.undefined_nodes > 0 && notes.undefined_nodes < notes.valid_nodes)
+        notes.warnings.push_back("'" + std::string(name) + "' is undefined at " + std::to_string(notes.undefined_nodes) +
+                                 of + " (" + notes.why_undefined + "); those cells are left transparent");
+    if (lo == hi)
+        notes.warnings.push_back("'" + std::string(name) + "' is constant (" + std::to_string(lo) + ") over the grid");
+    else if (must_be_positive(name) && non_positive > 0)
+        notes.warnings.push_back("'" + std::string(name) + "' is ≤ 0 at " + std::to_string(non_positive) + of +
+                                 ", which is not physical (a zero or negative energy in the Q file?)");
+    return notes;
 }
 
 }  // namespace hexray

@@ -32,4 +32,19 @@ bool is_derived_field(std::string_view name);
 std::vector<float> derive_field(std::string_view name, const CurvilinearGrid& grid, const FlowSolution& q,
                                 const GasConstants& gas);
 
+/// What a derived field's values say about the solution it came from.
+struct DerivedFieldNotes {
+    std::size_t valid_nodes = 0;
+    std::size_t undefined_nodes = 0;  // valid nodes where the value is NaN or infinite
+    std::string why_undefined;        // "the internal energy e/ρ − ½|V|² is ≤ 0 at 12 nodes", or empty
+    std::vector<std::string> warnings;  // a constant field, non-physical values ("pressure ≤ 0 at ...")
+};
+
+/// Examines `values` = derive_field(name, grid, q, ...) over the grid's valid
+/// nodes. A field undefined at every valid node is meaningless (the callers
+/// refuse it); one that is constant, or a pressure, density or temperature
+/// that is ≤ 0 somewhere, is worth a warning.
+DerivedFieldNotes examine_derived_field(std::string_view name, const CurvilinearGrid& grid, const FlowSolution& q,
+                                        const std::vector<float>& values);
+
 }  // namespace hexray

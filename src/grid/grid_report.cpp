@@ -94,6 +94,9 @@ BlockReport make_block_report(const CurvilinearGrid& grid, const FlowSolution* s
         report.edges_by_axis[static_cast<std::size_t>(axis)] = edge_lengths_along(grid, axis);
     report.edges = merge(report.edges_by_axis);
     report.blanked_nodes = grid.blanked_node_count();
+    report.fringe_nodes = static_cast<std::size_t>(
+        std::count_if(grid.iblank().begin(), grid.iblank().end(), [](std::int32_t b) { return b < 0; }));
+    if (solution) report.conditions = solution->conditions;
     report.non_finite_nodes = grid.non_finite_node_count();
     // Fields first: a misspelt name fails before the cells are classified.
     for (const std::string& name : fields)

@@ -43,6 +43,8 @@ struct BlockReport {
     std::array<EdgeLengthStats, 3> edges_by_axis;  // along i, j, k
     CellClassification cells;
     std::size_t blanked_nodes = 0;     // iblank 0
+    std::size_t fringe_nodes = 0;      // iblank < 0: overset fringe (interpolated from another block), drawn
+    std::optional<FlowConditions> conditions;  // the Q file's header, when a solution is given
     std::size_t non_finite_nodes = 0;  // NaN or infinite coordinates
     std::vector<FieldRange> fields;    // in the order asked
 };

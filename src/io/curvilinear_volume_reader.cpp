@@ -81,7 +81,7 @@ public:
         estimate.add("per-cell tables", saturating_multiply(nodes, CurvilinearVolume::table_bytes_per_cell()));
     }
 
-    void build(std::vector<std::unique_ptr<Renderable>>& objects) const override;
+    void build(std::vector<std::unique_ptr<Renderable>>& objects, std::vector<std::string>& warnings) const override;
 
     toml::table to_toml() const override {
         toml::table out{{"type", "curvilinear_volume"}};
@@ -106,7 +106,8 @@ private:
     VolumeStyleDescription style_;
 };
 
-void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& objects) const {
+void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& objects,
+                                         std::vector<std::string>& warnings) const {
     GridSourceDescription::Loaded loaded = source_.load();
     CurvilinearVolumeSettings settings = settings_;
     std::vector<std::unique_ptr<CurvilinearVolume>> volumes;
@@ -117,8 +118,8 @@ void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>
         const FlowSolution* solution = loaded.solutions.empty() ? nullptr : &loaded.solutions[b];
         settings.field = field_.value_or(grid.fields().empty() ? "density" : grid.fields().front().name);
         settings.color_field = color_field_;
-        source_.provide_field("field", settings.field, grid, solution);
-        source_.provide_field("color_field", settings.color_field, grid, solution);
+        source_.provide_field("field", settings.field, grid, solution, warnings);
+        source_.provide_field("color_field", settings.color_field, grid, solution, warnings);
         const auto [lo, hi] = valid_range(grid, grid.field(settings.field));
         auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement_));
         auto volume = std::make_unique<CurvilinearVolume>(shared, settings, style_.build(lo, hi));

@@ -165,7 +165,7 @@ std::optional<std::string> GridSourceDescription::default_field() const {
 // The named field on the grid: its own, or derived from the solution (only
 // the fields a scene names are derived).
 void GridSourceDescription::provide_field(std::string_view key, const std::string& name, CurvilinearGrid& grid,
-                                          const FlowSolution* solution) const {
+                                          const FlowSolution* solution, std::vector<std::string>& warnings) const {
     const TomlTable& object = keys_;
     if (name.empty() || grid.has_field(name)) return;
     if (!is_derived_field(name)) {
@@ -175,7 +175,14 @@ void GridSourceDescription::provide_field(std::string_view key, const std::strin
         object.fail(key, "names no field: '" + name + "'", "one of: " + known.substr(0, known.size() - 2));
     }
     if (!solution) object.fail(key, "'" + name + "' is derived from a flow solution", "solution = \"flow.q\"");
-    grid.add_field(name, derive_field(name, grid, *solution, gas_));
+    std::vector<float> values = derive_field(name, grid, *solution, gas_);
+    const DerivedFieldNotes notes = examine_derived_field(name, grid, *solution, values);
+    if (notes.valid_nodes > 0 && notes.undefined_nodes == notes.valid_nodes)
+        object.fail(key, "field '" + name + "' is undefined at every node: " + notes.why_undefined,
+                    "a field the solution defines, or a solution with positive internal energy");
+    for (const std::string& w : notes.warnings)
+        warnings.push_back(object.location_of(key).to_string() + ": " + w);
+    grid.add_field(name, std::move(values));
 }
 
 

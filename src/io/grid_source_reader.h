@@ -53,9 +53,11 @@ public:
     /// generated grid, "density" for PLOT3D (whose grids hold no field).
     std::optional<std::string> default_field() const;
     /// Gives `grid` the field `name` (none when empty): its own, or derived
-    /// from `solution`; InputError at `key` otherwise.
+    /// from `solution`; InputError at `key` otherwise, and where the derived
+    /// field is undefined at every node (saying why). A derived field that is
+    /// constant or non-physical adds a warning, naming the key.
     void provide_field(std::string_view key, const std::string& name, CurvilinearGrid& grid,
-                       const FlowSolution* solution) const;
+                       const FlowSolution* solution, std::vector<std::string>& warnings) const;
 
     Kind kind() const { return kind_; }
     /// The key that names the grid ("grid" or "source"), for messages.

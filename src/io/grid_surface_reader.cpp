@@ -154,7 +154,7 @@ public:
         estimate.add("fields", saturating_multiply(nodes, 2 * kFieldBytesPerNode));
     }
 
-    void build(std::vector<std::unique_ptr<Renderable>>& objects) const override;
+    void build(std::vector<std::unique_ptr<Renderable>>& objects, std::vector<std::string>& warnings) const override;
 
     toml::table to_toml() const override {
         toml::table out{{"type", "grid_surface"}};
@@ -179,7 +179,8 @@ private:
     Transform placement_;
 };
 
-void GridSurfaceDescription::build(std::vector<std::unique_ptr<Renderable>>& objects) const {
+void GridSurfaceDescription::build(std::vector<std::unique_ptr<Renderable>>& objects,
+                                         std::vector<std::string>& warnings) const {
     GridSourceDescription::Loaded loaded = source_.load();
     std::vector<GridSurfaceGeometry> surfaces;
     std::vector<const std::vector<float>*> fields;
@@ -188,7 +189,8 @@ void GridSurfaceDescription::build(std::vector<std::unique_ptr<Renderable>>& obj
         CurvilinearGrid& grid = loaded.blocks[b];
         const std::vector<float>* field = nullptr;
         if (field_) {
-            source_.provide_field("field", *field_, grid, loaded.solutions.empty() ? nullptr : &loaded.solutions[b]);
+            source_.provide_field("field", *field_, grid, loaded.solutions.empty() ? nullptr : &loaded.solutions[b],
+                                  warnings);
             field = &grid.field(*field_).values;
         }
         std::vector<GridFaceRange> ranges;

@@ -176,7 +176,7 @@ public:
         estimate.add("mesh triangles", saturating_multiply(triangles, kMeshBytesPerTriangle));
     }
 
-    void build(std::vector<std::unique_ptr<Renderable>>& objects) const override {
+    void build(std::vector<std::unique_ptr<Renderable>>& objects, std::vector<std::string>&) const override {
         MeshData mesh = shape_ ? shape_->make() : mesh_;
         if (file_) {
             try {

@@ -36,9 +36,9 @@ void check_against_grid(const std::vector<BlockHeader>& headers, std::span<const
     for (std::size_t b = 0; b < headers.size(); ++b) {
         if (headers[b].dims != grid_dims[b]) {
             throw InputError(SourceLocation(path),
-                             "block " + std::to_string(b + 1) + " of the " + what + " is " +
+                             "block " + std::to_string(b) + " of the " + what + " is " +
                                  plot3d::dims_text(headers[b].dims) + " but the grid's block " +
-                                 std::to_string(b + 1) + " is " + plot3d::dims_text(grid_dims[b]),
+                                 std::to_string(b) + " is " + plot3d::dims_text(grid_dims[b]),
                              "the grid file's dimensions");
         }
     }

@@ -124,7 +124,7 @@ public:
         }
     }
 
-    void build(std::vector<std::unique_ptr<Renderable>>& objects) const override {
+    void build(std::vector<std::unique_ptr<Renderable>>& objects, std::vector<std::string>&) const override {
         auto grid = std::make_shared<RectilinearGrid>(request_ ? generate(keys_, *request_) : read_volume(*file_));
         if (grid->fields().empty())
             throw InputError(keys_.location_of("file"), "the volume holds no field", "a scalar field");

@@ -41,8 +41,9 @@ public:
     virtual void estimate_memory(MemoryEstimate& estimate) const = 0;
     /// Loads what it names and appends its renderables (one per block of a
     /// multi-block grid). Mistakes only the data shows (a field the file lacks,
-    /// a block past the last) are InputErrors at the key in the scene file.
-    virtual void build(std::vector<std::unique_ptr<Renderable>>& objects) const = 0;
+    /// a block past the last) are InputErrors at the key in the scene file;
+    /// what is only worth a word (a constant derived field) goes to `warnings`.
+    virtual void build(std::vector<std::unique_ptr<Renderable>>& objects, std::vector<std::string>& warnings) const = 0;
     /// Its keys with every default filled in. A default that only the data
     /// knows (a volume file's first field) is left out.
     virtual toml::table to_toml() const = 0;

@@ -246,7 +246,7 @@ Scene build_scene(const SceneDescription& description) {
     scene.camera = description.camera;
     scene.render = description.render;
     scene.lights = description.lights;
-    for (const auto& object : description.objects) object->build(scene.objects);
+    for (const auto& object : description.objects) object->build(scene.objects, scene.warnings);
     return scene;
 }
 

@@ -1,5 +1,6 @@
 #include "io/structured_grid_file.h"
 
+#include <cctype>
 #include <fstream>
 #include <string>
 
@@ -41,7 +42,23 @@ CurvilinearGrid to_curvilinear(VtkDataset dataset) {
     return grid;
 }
 
+std::string lower(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
 }  // namespace
+
+bool is_structured_grid_file(const std::filesystem::path& path) {
+    const std::string ext = lower(path.extension().string());
+    if (ext == ".vts") return true;
+    if (ext != ".vtk" || !is_legacy_vtk(path)) return false;
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    for (int n = 0; n < 4 && std::getline(in, line); ++n)  // version, title, ASCII|BINARY, DATASET
+        if (lower(line).starts_with("dataset")) return lower(line).find("structured_grid") != std::string::npos;
+    return false;
+}
 
 std::vector<CurvilinearGrid> read_structured_grid(const std::filesystem::path& path) {
     file_size_of(path);  // a missing file is named as such, not as a format problem

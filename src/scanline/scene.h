@@ -40,6 +40,7 @@ struct Scene {
     RenderSettings render;
     std::vector<Light> lights;
     std::vector<std::unique_ptr<Renderable>> objects;
+    std::vector<std::string> warnings;  // what loading found worth saying (a constant derived field, ...)
 };
 
 }  // namespace hexray

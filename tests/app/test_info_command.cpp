@@ -233,6 +233,27 @@ RunResult run_hexray(const std::string& args) {
     return r;
 }
 
+TEST(InfoCommand, VtkStructuredGridsWithTheirVectorFields) {
+    const fs::path vts = fs::path(HEXRAY_SHARED_DATA) / "vtk_structured" / "multicomb_0.vts";
+    if (!fs::exists(vts)) GTEST_SKIP() << "skipped: " << vts << " is absent";
+    InfoOptions options;
+    options.grid = vts;
+    const std::string table = info_report(options);
+    EXPECT_THAT(table, HasSubstr("multicomb_0.vts: VTK structured grid (.vts), 1 block\nblock 0 of 1\n"));
+    EXPECT_THAT(table, HasSubstr("dims              6 x 12 x 9"));
+    EXPECT_THAT(table, HasSubstr("field Density     min 0.203009, max 0.710419"));
+    EXPECT_THAT(table, HasSubstr("field Momentum_magnitude min 0, max 382.347"));
+    EXPECT_THAT(table, HasSubstr("field Momentum_x  min -222.544, max 249.902"));
+    options.json = true;
+    options.fields = {"Momentum_z"};
+    const nlohmann::json doc = nlohmann::json::parse(info_report(options));
+    EXPECT_EQ(doc["format"]["kind"], "structured_grid");
+    EXPECT_EQ(doc["blocks"][0]["fields"].size(), 1u);
+    EXPECT_EQ(doc["blocks"][0]["fields"]["Momentum_z"]["max"], 184.16995);
+    options.solution = vts;
+    EXPECT_THROW(info_report(options), InputError);
+}
+
 TEST(InfoCommand, CommandPrintsJsonAndTable) {
     if (!have_bluntfin()) GTEST_SKIP() << "blunt fin data absent";
     const std::string grid = "'" + (bluntfin_dir() / "bluntfinxyz.bin").string() + "'";

@@ -14,7 +14,10 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
 #include "app/memory_budget.h"
+#include "gmock/gmock.h"
 #include "grid/curvilinear_generators.h"
 #include "gtest/gtest.h"
 #include "io/plot3d_writer.h"
@@ -88,33 +91,21 @@ TEST_F(MalformedInput, MissingSolutionFile) {
 
 TEST_F(MalformedInput, TruncatedGrid) {
     write_generated("warped_box", {2, 2, 2}, "box.xyz");  // 20-byte header record, 104-byte data record
-    expect_refused("info " + truncated("box.xyz", 60), "box.xyz.cut: byte 20: no PLOT3D grid layout fits this 60-byte file; as little-endian, record ma"
-                   "rkers, single block, float32, no iblank: the header's 2x2x2 block 1 of 1 needs 104 bytes here, "
-                   "more than the file holds (expected 124 bytes in all); layouts whose header makes sense need: li"
-                   "ttle-endian, record markers, single block, float32, no iblank: 124 bytes; little-endian, record"
-                   " markers, single block, float32, iblank: 156 bytes; little-endian, record markers, single block"
-                   ", float64, no iblank: 220 bytes; little-endian, record markers, single block, float64, iblank: "
-                   "252 bytes; little-endian, no record markers, single block, float32, no iblank: 588 bytes; littl"
-                   "e-endian, no record markers, single block, float32, iblank: 780 bytes; little-endian, no record"
-                   " markers, single block, float64, no iblank: 1164 bytes; little-endian, no record markers, singl"
-                   "e block, float64, iblank: 1356 bytes; and more (expected a file size that one layout accounts f"
-                   "or)");
+    expect_refused("info " + truncated("box.xyz", 60), "box.xyz.cut: byte 20: no PLOT3D grid layout fits this 60-byte file (the likeliest layout, littl"
+                   "e-endian, record markers, single block, float32, no iblank, fails: the header's 2x2x2 block 0 o"
+                   "f 1 needs 104 bytes here, more than the file holds (expected 124 bytes in all)) (expected a PLO"
+                   "T3D grid file, or the layout options (byte order, record markers, precision, iblank, multi-bloc"
+                   "k) that fit it)");
 }
 
 TEST_F(MalformedInput, TextWhereABinaryGridIsExpected) {
     folder.write("notes.xyz", "This is not a grid, just notes.\n");
     expect_refused("info notes.xyz", "notes.xyz: byte 12: no PLOT3D grid layout fits this 32-byte file (it begins with text, \"This is"
-                   " not \", not a binary header); as little-endian, no record markers, single block, float32, no ib"
-                   "lank: the header's 1936287828x544434464x544501614 block 1 of 1 needs more than 2^64 bytes here,"
-                   " more than the file holds (expected more than 2^64 bytes in all); layouts whose header makes se"
-                   "nse need: little-endian, no record markers, single block, float32, no iblank: more than 2^64 by"
-                   "tes; little-endian, no record markers, single block, float32, iblank: more than 2^64 bytes; lit"
-                   "tle-endian, no record markers, single block, float64, no iblank: more than 2^64 bytes; little-e"
-                   "ndian, no record markers, single block, float64, iblank: more than 2^64 bytes; big-endian, no r"
-                   "ecord markers, single block, float32, no iblank: more than 2^64 bytes; big-endian, no record ma"
-                   "rkers, single block, float32, iblank: more than 2^64 bytes; big-endian, no record markers, sing"
-                   "le block, float64, no iblank: more than 2^64 bytes; big-endian, no record markers, single block"
-                   ", float64, iblank: more than 2^64 bytes (expected a file size that one layout accounts for)");
+                   " not \", not a binary header) (the likeliest layout, little-endian, no record markers, single bl"
+                   "ock, float32, no iblank, fails: the header's 1936287828x544434464x544501614 block 0 of 1 needs "
+                   "more than 2^64 bytes here, more than the file holds (expected more than 2^64 bytes in all)) (ex"
+                   "pected a PLOT3D grid file, or the layout options (byte order, record markers, precision, iblank"
+                   ", multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, RandomBytes) {
@@ -122,70 +113,61 @@ TEST_F(MalformedInput, RandomBytes) {
     std::string bytes;
     for (int i = 0; i < 256; ++i) bytes += static_cast<char>(random() & 0xff);
     folder.write("noise.xyz", bytes);
-    expect_refused("info noise.xyz", "noise.xyz: byte 0: no PLOT3D grid layout fits this 256-byte file; as little-endian, no record m"
-                   "arkers, single block, float32, no iblank: block 1 has ni = -1139139611 (expected ni >= 1); no l"
-                   "ayout has a header whose block count and dimensions are all >= 1 (expected a file size that one"
-                   " layout accounts for)");
+    expect_refused("info noise.xyz", "noise.xyz: byte 0: no PLOT3D grid layout fits this 256-byte file (the likeliest layout, little-"
+                   "endian, no record markers, single block, float32, no iblank, fails: block 0 has ni = -113913961"
+                   "1 (expected ni >= 1)) (expected a PLOT3D grid file, or the layout options (byte order, record m"
+                   "arkers, precision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, DimensionsWhoseProductOverflows) {
     folder.write("huge.xyz", int32s({2000000000, 2000000000, 2000000000}) + zeros(96));
-    expect_refused("info huge.xyz", "huge.xyz: byte 12: no PLOT3D grid layout fits this 108-byte file; as big-endian, no record mark"
-                   "ers, single block, float32, no iblank: the header's 9713015x9713015x9713015 block 1 of 1 needs "
-                   "more than 2^64 bytes here, more than the file holds (expected more than 2^64 bytes in all); lay"
-                   "outs whose header makes sense need: big-endian, no record markers, single block, float32, no ib"
-                   "lank: more than 2^64 bytes; big-endian, no record markers, single block, float32, iblank: more "
-                   "than 2^64 bytes; big-endian, no record markers, single block, float64, no iblank: more than 2^6"
-                   "4 bytes; big-endian, no record markers, single block, float64, iblank: more than 2^64 bytes; li"
-                   "ttle-endian, no record markers, single block, float32, no iblank: more than 2^64 bytes; little-"
-                   "endian, no record markers, single block, float32, iblank: more than 2^64 bytes; little-endian, "
-                   "no record markers, single block, float64, no iblank: more than 2^64 bytes; little-endian, no re"
-                   "cord markers, single block, float64, iblank: more than 2^64 bytes (expected a file size that on"
-                   "e layout accounts for)");
+    expect_refused("info huge.xyz", "huge.xyz: byte 12: no PLOT3D grid layout fits this 108-byte file (the likeliest layout, big-end"
+                   "ian, no record markers, single block, float32, no iblank, fails: the header's 9713015x9713015x9"
+                   "713015 block 0 of 1 needs more than 2^64 bytes here, more than the file holds (expected more th"
+                   "an 2^64 bytes in all)) (expected a PLOT3D grid file, or the layout options (byte order, record "
+                   "markers, precision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, DimensionsLargerThanTheFile) {
     folder.write("large.xyz", int32s({1000, 1000, 1000}) + zeros(96));
-    expect_refused("info large.xyz", "large.xyz: byte 12: no PLOT3D grid layout fits this 108-byte file; as little-endian, no record "
-                   "markers, single block, float32, no iblank: the header's 1000x1000x1000 block 1 of 1 needs 12000"
-                   "000000 bytes here, more than the file holds (expected 12000000012 bytes in all); layouts whose "
-                   "header makes sense need: little-endian, no record markers, single block, float32, no iblank: 12"
-                   "000000012 bytes; little-endian, no record markers, single block, float32, iblank: 16000000012 b"
-                   "ytes; little-endian, no record markers, single block, float64, no iblank: 24000000012 bytes; li"
-                   "ttle-endian, no record markers, single block, float64, iblank: 28000000012 bytes (expected a fi"
-                   "le size that one layout accounts for)");
+    expect_refused("info large.xyz", "large.xyz: byte 12: no PLOT3D grid layout fits this 108-byte file (the likeliest layout, little"
+                   "-endian, no record markers, single block, float32, no iblank, fails: the header's 1000x1000x100"
+                   "0 block 0 of 1 needs 12000000000 bytes here, more than the file holds (expected 12000000012 byt"
+                   "es in all)) (expected a PLOT3D grid file, or the layout options (byte order, record markers, pr"
+                   "ecision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, NegativeDimension) {
     folder.write("negative.xyz", int32s({2, -2, 2}) + zeros(96));
-    expect_refused("info negative.xyz", "negative.xyz: byte 0: no PLOT3D grid layout fits this 108-byte file; as little-endian, no recor"
-                   "d markers, single block, float32, no iblank: block 1 has nj = -2 (expected nj >= 1); no layout "
-                   "has a header whose block count and dimensions are all >= 1 (expected a file size that one layou"
-                   "t accounts for)");
+    expect_refused("info negative.xyz", "negative.xyz: byte 0: no PLOT3D grid layout fits this 108-byte file (the likeliest layout, litt"
+                   "le-endian, no record markers, single block, float32, no iblank, fails: block 0 has nj = -2 (exp"
+                   "ected nj >= 1)) (expected a PLOT3D grid file, or the layout options (byte order, record markers"
+                   ", precision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, ZeroDimension) {
     folder.write("zero.xyz", int32s({0, 2, 2}) + zeros(96));
-    expect_refused("info zero.xyz", "zero.xyz: byte 0: no PLOT3D grid layout fits this 108-byte file; as little-endian, no record ma"
-                   "rkers, single block, float32, no iblank: block 1 has ni = 0 (expected ni >= 1); no layout has a"
-                   " header whose block count and dimensions are all >= 1 (expected a file size that one layout acc"
-                   "ounts for)");
+    expect_refused("info zero.xyz", "zero.xyz: byte 0: no PLOT3D grid layout fits this 108-byte file (the likeliest layout, little-e"
+                   "ndian, no record markers, single block, float32, no iblank, fails: block 0 has ni = 0 (expected"
+                   " ni >= 1)) (expected a PLOT3D grid file, or the layout options (byte order, record markers, pre"
+                   "cision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, BlockCountLargerThanTheFile) {
     folder.write("blocks.xyz", int32s({1000000, 2, 2, 2}) + zeros(96));
-    expect_refused("info --multi-block yes blocks.xyz", "blocks.xyz: byte 4: no PLOT3D grid layout fits this 112-byte file; as little-endian, no record "
-                   "markers, multi-block, float32, no iblank: the header claims 1000000 blocks, more than the file "
-                   "holds (expected 3 integers per block after the block count); no layout has a header whose block"
-                   " count and dimensions are all >= 1 (expected a file size that one layout accounts for)");
+    expect_refused("info --multi-block yes blocks.xyz", "blocks.xyz: byte 4: no PLOT3D grid layout fits this 112-byte file (the likeliest layout, little"
+                   "-endian, no record markers, multi-block, float32, no iblank, fails: the header claims 1000000 b"
+                   "locks, more than the file holds (expected 3 integers per block after the block count)) (expecte"
+                   "d a PLOT3D grid file, or the layout options (byte order, record markers, precision, iblank, mul"
+                   "ti-block) that fit it)");
 }
 
 TEST_F(MalformedInput, NegativeBlockCount) {
     folder.write("blocks.xyz", int32s({-3, 2, 2, 2}) + zeros(96));
-    expect_refused("info --multi-block yes --record-markers no blocks.xyz", "blocks.xyz: byte 0: no PLOT3D grid layout fits this 112-byte file; as little-endian, no record "
-                   "markers, multi-block, float32, no iblank: block count -3 (expected a block count >= 1); no layo"
-                   "ut has a header whose block count and dimensions are all >= 1 (expected a file size that one la"
-                   "yout accounts for)");
+    expect_refused("info --multi-block yes --record-markers no blocks.xyz", "blocks.xyz: byte 0: no PLOT3D grid layout fits this 112-byte file (the likeliest layout, little"
+                   "-endian, no record markers, multi-block, float32, no iblank, fails: block count -3 (expected a "
+                   "block count >= 1)) (expected a PLOT3D grid file, or the layout options (byte order, record mark"
+                   "ers, precision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, SolutionWithAnotherBlockCountThanTheGrid) {
@@ -203,36 +185,26 @@ TEST_F(MalformedInput, SolutionWithOtherDimensionsThanTheGrid) {
     write_generated("warped_box", {2, 2, 2}, "box.xyz");
     write_generated("o_grid_cylinder", {4, 2, 2}, "ogrid.xyz", "ogrid.q");
     expect_refused("info box.xyz ogrid.q --field density",
-                   "ogrid.q: block 1 of the Q file is 4x2x2 but the grid's block 1 is 2x2x2 "
+                   "ogrid.q: block 0 of the Q file is 4x2x2 but the grid's block 0 is 2x2x2 "
                    "(expected the grid file's dimensions)");
 }
 
 TEST_F(MalformedInput, TruncatedSolution) {
     write_generated("o_grid_cylinder", {4, 2, 2}, "ogrid.xyz", "ogrid.q");
-    expect_refused("info ogrid.xyz " + truncated("ogrid.q", 100) + " --field density", "ogrid.q.cut: byte 44: no PLOT3D Q layout fits this 100-byte file; as little-endian, record mark"
-                   "ers, single block, float32: the header's 4x2x2 block 1 of 1 needs 328 bytes here, more than the"
-                   " file holds (expected 372 bytes in all); layouts whose header makes sense need: little-endian, "
-                   "record markers, single block, float32: 372 bytes; little-endian, record markers, single block, "
-                   "float64: 708 bytes; little-endian, no record markers, single block, float32: 1948 bytes; little"
-                   "-endian, no record markers, single block, float64: 3884 bytes; big-endian, no record markers, s"
-                   "ingle block, float32: more than 2^64 bytes; big-endian, no record markers, single block, float6"
-                   "4: more than 2^64 bytes (expected a file size that one layout accounts for)");
+    expect_refused("info ogrid.xyz " + truncated("ogrid.q", 100) + " --field density", "ogrid.q.cut: byte 44: no PLOT3D Q layout fits this 100-byte file (the likeliest layout, little-"
+                   "endian, record markers, single block, float32, fails: the header's 4x2x2 block 0 of 1 needs 328"
+                   " bytes here, more than the file holds (expected 372 bytes in all)) (expected a PLOT3D Q file, o"
+                   "r the layout options (byte order, record markers, precision, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, TrailingGarbageThatIsNotZeroPadding) {
     write_generated("warped_box", {2, 2, 2}, "box.xyz");
     folder.write("garbage.xyz", folder.read("box.xyz") + "GARBAGE");
-    expect_refused("info garbage.xyz", "garbage.xyz: byte 124: no PLOT3D grid layout fits this 131-byte file; as little-endian, record "
-                   "markers, single block, float32, no iblank: 7 bytes after the data, ending at byte 124, are not "
-                   "zero padding (expected the file to end with its last block, or zero bytes); layouts whose heade"
-                   "r makes sense need: little-endian, record markers, single block, float32, no iblank: 124 bytes;"
-                   " little-endian, record markers, single block, float32, iblank: 156 bytes; little-endian, record"
-                   " markers, single block, float64, no iblank: 220 bytes; little-endian, record markers, single bl"
-                   "ock, float64, iblank: 252 bytes; little-endian, no record markers, single block, float32, no ib"
-                   "lank: 588 bytes; little-endian, no record markers, single block, float32, iblank: 780 bytes; li"
-                   "ttle-endian, no record markers, single block, float64, no iblank: 1164 bytes; little-endian, no"
-                   " record markers, single block, float64, iblank: 1356 bytes; and more (expected a file size that"
-                   " one layout accounts for)");
+    expect_refused("info garbage.xyz", "garbage.xyz: byte 124: no PLOT3D grid layout fits this 131-byte file (the likeliest layout, lit"
+                   "tle-endian, record markers, single block, float32, no iblank, fails: 7 bytes after the data, en"
+                   "ding at byte 124, are not zero padding (expected the file to end with its last block, or zero b"
+                   "ytes)) (expected a PLOT3D grid file, or the layout options (byte order, record markers, precisi"
+                   "on, iblank, multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, TrailingZeroPaddingIsAccepted) {
@@ -245,10 +217,10 @@ TEST_F(MalformedInput, TrailingZeroPaddingIsAccepted) {
 TEST_F(MalformedInput, AsciiGridWithAMissingNumber) {
     folder.write("short.xyz", "2 2 2\n0 1 0 1 0 1 0 1\n0 0 1 1 0 0 1 1\n0 0 0 0 1 1 1\n");
     expect_refused("info short.xyz",
-                   "short.xyz:4: no PLOT3D grid layout fits this file; as ASCII, single block, no iblank: the file "
-                   "ends after 26 numbers (expected 27 numbers, as the header says); layouts whose header makes "
-                   "sense need: ASCII, single block, no iblank: 27 numbers; ASCII, single block, iblank: 35 numbers "
-                   "(expected as many numbers that one layout accounts for)");
+                   "short.xyz:4: no PLOT3D grid layout fits this file (the likeliest layout, ASCII, single block, n"
+                   "o iblank, fails: the file ends after 26 numbers (expected 27 numbers, as the header says)) (exp"
+                   "ected a PLOT3D grid file, or the layout options (byte order, record markers, precision, iblank,"
+                   " multi-block) that fit it)");
 }
 
 TEST_F(MalformedInput, AsciiGridWithAWord) {
@@ -568,6 +540,59 @@ TEST_F(MalformedInput, GenerateSolutionForAGeneratorWithoutOne) {
     expect_refused("generate warped_box -o box.xyz --solution box.q",
                    "generate: --solution: \"warped_box\" carries no flow solution (generators with one: "
                    "o_grid_cylinder)");
+}
+
+}  // namespace
+}  // namespace hexray
+
+namespace hexray {
+namespace {
+
+// --- Issue 12: say what is wrong, and where ---
+
+TEST_F(MalformedInput, GridAndSolutionSwappedSaysSo) {
+    write_generated("o_grid_cylinder", {9, 5, 3}, "ogrid.xyz", "ogrid.q");
+    const test::CommandResult r = folder.hexray("info ogrid.q ogrid.xyz");
+    EXPECT_EQ(r.status, kInputError);
+    EXPECT_THAT(r.err, ::testing::StartsWith("hexray: ogrid.q: byte 20: no PLOT3D grid layout fits this"));
+    EXPECT_THAT(r.err, ::testing::HasSubstr("it is laid out as a PLOT3D Q file: are the grid and the Q file swapped?"));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line";
+    folder.write("fin.p3d", "{\n  \"filenames\": [{\"xyz\": \"fin.xyz\", \"q\": \"fin.q\"}]\n}\n");
+    EXPECT_THAT(folder.hexray("info fin.p3d").err, ::testing::HasSubstr("a .p3d file is JSON naming the grid and Q files"));
+}
+
+TEST_F(MalformedInput, InfoPrintsTheQHeaderAndFringeNodes) {
+    write_generated("o_grid_cylinder", {9, 5, 3}, "ogrid.xyz", "ogrid.q");
+    const test::CommandResult r = folder.hexray("info ogrid.xyz ogrid.q --field mach");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, ::testing::HasSubstr("block 0 of 1\n"));
+    EXPECT_THAT(r.out, ::testing::HasSubstr("solution          free-stream Mach 0.3, alpha 5 deg, Reynolds 100000, time 0\n"));
+    EXPECT_THAT(r.out, ::testing::HasSubstr("fringe nodes      0"));
+    const test::CommandResult json = folder.hexray("info --json ogrid.xyz ogrid.q");
+    EXPECT_THAT(json.out, ::testing::HasSubstr("\"fringe_nodes\":0"));
+    EXPECT_THAT(json.out, ::testing::HasSubstr("\"solution\":{\"mach\":0.3,\"alpha\":5.0,\"reynolds\":100000.0,\"time\":0.0}"));
+}
+
+// A Q file whose energy is zero: the internal energy is negative everywhere.
+TEST_F(MalformedInput, AFieldUndefinedEverywhereIsAnErrorNamingWhy) {
+    GeneratedCurvilinear made = make_curvilinear({"o_grid_cylinder", GridDims{9, 5, 3}});
+    std::fill(made.solution->energy.begin(), made.solution->energy.end(), 0.0f);
+    write_plot3d_grid(folder.work() / "g.xyz", std::span(&made.grid, 1), {});
+    write_plot3d_solution(folder.work() / "g.q", std::span(&*made.solution, 1), {});
+    folder.write("mach.toml", scene_with("type = \"curvilinear_volume\"\ngrid = \"g.xyz\"\nsolution = \"g.q\"\n"
+                                         "field = \"mach\"\n"));
+    expect_refused("render mach.toml -o out.png",
+                   "mach.toml:12:1: key 'field' in [[object]] #1: field 'mach' is undefined at every node: the "
+                   "internal energy e/ρ − ½|V|² is ≤ 0 at 135 of 135 nodes (expected a field the solution "
+                   "defines, or a solution with positive internal energy)");
+    // The pressure is defined but negative: drawn, with a warning.
+    folder.write("p.toml", scene_with("type = \"curvilinear_volume\"\ngrid = \"g.xyz\"\nsolution = \"g.q\"\n"
+                                      "field = \"pressure\"\n"));
+    const test::CommandResult r = folder.hexray("render p.toml -o p.png");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.err, ::testing::HasSubstr("hexray: warning: p.toml:12:1: 'pressure' is ≤ 0 at"));
+    EXPECT_THAT(r.err, ::testing::HasSubstr("not physical"));
+    EXPECT_EQ(folder.hexray("render p.toml -o p.png -q").err, "");
 }
 
 }  // namespace

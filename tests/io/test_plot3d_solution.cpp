@@ -76,7 +76,7 @@ TEST(Plot3dSolution, GridDimsMismatchNamesBoth) {
     const auto path = testing::write_temp("mismatch.q", testing::q_file_bytes(blocks, layout));
     const std::vector<GridDims> grid{{3, 2, 5}};
     testing::expect_input_error([&] { read_plot3d_solution(path, grid); },
-                                {path.string(), "block 1 of the Q file is 3x2x4", "grid's block 1 is 3x2x5"});
+                                {path.string(), "block 0 of the Q file is 3x2x4", "grid's block 0 is 3x2x5"});
     const std::vector<GridDims> two{{3, 2, 4}, {3, 2, 4}};
     testing::expect_input_error(
         [&] {

@@ -106,8 +106,16 @@ void expect_sample_grid(const std::vector<CurvilinearGrid>& blocks) {
     const CurvilinearGrid& g = blocks[0];
     ASSERT_EQ(g.dims(), kDims);
     for (std::size_t n = 0; n < kNodes; ++n) EXPECT_EQ(g.point(n), sample_point(n)) << "node " << n;
-    ASSERT_EQ(g.fields().size(), 1u) << "the vector array is left out";
+    // The vector array `velocity` (the points again) becomes its magnitude and components.
+    ASSERT_EQ(g.fields().size(), 5u);
     EXPECT_EQ(g.field("density").values, sample_field());
+    for (std::size_t n = 0; n < kNodes; ++n) {
+        const glm::dvec3 p = glm::dvec3(glm::vec3(sample_point(n)));  // stored as float32
+        EXPECT_EQ(g.field("velocity_x").values[n], float(p.x));
+        EXPECT_EQ(g.field("velocity_y").values[n], float(p.y));
+        EXPECT_EQ(g.field("velocity_z").values[n], float(p.z));
+        EXPECT_FLOAT_EQ(g.field("velocity_magnitude").values[n], float(glm::length(p)));
+    }
 }
 
 TEST(StructuredGridFile, LegacyAsciiAndBinary) {
@@ -149,7 +157,9 @@ TEST(StructuredGridFile, MultiCombustorBlockXmlCompressedBase64Appended) {
     EXPECT_EQ(g.point(0), glm::dvec3(2.6670000553131104, -3.7747600078582764, 23.83292007446289));
     EXPECT_EQ(g.point(100), glm::dvec3(5.615109920501709, -0.991247296333313, 25.613319396972656));
     EXPECT_EQ(g.point(647), glm::dvec3(3.0905778408050537, 5.144453048706055, 32.480831146240234));
-    ASSERT_EQ(g.fields().size(), 2u) << "Momentum has 3 components and is left out";
+    ASSERT_EQ(g.fields().size(), 6u) << "Density, Momentum's magnitude and components, StagnationEnergy";
+    EXPECT_TRUE(g.has_field("Momentum_magnitude"));
+    EXPECT_TRUE(g.has_field("Momentum_z"));
     const auto& density = g.field("Density").values;
     EXPECT_EQ(density[0], 0.49898266792297363f);
     EXPECT_EQ(density[100], 0.2941470146179199f);

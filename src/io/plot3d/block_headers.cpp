@@ -25,7 +25,7 @@ BlockHeader to_block_header(const std::int32_t* values, std::size_t per_block, s
     for (std::size_t v = 0; v < per_block; ++v) {
         if (values[v] < 1) {
             throw InputError(where,
-                             "block " + std::to_string(block + 1) + " has " + kNames[v] + " = " +
+                             "block " + std::to_string(block) + " has " + kNames[v] + " = " +
                                  std::to_string(values[v]),
                              std::string(kNames[v]) + " >= 1");
         }

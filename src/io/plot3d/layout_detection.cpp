@@ -70,7 +70,7 @@ std::string size_text(std::uint64_t size) {
 }
 
 std::string block_label(std::size_t b, std::size_t blocks) {
-    return "block " + std::to_string(b + 1) + " of " + std::to_string(blocks);
+    return "block " + std::to_string(b) + " of " + std::to_string(blocks);
 }
 
 // Walks the records the header promises; the walk stops, at the offset of
@@ -166,24 +166,29 @@ std::string reason_of(const InputError& e) {
     return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
 
-std::string expectations(const std::vector<Trial>& trials, FileKind kind, bool ascii) {
-    std::string text;
-    std::size_t listed = 0;
-    for (const Trial& trial : trials) {
-        if (!trial.plausible) continue;
-        if (listed++ == 8) {
-            text += "; and more";
-            break;
-        }
-        text += (text.empty() ? "" : "; ") + describe_layout(trial.format, kind) + ": " +
-                size_text(trial.expected) + (ascii ? " numbers" : " bytes");
+// Whether some layout of `kind` accounts for the whole file.
+bool fits_as(std::string_view bytes, const std::filesystem::path& file, FileKind kind, bool ascii);
+
+// The likely mistake behind a file no layout fits: another kind of PLOT3D
+// file (grid and Q swapped, a function file), or a .p3d metadata file.
+std::string likely_mistake(std::string_view bytes, const std::filesystem::path& file, FileKind kind, bool ascii) {
+    const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+    if (file.extension() == ".p3d" || (first != std::string_view::npos && bytes[first] == '{'))
+        return "a .p3d file is JSON naming the grid and Q files; give those files instead";
+    for (FileKind other : {FileKind::Grid, FileKind::Solution, FileKind::Function}) {
+        if (other == kind || !fits_as(bytes, file, other, ascii)) continue;
+        if (other == FileKind::Function) return "it is laid out as a PLOT3D function file, which hexray does not render";
+        return "it is laid out as a PLOT3D " + std::string(kind_name(other)) +
+               " file: are the grid and the Q file swapped?";
     }
-    return text.empty() ? "no layout has a header whose block count and dimensions are all >= 1"
-                        : "layouts whose header makes sense need: " + text;
+    return "";
 }
 
-[[noreturn]] void throw_no_layout(const std::vector<Trial>& trials, std::string_view bytes, FileKind kind,
-                                  std::string_view note) {
+// One line: the most likely layout's failure and, where one can be told,
+// the likely mistake; the other layouts' needs are left out (a dump of them
+// helped no one).
+[[noreturn]] void throw_no_layout(const std::vector<Trial>& trials, std::string_view bytes,
+                                  const std::filesystem::path& file, FileKind kind, std::string_view note) {
     const bool ascii = trials.front().format.ascii;
     // The most telling failure: a layout whose header made sense, else one
     // that failed on a value rather than on a record marker.
@@ -193,12 +198,14 @@ std::string expectations(const std::vector<Trial>& trials, FileKind kind, bool a
             std::find_if(trials.begin(), trials.end(), [](const Trial& t) { return !t.marker_mismatch; });
     const Trial& shown = likely != trials.end() ? *likely : trials.front();
     const std::string size = ascii ? "" : " " + std::to_string(bytes.size()) + "-byte";
+    const std::string mistake = likely_mistake(bytes, file, kind, ascii);
     throw InputError(
         shown.failure->location(),
-        "no PLOT3D " + std::string(kind_name(kind)) + " layout fits this" + size + " file" +
-            std::string(note) + "; as " + describe_layout(shown.format, kind) + ": " +
-            reason_of(*shown.failure) + "; " + expectations(trials, kind, ascii),
-        std::string(ascii ? "as many numbers" : "a file size") + " that one layout accounts for");
+        "no PLOT3D " + std::string(kind_name(kind)) + " layout fits this" + size + " file" + std::string(note) +
+            (mistake.empty() ? "" : ": " + mistake) + " (the likeliest layout, " + describe_layout(shown.format, kind) +
+            ", fails: " + reason_of(*shown.failure) + ")",
+        "a PLOT3D " + std::string(kind_name(kind)) + " file, or the layout options (byte order, record markers, "
+        "precision, iblank, multi-block) that fit it");
 }
 
 // A file of printable text that is not ASCII PLOT3D (a README, a log): worth
@@ -217,6 +224,18 @@ std::string prose_note(std::string_view bytes) {
 
 bool overrides_need_binary(const Plot3dOverrides& o) {
     return o.byte_order.has_value() || o.record_markers.has_value() || o.precision.has_value();
+}
+
+bool fits_as(std::string_view bytes, const std::filesystem::path& file, FileKind kind, bool ascii) {
+    const Plot3dOverrides none;
+    if (ascii) {
+        for (const auto& format : ascii_candidates(kind, none))
+            if (try_ascii(bytes, file, kind, format).fits()) return true;
+        return false;
+    }
+    for (const auto& format : binary_candidates(bytes, kind, none))
+        if (try_binary(bytes, file, kind, format).fits()) return true;
+    return false;
 }
 
 }  // namespace
@@ -247,7 +266,7 @@ Plot3dFormat detect_layout(std::string_view bytes, const std::filesystem::path& 
     const std::string note = ascii ? ""
                              : text ? " (it begins like ASCII text, but the overrides ask for binary)"
                                     : prose_note(bytes);
-    throw_no_layout(trials, bytes, kind, note);
+    throw_no_layout(trials, bytes, file, kind, note);
 }
 
 }  // namespace hexray::plot3d

@@ -48,6 +48,24 @@ std::vector<const NamedField*> chosen_fields(const RectilinearGrid& grid, const 
 
 }  // namespace
 
+void add_vector_arrays(std::vector<VolumeArray>& arrays, const std::string& name, const std::vector<float>& xyz) {
+    const std::size_t nodes = xyz.size() / 3;
+    VolumeArray magnitude{name + "_magnitude", std::vector<float>(nodes)};
+    std::array<VolumeArray, 3> components{VolumeArray{name + "_x", std::vector<float>(nodes)},
+                                          VolumeArray{name + "_y", std::vector<float>(nodes)},
+                                          VolumeArray{name + "_z", std::vector<float>(nodes)}};
+    for (std::size_t n = 0; n < nodes; ++n) {
+        double sum = 0.0;
+        for (std::size_t c = 0; c < 3; ++c) {
+            components[c].values[n] = xyz[3 * n + c];
+            sum += double(xyz[3 * n + c]) * double(xyz[3 * n + c]);
+        }
+        magnitude.values[n] = static_cast<float>(std::sqrt(sum));
+    }
+    arrays.push_back(std::move(magnitude));
+    for (VolumeArray& c : components) arrays.push_back(std::move(c));
+}
+
 std::vector<double> uniform_planes(std::size_t count, double origin, double spacing) {
     std::vector<double> planes(count);
     for (std::size_t i = 0; i < count; ++i) planes[i] = origin + spacing * double(i);

@@ -26,6 +26,11 @@ struct VolumeArray {
     std::vector<float> values;
 };
 
+/// A point array of 3-vectors (`xyz`, x y z per node; VTK's VECTORS, or a
+/// DataArray or FIELD array of 3 components, e.g. Momentum) as four scalar
+/// fields: NAME_magnitude, NAME_x, NAME_y and NAME_z.
+void add_vector_arrays(std::vector<VolumeArray>& arrays, const std::string& name, const std::vector<float>& xyz);
+
 /// Evenly spaced plane positions.
 std::vector<double> uniform_planes(std::size_t count, double origin, double spacing);
 

@@ -92,6 +92,7 @@ private:
     void read_scalars();
     void read_field();
     void skip_tuples(std::uint64_t components_per_tuple);
+    void read_vectors();
     void skip_metadata();
     std::uint64_t read_section_count(std::string_view keyword);
     std::vector<std::string_view> keyword_arguments(std::size_t at_least, std::string_view usage);
@@ -129,7 +130,9 @@ VtkDataset LegacyVtkReader::read() {
             read_scalars();
         } else if (keyword == "field") {
             read_field();
-        } else if (keyword == "vectors" || keyword == "normals") {
+        } else if (keyword == "vectors") {
+            read_vectors();
+        } else if (keyword == "normals") {
             skip_tuples(3);
         } else if (keyword == "tensors") {
             skip_tuples(9);
@@ -326,8 +329,9 @@ void LegacyVtkReader::read_field() {
         }
         auto values = read_values<float>(std::uint64_t(components * tuples),
                                          legacy_type(spec[2], array_where), "FIELD array");
-        if (section_ == Section::PointData && components == 1 && std::uint64_t(tuples) == section_count_) {
-            arrays_.push_back({name, std::move(values)});
+        if (section_ == Section::PointData && std::uint64_t(tuples) == section_count_) {
+            if (components == 1) arrays_.push_back({name, std::move(values)});
+            if (components == 3) add_vector_arrays(arrays_, name, values);
         }
         TextCursor ahead = cursor_;
         if (to_lower(ahead.next_token()) == "metadata") {
@@ -335,6 +339,13 @@ void LegacyVtkReader::read_field() {
             skip_metadata();
         }
     }
+}
+
+void LegacyVtkReader::read_vectors() {
+    const auto where = cursor_.here();
+    const auto args = keyword_arguments(2, "VECTORS name dataType");
+    const auto values = read_values<float>(section_count_ * 3, legacy_type(args[1], where), "VECTORS");
+    if (section_ == Section::PointData) add_vector_arrays(arrays_, decode_name(args[0]), values);
 }
 
 void LegacyVtkReader::skip_tuples(std::uint64_t components_per_tuple) {

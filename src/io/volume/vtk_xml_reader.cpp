@@ -233,11 +233,13 @@ std::vector<glm::dvec3> VtkXmlReader::structured_points(const pugi::xml_node& pi
 std::vector<VolumeArray> VtkXmlReader::point_arrays(const pugi::xml_node& piece, std::uint64_t count) const {
     std::vector<VolumeArray> arrays;
     for (const pugi::xml_node& array : piece.child("PointData").children("DataArray")) {
-        // A vector or tensor array has no place in a scalar grid: leave it.
-        if (array.attribute("NumberOfComponents").as_int(1) != 1) continue;
+        // A vector becomes its magnitude and components; a tensor has no place in a scalar grid.
+        const int components = array.attribute("NumberOfComponents").as_int(1);
+        if (components != 1 && components != 3) continue;
         const std::string name = array.attribute("Name").as_string();
         if (name.empty()) throw InputError(where(array), "a DataArray has no Name", "Name=\"...\"");
-        arrays.push_back({name, read_array<float>(array, count)});
+        if (components == 3) add_vector_arrays(arrays, name, read_array<float>(array, 3 * count));
+        else arrays.push_back({name, read_array<float>(array, count)});
     }
     return arrays;
 }
