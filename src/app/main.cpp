@@ -21,13 +21,18 @@ constexpr int kExitInternalError = 3;
 
 void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
     CLI::App* render = app.add_subcommand("render", "Render a scene file to an image");
-    render->add_option("scene", options.scene, "Scene file (TOML)")->required();
+    render->add_option("scene", options.scene, "Scene file (TOML)");
     render->add_option("-o,--output", options.output,
                        "Output image (.png 8-bit, .tif 16-bit, .exr float); default out/<scene name>.png");
-    render->add_option("--width", options.width, "Image width in pixels (overrides [image] width)")
+    render->add_option("--width", options.width,
+                       "Image width in pixels (overrides [image] width; alone, keeps the scene's aspect ratio)")
         ->check(CLI::Range(1, 32768));
-    render->add_option("--height", options.height, "Image height in pixels (overrides [image] height)")
+    render->add_option("--height", options.height,
+                       "Image height in pixels (overrides [image] height; alone, keeps the scene's aspect ratio)")
         ->check(CLI::Range(1, 32768));
+    render->add_option("--scale", options.scale, "Both image sides times S, e.g. 0.25 for a quick preview")
+        ->check(CLI::Range(1.0 / 1024.0, 1024.0));
+    render->add_flag("--list-presets", options.list_presets, "Print the built-in colour maps (transfer preset names)");
     render->add_option("--threads", options.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(1, 1024));
     render->add_flag("--stats", options.stats, "Print timings and counts as one JSON line on stdout");

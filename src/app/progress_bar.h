@@ -1,29 +1,56 @@
 #pragma once
-// A progress bar on stderr for work that takes longer than a second. It stays
-// silent when stderr is not a terminal or when asked to be quiet.
+// Progress of long work on stderr. On a terminal: a bar redrawn in place,
+// from one second in. Elsewhere (a log, a pipe, CI): a plain line every few
+// seconds. Either way, once the first rows say the work will take longer than
+// a minute, one line says so with the estimated time and the clock time it
+// should end. Silent when asked to be quiet.
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 namespace hexray {
 
 class ProgressBar {
 public:
-    ProgressBar(std::string label, bool enabled);
+    using Clock = std::chrono::steady_clock;
+    enum class Mode { quiet, terminal, lines };
+
+    /// Writes to `out` (stderr by default).
+    ProgressBar(std::string label, Mode mode, std::FILE* out = stderr);
+    /// The bar on a terminal, or nothing (for commands that show no lines).
+    ProgressBar(std::string label, bool enabled)
+        : ProgressBar(std::move(label), enabled ? Mode::terminal : Mode::quiet) {}
     ~ProgressBar();
 
-    void update(int done, int total);
+    void update(int done, int total) { update(done, total, Clock::now()); }
+    /// The same at time `now` (for tests).
+    void update(int done, int total, Clock::time_point now);
     /// Clears the bar's line, if it drew one.
     void finish();
 
-    /// True when stderr is a terminal.
     static bool stderr_is_terminal();
+    /// terminal when stderr is a terminal, else lines; quiet when `quiet`.
+    static Mode mode_for_stderr(bool quiet);
+
+    /// Seconds left from `done` of `total` in `elapsed` seconds, at the rate so far.
+    static double seconds_left(int done, int total, double elapsed);
+    /// "42 s", "3 min 20 s", "1 h 05 min".
+    static std::string duration_text(double seconds);
+
+    static constexpr double kLongWorkSeconds = 60.0;  // a longer estimate is announced
+    static constexpr double kLineEverySeconds = 5.0;  // Mode::lines
 
 private:
-    using Clock = std::chrono::steady_clock;
+    void announce_if_long(int done, int total, double elapsed);
+    void draw_bar(int done, int total, double elapsed);
+    void write_line(int done, int total, double elapsed);
+
     std::string label_;
-    bool enabled_;
+    Mode mode_;
+    std::FILE* out_;
     bool drawn_ = false;
+    bool announced_ = false;
     Clock::time_point start_ = Clock::now();
     Clock::time_point last_draw_{};
 };

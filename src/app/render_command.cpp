@@ -1,6 +1,8 @@
 #include "app/render_command.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -13,6 +15,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/image_file.h"
+#include "composite/colormap_presets.h"
 #include "io/legend.h"
 #include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
@@ -26,6 +29,10 @@ using Clock = std::chrono::steady_clock;
 double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
+
+struct ImageSize {
+    int width, height;
+};
 
 struct RenderTimes {
     Clock::time_point start, loaded, write_start, end;
@@ -49,23 +56,60 @@ void ensure_output_folder(const std::filesystem::path& out, bool may_create) {
     check_output_folder(out);
 }
 
-// M §6's colour legend: the transfer function of the scene's first volume.
-void draw_scene_legend(const Scene& scene, Image& image) {
+// M §6's colour legend shows the first volume's colour map.
+const VolumeStyle* legend_style(const Scene& scene) {
+    if (!scene.image.legend) return nullptr;
     for (const auto& object : scene.objects)
-        if (const auto* volume = dynamic_cast<const VolumePrimitive*>(object.get())) {
-            LegendOptions options;
-            options.title = scene.image.legend_title;
-            draw_legend(image, volume->style().transfer, options);
-            return;
-        }
+        if (const auto* volume = dynamic_cast<const VolumePrimitive*>(object.get())) return &volume->style();
+    return nullptr;
+}
+
+LegendOptions legend_options(const Scene& scene, const VolumeStyle& style) {
+    LegendOptions options;
+    options.title = scene.image.legend_title.empty() ? style.colors_field : scene.image.legend_title;
+    options.position = parse_legend_position(scene.image.legend_position).value_or(LegendPosition::right);
+    options.size = scene.image.legend_size;
+    options.background = scene.image.background;
+    return options;
+}
+
+// Without an eye in the scene file, the camera frames every object's bounds
+// in the part of the image the legend leaves free (ParaView's Reset Camera).
+void frame_camera(Scene& scene) {
+    if (!scene.framing) return;
+    Bounds bounds;
+    for (const auto& object : scene.objects) bounds.add(object->world_bounds());
+    const int w = scene.image.width, h = scene.image.height;
+    ScreenRegion region{0.0, 0.0, double(w), double(h)};
+    if (const VolumeStyle* style = legend_style(scene))
+        region = legend_free_region(legend_layout(w, h, legend_options(scene, *style), style->transfer), w, h);
+    scene.camera = frame_bounds(bounds, *scene.framing, scene.camera, w, h, region);
+    if (scene.default_lights) scene.lights = default_lights(scene.camera);
+}
+
+// --width or --height alone keeps the scene's aspect ratio; --scale then
+// shrinks (or grows) both sides.
+ImageSize resolved_size(const RenderOptions& options, int scene_width, int scene_height) {
+    double w = scene_width, h = scene_height;
+    if (options.width && options.height) w = *options.width, h = *options.height;
+    else if (options.width) h = h * *options.width / w, w = *options.width;
+    else if (options.height) w = w * *options.height / h, h = *options.height;
+    const double scale = options.scale.value_or(1.0);
+    const auto side = [&](double v) { return static_cast<int>(std::max(1.0, std::round(v * scale))); };
+    const ImageSize size{side(w), side(h)};
+    if (size.width > kMaxImageSide || size.height > kMaxImageSide)
+        throw InputError(SourceLocation(options.scene),
+                         "the image would be " + std::to_string(size.width) + " x " + std::to_string(size.height) +
+                             " pixels", "at most " + std::to_string(kMaxImageSide) + " a side (lower --scale)");
+    return size;
 }
 
 // Sized from the files the scene names before any of them is loaded.
 void check_render_memory(const RenderOptions& options, const std::vector<SceneOverride>& overrides) {
     const std::uint64_t limit = memory_limit(options.max_memory);
     const SceneInputs inputs = read_scene_inputs(options.scene, overrides);
-    const int width = options.width.value_or(inputs.width), height = options.height.value_or(inputs.height);
-    check_memory_budget(estimate_render_memory(inputs, width, height), limit, options.scene);
+    const ImageSize size = resolved_size(options, inputs.width, inputs.height);
+    check_memory_budget(estimate_render_memory(inputs, size.width, size.height), limit, options.scene);
 }
 
 void print_stats(const RenderOptions& options, const Scene& scene, const std::filesystem::path& out,
@@ -92,7 +136,17 @@ void print_stats(const RenderOptions& options, const Scene& scene, const std::fi
 
 }  // namespace
 
+void list_presets() {
+    for (const ColormapPreset& preset : colormap_presets())
+        std::printf("%-13s %s\n", std::string(preset.name).c_str(), std::string(preset.source).c_str());
+}
+
 int run_render(const RenderOptions& options) {
+    if (options.list_presets) {
+        list_presets();
+        return 0;
+    }
+    if (options.scene.empty()) throw InputError("render: a scene file is required (hexray render SCENE.toml)");
     const auto start = Clock::now();
     std::unique_ptr<tbb::global_control> thread_limit;
     if (options.threads)
@@ -111,21 +165,24 @@ int run_render(const RenderOptions& options) {
     for (const std::string& o : options.overrides) overrides.push_back(parse_scene_override(o));
     check_render_memory(options, overrides);
     Scene scene = read_scene(options.scene, overrides);
-    if (options.width) scene.image.width = *options.width;
-    if (options.height) scene.image.height = *options.height;
+    const ImageSize size = resolved_size(options, scene.image.width, scene.image.height);
+    scene.image.width = size.width;
+    scene.image.height = size.height;
+    frame_camera(scene);
     const auto loaded = Clock::now();
 
     FrameStats frame;
-    ProgressBar bar("rendering", !options.quiet && ProgressBar::stderr_is_terminal());
+    ProgressBar bar("rendering " + options.scene.filename().string(), ProgressBar::mode_for_stderr(options.quiet));
     Image image = render_frame(scene, &frame, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
-    add_background(image, scene.image.background);  // the frame is premultiplied and without it
-    // Likely a camera set up wrong (none given, or looking away): say so
-    // once, rather than leave the user wondering at an empty image.
+    // The frame is premultiplied and without the background.
+    if (!scene.image.transparent_background) add_background(image, scene.image.background);
+    // Likely a camera set up wrong (looking away): say so once, rather than
+    // leave the user wondering at an empty image.
     if (!options.quiet && !scene.objects.empty() && frame.objects_in_view == 0)
         std::fprintf(stderr, "hexray: warning: no object of %s is in view of the camera\n",
                      options.scene.string().c_str());
-    if (scene.image.legend) draw_scene_legend(scene, image);
+    if (const VolumeStyle* style = legend_style(scene)) draw_legend(image, style->transfer, legend_options(scene, *style));
 
     ensure_output_folder(out, !options.output);
     const auto write_start = Clock::now();

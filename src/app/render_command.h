@@ -9,7 +9,9 @@ namespace hexray {
 struct RenderOptions {
     std::filesystem::path scene;
     std::optional<std::filesystem::path> output;  // default out/<scene name>.png
-    std::optional<int> width, height;
+    std::optional<int> width, height;  // one alone keeps the scene's aspect ratio
+    std::optional<double> scale;        // --scale: both sides times this (0.25: a quick preview)
+    bool list_presets = false;          // --list-presets: print the built-in colour maps, render nothing
     std::optional<int> threads;
     bool stats = false;
     bool quiet = false;

@@ -76,44 +76,73 @@ TransferFunction TransferFunction::paper(double lo, double hi, double opacity_un
                             {{lo, 0.0}, {hi, 1.0}}, opacity_unit);
 }
 
+TransferFunction TransferFunction::with_color_map(const TransferFunction& opacity_from, std::vector<ColorPoint> colors) {
+    TransferFunction out = opacity_from;
+    out.color_points_ = std::move(colors);
+    sort_and_check(out.color_points_, "the colour map");
+    out.colors_a_second_field_ = true;
+    out.build_tables();
+    return out;
+}
+
+namespace {
+// Lowest and highest value of `points`, widened to a unit when they are one.
+template <typename Point>
+std::pair<double, double> span_of(const std::vector<Point>& points) {
+    const double lo = points.front().value, hi = points.back().value;
+    return {lo, hi > lo ? hi : lo + 1.0};
+}
+}  // namespace
+
+// The colour and opacity tables each span their own map's control points
+// (the maps are constant beyond them). Without a second colour field the
+// maps share one domain, the union, for resolution and steepness.
 void TransferFunction::build_tables() {
-    domain_min_ = std::min(color_points_.front().value, opacity_points_.front().value);
-    domain_max_ = std::max(color_points_.back().value, opacity_points_.back().value);
+    const auto [clo, chi] = span_of(color_points_);
+    const auto [olo, ohi] = span_of(opacity_points_);
+    color_min_ = clo, color_max_ = chi;
+    domain_min_ = colors_a_second_field_ ? olo : std::min(color_points_.front().value, opacity_points_.front().value);
+    domain_max_ = colors_a_second_field_ ? opacity_points_.back().value
+                                         : std::max(color_points_.back().value, opacity_points_.back().value);
     if (!(domain_max_ > domain_min_)) domain_max_ = domain_min_ + 1.0;
     double closest = domain_max_ - domain_min_;
     auto gaps = [&](const auto& points) {
         for (std::size_t i = 1; i < points.size(); ++i)
             if (points[i].value > points[i - 1].value) closest = std::min(closest, points[i].value - points[i - 1].value);
     };
-    gaps(color_points_);
+    if (!colors_a_second_field_) gaps(color_points_);
     gaps(opacity_points_);
     value_resolution_ = closest;
     const double wanted = std::ceil(4.0 * (domain_max_ - domain_min_) / closest) + 1.0;  // intervals + 1 entries
     const std::size_t size = std::clamp(static_cast<std::size_t>(std::min(wanted, double(kMaxTableSize))),
                                         kMinTableSize, kMaxTableSize);
+    color_span_ = colors_a_second_field_ ? Table{clo, chi} : Table{domain_min_, domain_max_};
+    opacity_span_ = colors_a_second_field_ ? Table{olo, ohi} : Table{domain_min_, domain_max_};
     color_table_.resize(size);
     opacity_table_.resize(size);
+    const auto at = [&](const Table& t, std::size_t i) {
+        return t.lo + (t.hi - t.lo) * static_cast<double>(i) / static_cast<double>(size - 1);
+    };
     for (std::size_t i = 0; i < size; ++i) {
-        const double v = domain_min_ + (domain_max_ - domain_min_) * static_cast<double>(i) / static_cast<double>(size - 1);
-        color_table_[i] = piecewise_linear(color_points_, v, &ColorPoint::color);
-        opacity_table_[i] = piecewise_linear(opacity_points_, v, &OpacityPoint::opacity);
+        color_table_[i] = piecewise_linear(color_points_, at(color_span_, i), &ColorPoint::color);
+        opacity_table_[i] = piecewise_linear(opacity_points_, at(opacity_span_, i), &OpacityPoint::opacity);
     }
 }
 
-double TransferFunction::table_position(double value) const {
-    const double f = (value - domain_min_) / (domain_max_ - domain_min_);
-    return std::clamp(f, 0.0, 1.0) * static_cast<double>(opacity_table_.size() - 1);
+double TransferFunction::Table::position(double value, std::size_t size) const {
+    const double f = (value - lo) / (hi - lo);
+    return std::clamp(f, 0.0, 1.0) * static_cast<double>(size - 1);
 }
 
 glm::dvec3 TransferFunction::color(double value) const {
-    const double p = table_position(value);
+    const double p = color_span_.position(value, color_table_.size());
     const auto i = std::min(static_cast<std::size_t>(p), color_table_.size() - 2);
     const double f = p - static_cast<double>(i);
     return color_table_[i] + f * (color_table_[i + 1] - color_table_[i]);
 }
 
 double TransferFunction::opacity(double value) const {
-    const double p = table_position(value);
+    const double p = opacity_span_.position(value, opacity_table_.size());
     const auto i = std::min(static_cast<std::size_t>(p), opacity_table_.size() - 2);
     const double f = p - static_cast<double>(i);
     return opacity_table_[i] + f * (opacity_table_[i + 1] - opacity_table_[i]);
@@ -136,25 +165,27 @@ double TransferFunction::opacity_on_piece(double value, double inside) const {
 
 void TransferFunction::control_values_between(double lo, double hi, std::vector<double>& out) const {
     out.clear();
-    values_between(color_points_, lo, hi, out);
+    if (!colors_a_second_field_) values_between(color_points_, lo, hi, out);
     values_between(opacity_points_, lo, hi, out);
     std::sort(out.begin(), out.end());
 }
 
 double TransferFunction::steepest_change() const {
-    const double domain = domain_max_ - domain_min_;
     double steepest = 0.0;
-    const auto change = [&](double dv, double d) {
+    const auto change = [&](double domain, double dv, double d) {
         d = std::abs(d);
         if (d == 0.0) return;
         steepest = std::max(steepest, dv > 0.0 ? d * domain / dv : std::numeric_limits<double>::infinity());
     };
     for (std::size_t i = 1; i < opacity_points_.size(); ++i)
-        change(opacity_points_[i].value - opacity_points_[i - 1].value,
+        change(domain_max_ - domain_min_, opacity_points_[i].value - opacity_points_[i - 1].value,
                opacity_points_[i].opacity - opacity_points_[i - 1].opacity);
+    // A second field's colours change over that field's own domain.
+    const double color_domain = colors_a_second_field_ ? color_max_ - color_min_ : domain_max_ - domain_min_;
     for (std::size_t i = 1; i < color_points_.size(); ++i) {
         const glm::dvec3 d = color_points_[i].color - color_points_[i - 1].color;
-        change(color_points_[i].value - color_points_[i - 1].value, std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}));
+        change(color_domain, color_points_[i].value - color_points_[i - 1].value,
+               std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}));
     }
     return steepest;
 }
@@ -162,8 +193,8 @@ double TransferFunction::steepest_change() const {
 double TransferFunction::max_opacity(double lo, double hi) const {
     // Over the table entries spanning [lo, hi], plus the ends themselves.
     double m = std::max(opacity(lo), opacity(hi));
-    const auto first = static_cast<std::size_t>(std::ceil(table_position(lo)));
-    const auto last = static_cast<std::size_t>(std::floor(table_position(hi)));
+    const auto first = static_cast<std::size_t>(std::ceil(opacity_span_.position(lo, opacity_table_.size())));
+    const auto last = static_cast<std::size_t>(std::floor(opacity_span_.position(hi, opacity_table_.size())));
     for (std::size_t i = first; i <= last && i < opacity_table_.size(); ++i) m = std::max(m, opacity_table_[i]);
     return m;
 }

@@ -35,6 +35,14 @@ public:
     /// from 0 at `lo` to 1 at `hi`.
     static TransferFunction paper(double lo, double hi, double opacity_unit = 1.0);
 
+    /// Opacity from `opacity_from`'s map (over the opacity field) and colour
+    /// from `colors` (over a second field's values, R §7's solid texturing,
+    /// ParaView's "color by" another array): the two maps keep their own
+    /// domains, and only the opacity map's control points break a segment.
+    static TransferFunction with_color_map(const TransferFunction& opacity_from, std::vector<ColorPoint> colors);
+    /// True when colour() takes a second field's values (with_color_map).
+    bool colors_a_second_field() const { return colors_a_second_field_; }
+
     glm::dvec3 color(double value) const;
     double opacity(double value) const;
     /// The opacity of a sample standing for `length` of ray.
@@ -63,19 +71,30 @@ public:
     double value_resolution() const { return value_resolution_; }
 
     double opacity_unit() const { return opacity_unit_; }
+    /// The values both maps span (the opacity map's alone with a second
+    /// colour field).
     double domain_min() const { return domain_min_; }
     double domain_max() const { return domain_max_; }
+    /// The values the colour map spans: what a legend shows.
+    double color_domain_min() const { return color_min_; }
+    double color_domain_max() const { return color_max_; }
     const std::vector<ColorPoint>& color_points() const { return color_points_; }
     const std::vector<OpacityPoint>& opacity_points() const { return opacity_points_; }
 
 private:
-    double table_position(double value) const;
+    struct Table {
+        double lo = 0.0, hi = 1.0;
+        double position(double value, std::size_t size) const;
+    };
     void build_tables();
 
     std::vector<ColorPoint> color_points_;
     std::vector<OpacityPoint> opacity_points_;
     double opacity_unit_;
+    bool colors_a_second_field_ = false;
     double domain_min_ = 0.0, domain_max_ = 1.0;
+    double color_min_ = 0.0, color_max_ = 1.0;
+    Table color_span_, opacity_span_;
     double value_resolution_ = 1.0;
     std::vector<glm::dvec3> color_table_;
     std::vector<double> opacity_table_;

@@ -3,6 +3,7 @@
 // isosurfaces, and whether samples are lit by their gradient (R §7).
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "composite/integration.h"
@@ -26,6 +27,7 @@ struct Isosurface {
 
 struct VolumeStyle {
     TransferFunction transfer = TransferFunction::paper(0.0, 1.0);
+    std::string colors_field;  // the field whose values the colours show, for the legend's title
     std::vector<Isosurface> isosurfaces;
     bool shading = false;           // light each sample by its normalised gradient
     double gradient_threshold = 0;  // |∇f| at or below which a sample is not lit (emission only)

@@ -32,15 +32,16 @@ private:
     std::vector<glm::vec4> pixels_;
 };
 
-/// Puts `background` behind every pixel: RGB += (1 − A) · background. Alpha
-/// stays the objects' own, so a written file keeps its coverage.
+/// Puts the opaque `background` behind every pixel of a premultiplied frame:
+/// RGB += (1 − A) · background, A = 1 — the picture seen, opaque everywhere
+/// (as ParaView saves a screenshot). A frame left without it keeps the
+/// objects' own alpha: a transparent background.
 inline void add_background(Image& image, const glm::dvec3& background) {
     const glm::vec3 b(background);
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) {
             glm::vec4& p = image.at(x, y);
-            const glm::vec3 rgb = glm::vec3(p) + (1.0f - p.w) * b;
-            p = glm::vec4(rgb, p.w);
+            p = glm::vec4(glm::vec3(p) + (1.0f - p.w) * b, 1.0f);
         }
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "grid/curvilinear_generators.h"
 #include "grid/derived_fields.h"
@@ -115,15 +116,27 @@ CurvilinearVolumeSettings read_settings(const TomlTable& object) {
     return s;
 }
 
-std::pair<double, double> valid_range(const CurvilinearGrid& grid, const NamedField& field) {
+// The field's range over the grid's valid nodes; none where no value is finite.
+std::optional<std::pair<double, double>> valid_range(const CurvilinearGrid& grid, const NamedField& field) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t n = 0; n < field.values.size(); ++n)
         if (grid.is_valid(n) && std::isfinite(field.values[n])) {
             lo = std::min(lo, static_cast<double>(field.values[n]));
             hi = std::max(hi, static_cast<double>(field.values[n]));
         }
-    return lo <= hi ? std::pair{lo, hi} : std::pair{0.0, 1.0};
+    if (!(lo <= hi)) return std::nullopt;
+    return std::pair{lo, hi};
 }
+
+// The union of ranges, over the blocks.
+struct Range {
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+    void add(const std::optional<std::pair<double, double>>& r) {
+        if (r) lo = std::min(lo, r->first), hi = std::max(hi, r->second);
+    }
+    double lo_or(double fallback) const { return lo <= hi ? lo : fallback; }
+    double hi_or(double fallback) const { return lo <= hi ? hi : fallback; }
+};
 
 CurvilinearGrid placed(CurvilinearGrid grid, const Transform& placement) {
     if (placement.matrix() == glm::dmat4(1.0)) return grid;
@@ -151,19 +164,31 @@ std::vector<std::unique_ptr<Renderable>> read_curvilinear_volume_objects(const T
         object.fail("block", "is " + std::to_string(only), "a block index below " + std::to_string(loaded.blocks.size()));
     CurvilinearVolumeSettings settings = read_settings(object);
     const Transform placement = read_transform(object);
-    std::vector<std::unique_ptr<Renderable>> volumes;
-    std::size_t usable_cells = 0;
-    for (std::size_t b = 0; b < loaded.blocks.size(); ++b) {
-        if (only >= 0 && static_cast<std::size_t>(only) != b) continue;
+    std::vector<std::size_t> chosen;
+    for (std::size_t b = 0; b < loaded.blocks.size(); ++b)
+        if (only < 0 || static_cast<std::size_t>(only) == b) chosen.push_back(b);
+    const bool has_own_field = !loaded.blocks.empty() && !loaded.blocks.front().fields().empty();
+    settings.field = object.string("field", has_own_field ? loaded.blocks.front().fields().front().name : "density");
+    settings.color_field = object.string("color_field", "");
+    // One default range for every block rendered, so one colour means one
+    // value across the grid (and the legend shows the whole grid's range).
+    Range field_range, color_range;
+    for (std::size_t b : chosen) {
         CurvilinearGrid& grid = loaded.blocks[b];
         const FlowSolution* solution = loaded.solutions.empty() ? nullptr : &loaded.solutions[b];
-        settings.field = object.string("field", grid.fields().empty() ? "density" : grid.fields().front().name);
-        settings.color_field = object.string("color_field", "");
         provide_field(object, "field", settings.field, grid, solution, gas);
         provide_field(object, "color_field", settings.color_field, grid, solution, gas);
-        const auto [lo, hi] = valid_range(grid, grid.field(settings.field));
-        auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement));
-        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, read_volume_style(object, lo, hi, scene_folder));
+        field_range.add(valid_range(grid, grid.field(settings.field)));
+        if (!settings.color_field.empty()) color_range.add(valid_range(grid, grid.field(settings.color_field)));
+    }
+    StyleFields fields{settings.field, field_range.lo_or(0.0), field_range.hi_or(1.0), settings.color_field,
+                       color_range.lo_or(0.0), color_range.hi_or(1.0)};
+    const VolumeStyle style = read_volume_style(object, fields, scene_folder);
+    std::vector<std::unique_ptr<Renderable>> volumes;
+    std::size_t usable_cells = 0;
+    for (std::size_t b : chosen) {
+        auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(loaded.blocks[b]), placement));
+        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, style);
         usable_cells += volume->usable_cell_count();
         // The blocks of one grid are one volume group: the ray integrator
         // keeps one isosurface state for them all, so a crossing between

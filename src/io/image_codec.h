@@ -28,13 +28,19 @@ struct TextStyle {
 /// What the module offers. Errors come back as text (empty: success), so no
 /// exception crosses the module's edge.
 struct ImageCodec {
-    static constexpr int kAbiVersion = 1;
+    static constexpr int kAbiVersion = 2;  // 2: write takes premultiplied linear RGBA and encodes it per format
     int abi_version = kAbiVersion;
-    /// Writes RGBA to `file` in the format the extension of `format_name` names.
+    /// Writes a premultiplied linear RGBA frame to `file` in the format the
+    /// extension of `format_name` names: EXR as it is (premultiplied, linear),
+    /// PNG and TIFF with unassociated alpha and sRGB-encoded colour; the
+    /// file's metadata (oiio:ColorSpace) says which.
     std::string (*write)(const std::string& format_name, const std::string& file, const Image& image,
                          ImageStorage storage) = nullptr;
-    /// Reads RGBA (RGB: alpha 1) floats.
-    std::string (*read)(const std::string& file, Image& image) = nullptr;
+    /// Reads RGBA (RGB: alpha 1) floats: as stored, or (`decode`) as the
+    /// premultiplied linear frame write takes.
+    std::string (*read)(const std::string& file, Image& image, bool decode) = nullptr;
+    /// The file's oiio:ColorSpace ("" where it has none) into `space`.
+    std::string (*color_space)(const std::string& file, std::string& space) = nullptr;
     /// Draws `text` into the image's pixels; false when it cannot (no such font).
     bool (*draw_text)(Image& image, int x, int y, const std::string& text, const TextStyle& style) = nullptr;
 };

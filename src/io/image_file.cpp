@@ -42,11 +42,24 @@ void write_image(const std::filesystem::path& path, const Image& image) {
     });
 }
 
-Image read_image(const std::filesystem::path& path) {
+namespace {
+Image read(const std::filesystem::path& path, bool decode) {
     Image image;
-    const std::string error = image_codec().read(path.string(), image);
+    const std::string error = image_codec().read(path.string(), image, decode);
     if (!error.empty()) throw InputError(SourceLocation{path}, "cannot read image: " + error);
     return image;
+}
+}  // namespace
+
+Image read_image(const std::filesystem::path& path) { return read(path, true); }
+
+Image read_stored_image(const std::filesystem::path& path) { return read(path, false); }
+
+std::string image_color_space(const std::filesystem::path& path) {
+    std::string space;
+    const std::string error = image_codec().color_space(path.string(), space);
+    if (!error.empty()) throw InputError(SourceLocation{path}, "cannot read image: " + error);
+    return space;
 }
 
 }  // namespace hexray

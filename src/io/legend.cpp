@@ -12,19 +12,19 @@
 namespace hexray {
 namespace {
 
-constexpr int smallest_labelled_image = 64;
-constexpr glm::vec4 label_color{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr int kSmallestLabelledImage = 64;
+// DejaVu Sans' digits advance 0.636 em; a little more for a safe estimate.
+constexpr double kCharWidthEm = 0.66;
 
-int font_size_for(const LegendLayout& layout) { return std::clamp(layout.bar_height / 16, 10, 48); }
-int tick_length_for(const LegendLayout& layout) { return std::max(2, layout.bar_width / 2); }
+int round_int(double v) { return static_cast<int>(std::lround(v)); }
 
-/// The fraction of the way up the bar of tick `tick` of `ticks`.
-double tick_fraction(int tick, int ticks) {
-    return ticks == 1 ? 0.5 : static_cast<double>(tick) / (ticks - 1);
-}
+/// The fraction of the way along the bar of tick `tick` of `ticks`.
+double tick_fraction(int tick, int ticks) { return ticks == 1 ? 0.5 : static_cast<double>(tick) / (ticks - 1); }
 
-int tick_row(const LegendLayout& layout, double fraction) {
-    return layout.bar_bottom() - static_cast<int>(std::lround(fraction * (layout.bar_height - 1)));
+/// The bar's pixel (row or column) at a fraction of its length from the low end.
+int bar_pixel(const LegendLayout& layout, double fraction) {
+    if (layout.vertical) return layout.bar.bottom() - 1 - round_int(fraction * (layout.bar.height - 1));
+    return layout.bar.x + round_int(fraction * (layout.bar.width - 1));
 }
 
 std::string format_value(double value, double domain_span) {
@@ -35,19 +35,38 @@ std::string format_value(double value, double domain_span) {
     return text.data();
 }
 
-void draw_bar(Image& image, const LegendLayout& layout, const TransferFunction& transfer) {
-    for (int y = layout.bar_top; y <= layout.bar_bottom(); ++y) {
-        const glm::vec4 color(glm::vec3(transfer.color(legend_bar_value(layout, transfer, y))), 1.0f);
-        for (int x = layout.bar_left; x < layout.bar_left + layout.bar_width; ++x) image.at(x, y) = color;
-    }
+double tick_value(const TransferFunction& transfer, double fraction) {
+    const double lo = transfer.color_domain_min(), hi = transfer.color_domain_max();
+    return fraction == 1.0 ? hi : lo + fraction * (hi - lo);
 }
 
-void draw_tick_marks(Image& image, const LegendLayout& layout, int ticks) {
-    const int length = tick_length_for(layout);
+void fill(Image& image, const PixelRect& r, const glm::vec4& color) {
+    for (int y = std::max(0, r.y); y < std::min(image.height(), r.bottom()); ++y)
+        for (int x = std::max(0, r.x); x < std::min(image.width(), r.right()); ++x) image.at(x, y) = color;
+}
+
+void draw_panel(Image& image, const LegendLayout& layout, const LegendColors& colors) {
+    const PixelRect& p = layout.panel;
+    const glm::vec4 edge = 0.7f * colors.panel + 0.3f * colors.ink;
+    fill(image, p, edge);
+    fill(image, {p.x + 1, p.y + 1, p.width - 2, p.height - 2}, colors.panel);
+}
+
+void draw_bar(Image& image, const LegendLayout& layout, const TransferFunction& transfer) {
+    const PixelRect& b = layout.bar;
+    for (int y = b.y; y < b.bottom(); ++y)
+        for (int x = b.x; x < b.right(); ++x) {
+            const double value = legend_bar_value(layout, transfer, layout.vertical ? y : x);
+            if (x >= 0 && y >= 0 && x < image.width() && y < image.height())
+                image.at(x, y) = glm::vec4(glm::vec3(transfer.color(value)), 1.0f);
+        }
+}
+
+void draw_tick_marks(Image& image, const LegendLayout& layout, int ticks, const glm::vec4& ink) {
     for (int tick = 0; tick < ticks; ++tick) {
-        const int y = tick_row(layout, tick_fraction(tick, ticks));
-        for (int x = std::max(0, layout.bar_left - length); x < layout.bar_left; ++x)
-            image.at(x, y) = label_color;
+        const int at = bar_pixel(layout, tick_fraction(tick, ticks));
+        if (layout.vertical) fill(image, {layout.bar.right(), at, layout.tick_length, 1}, ink);
+        else fill(image, {at, layout.bar.bottom(), 1, layout.tick_length}, ink);
     }
 }
 
@@ -55,11 +74,11 @@ void draw_tick_marks(Image& image, const LegendLayout& layout, int ticks) {
 /// e.g. for a missing font.
 class TextPainter {
 public:
-    TextPainter(Image& image, std::string font, int font_size) : image_(image), codec_(image_codec()) {
+    TextPainter(Image& image, std::string font, int font_size, const glm::vec4& ink)
+        : image_(image), codec_(image_codec()) {
         style_.font = std::move(font);
         style_.size = font_size;
-        for (int c = 0; c < 4; ++c) style_.color[c] = label_color[c];
-        style_.shadow = 1;  // a dark halo keeps white text legible on a white background
+        for (int c = 0; c < 4; ++c) style_.color[c] = ink[c];
     }
 
     bool draw(int x, int y, const std::string& text, TextAlignX align_x, TextAlignY align_y) {
@@ -75,60 +94,131 @@ private:
 };
 
 void draw_labels(Image& image, const LegendLayout& layout, const TransferFunction& transfer,
-                 const LegendOptions& options) {
+                 const LegendOptions& options, const glm::vec4& ink) {
     const std::string font = options.font.empty() ? default_legend_font() : options.font;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(font, ec)) return;
-    const int font_size = font_size_for(layout);
-    TextPainter painter(image, font, font_size);
-    const double lo = transfer.domain_min(), hi = transfer.domain_max();
-    const int text_right = layout.bar_left - tick_length_for(layout) - 2;
+    TextPainter painter(image, font, layout.font_size, ink);
+    const double span = transfer.color_domain_max() - transfer.color_domain_min();
+    const int gap = std::max(1, layout.font_size / 4);
     for (int tick = 0; tick < options.ticks; ++tick) {
         const double fraction = tick_fraction(tick, options.ticks);
-        const double value = fraction == 1.0 ? hi : lo + fraction * (hi - lo);
-        if (!painter.draw(text_right, tick_row(layout, fraction), format_value(value, hi - lo),
-                          TextAlignX::right, TextAlignY::center))
-            return;
+        const std::string text = format_value(tick_value(transfer, fraction), span);
+        const int at = bar_pixel(layout, fraction);
+        const bool drawn = layout.vertical
+                               ? painter.draw(layout.bar.right() + layout.tick_length + gap, at, text,
+                                              TextAlignX::left, TextAlignY::center)
+                               : painter.draw(at, layout.bar.bottom() + layout.tick_length + gap, text,
+                                              TextAlignX::center, TextAlignY::top);
+        if (!drawn) return;
     }
-    // Right-aligned with the bar, far enough above it to clear the top label.
-    if (!options.title.empty())
-        painter.draw(layout.bar_left + layout.bar_width, layout.bar_top - font_size, options.title,
-                     TextAlignX::right, TextAlignY::baseline);
+    if (options.title.empty()) return;
+    // Above the bar: at the panel's left edge (vertical), centred (horizontal).
+    const int baseline = layout.bar.y - (layout.vertical ? layout.font_size : layout.font_size / 3);
+    if (layout.vertical)
+        painter.draw(layout.bar.x, baseline, options.title, TextAlignX::left, TextAlignY::baseline);
+    else
+        painter.draw(layout.bar.x + layout.bar.width / 2, baseline, options.title, TextAlignX::center,
+                     TextAlignY::baseline);
+}
+
+int longest_label(const TransferFunction& transfer, int ticks) {
+    const double span = transfer.color_domain_max() - transfer.color_domain_min();
+    std::size_t longest = 1;
+    for (int tick = 0; tick < ticks; ++tick)
+        longest = std::max(longest, format_value(tick_value(transfer, tick_fraction(tick, ticks)), span).size());
+    return static_cast<int>(longest);
 }
 
 }  // namespace
 
-LegendLayout legend_layout(int image_width, int image_height) {
-    LegendLayout layout;
-    if (image_width <= 0 || image_height <= 0) return layout;
-    layout.bar_height = std::max(1, static_cast<int>(std::lround(0.6 * image_height)));
-    layout.bar_width = std::min(image_width, std::max(3, static_cast<int>(std::lround(0.04 * image_width))));
-    const int margin = std::min(std::max(1, static_cast<int>(std::lround(0.03 * image_width))),
-                                image_width - layout.bar_width);
-    layout.bar_left = image_width - margin - layout.bar_width;
-    layout.bar_top = (image_height - layout.bar_height) / 2;
-    layout.labels = image_width >= smallest_labelled_image && image_height >= smallest_labelled_image;
-    return layout;
+std::optional<LegendPosition> parse_legend_position(std::string_view name) {
+    if (name == "right") return LegendPosition::right;
+    if (name == "left") return LegendPosition::left;
+    if (name == "top") return LegendPosition::top;
+    if (name == "bottom") return LegendPosition::bottom;
+    return std::nullopt;
 }
 
-double legend_bar_value(const LegendLayout& layout, const TransferFunction& transfer, int y) {
-    const double lo = transfer.domain_min(), hi = transfer.domain_max();
-    if (layout.bar_height <= 1) return lo;
-    const int rows_up = layout.bar_bottom() - y;
-    if (rows_up == layout.bar_height - 1) return hi;  // exact at the top, whatever the rounding
-    return lo + (hi - lo) * static_cast<double>(rows_up) / (layout.bar_height - 1);
+LegendLayout legend_layout(int w, int h, const LegendOptions& options, int label_chars) {
+    LegendLayout l;
+    if (w <= 0 || h <= 0) return l;
+    l.vertical = options.position == LegendPosition::right || options.position == LegendPosition::left;
+    l.labels = w >= kSmallestLabelledImage && h >= kSmallestLabelledImage;
+    l.font_size = l.labels ? std::clamp(round_int(std::min(w, h) / 32.0), 10, 40) : 0;
+    const int f = l.font_size;
+    const int pad = l.labels ? std::max(2, round_int(0.6 * f)) : 1;
+    const int thickness = l.labels ? round_int(1.2 * f) : std::max(3, round_int(0.04 * std::min(w, h)));
+    l.tick_length = l.labels ? std::max(2, round_int(0.35 * f)) : 0;
+    l.margin = l.labels ? pad : 1;
+    const int label_w = l.labels ? round_int(std::ceil(kCharWidthEm * f * std::max(1, label_chars))) : 0;
+    const int label_room = l.labels ? l.tick_length + std::max(1, f / 4) + label_w : 0;
+    const int title_h = l.labels && !options.title.empty() ? round_int(1.6 * f) : 0;
+    const int title_w = title_h ? round_int(kCharWidthEm * f * static_cast<double>(options.title.size())) : 0;
+    const double size = std::clamp(options.size, 0.0, 1.0);
+    if (l.vertical) {
+        const int room = h - 2 * l.margin - 2 * pad - title_h - f;
+        l.bar = {0, 0, thickness, std::clamp(round_int(size * h), 1, std::max(1, room))};
+        l.panel.width = std::min(w, std::max(2 * pad + thickness + label_room, 2 * pad + title_w));
+        l.panel.height = std::min(h, 2 * pad + title_h + f + l.bar.height);
+        l.panel.x = std::max(0, options.position == LegendPosition::right ? w - l.margin - l.panel.width : l.margin);
+        l.panel.y = std::max(0, (h - l.panel.height) / 2);
+        l.bar.x = l.panel.x + pad;
+        l.bar.y = l.panel.y + pad + title_h + f / 2;
+    } else {
+        const int room = w - 2 * l.margin - 2 * pad - label_w;
+        l.bar = {0, 0, std::clamp(round_int(size * w), 1, std::max(1, room)), thickness};
+        l.panel.width = std::min(w, std::max(2 * pad + label_w + l.bar.width, 2 * pad + title_w));
+        l.panel.height = std::min(h, 2 * pad + title_h + thickness + label_room - label_w + (l.labels ? f : 0));
+        l.panel.x = std::max(0, (w - l.panel.width) / 2);
+        l.panel.y = std::max(0, options.position == LegendPosition::top ? l.margin : h - l.margin - l.panel.height);
+        l.bar.x = l.panel.x + (l.panel.width - l.bar.width) / 2;
+        l.bar.y = l.panel.y + pad + title_h;
+    }
+    return l;
+}
+
+LegendLayout legend_layout(int w, int h, const LegendOptions& options, const TransferFunction& transfer) {
+    return legend_layout(w, h, options, longest_label(transfer, options.ticks));
+}
+
+ScreenRegion legend_free_region(const LegendLayout& l, int w, int h) {
+    ScreenRegion r{0.0, 0.0, double(w), double(h)};
+    if (l.panel.width == 0 || l.panel.height == 0) return r;
+    if (l.vertical && l.panel.x > w / 2) r.x1 = std::max(1, l.panel.x - l.margin);
+    else if (l.vertical) r.x0 = std::min(w - 1, l.panel.right() + l.margin);
+    else if (l.panel.y > h / 2) r.y1 = std::max(1, l.panel.y - l.margin);
+    else r.y0 = std::min(h - 1, l.panel.bottom() + l.margin);
+    return r;
+}
+
+double legend_bar_value(const LegendLayout& layout, const TransferFunction& transfer, int along) {
+    const double lo = transfer.color_domain_min(), hi = transfer.color_domain_max();
+    const int length = layout.vertical ? layout.bar.height : layout.bar.width;
+    if (length <= 1) return lo;
+    const int from_low = layout.vertical ? layout.bar.bottom() - 1 - along : along - layout.bar.x;
+    if (from_low == length - 1) return hi;  // exact at the top, whatever the rounding
+    return lo + (hi - lo) * static_cast<double>(from_low) / (length - 1);
+}
+
+LegendColors legend_colors(const glm::dvec3& background) {
+    const double luminance = glm::dot(background, glm::dvec3(0.2126, 0.7152, 0.0722));  // linear Rec. 709
+    if (luminance > 0.25) return {{0.82f, 0.82f, 0.82f, 1.0f}, {0.0f, 0.0f, 0.0f, 1.0f}};
+    return {{0.012f, 0.013f, 0.016f, 1.0f}, {1.0f, 1.0f, 1.0f, 1.0f}};
 }
 
 std::string default_legend_font() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
 
 void draw_legend(Image& image, const TransferFunction& transfer, const LegendOptions& options) {
-    const LegendLayout layout = legend_layout(image.width(), image.height());
-    if (layout.bar_width == 0 || layout.bar_height == 0) return;
+    const LegendLayout layout = legend_layout(image.width(), image.height(), options, transfer);
+    if (layout.bar.width == 0 || layout.bar.height == 0) return;
+    const LegendColors colors = legend_colors(options.background);
+    draw_panel(image, layout, colors);
     draw_bar(image, layout, transfer);
     if (!layout.labels) return;
-    draw_tick_marks(image, layout, options.ticks);
+    draw_tick_marks(image, layout, options.ticks, colors.ink);
     try {
-        draw_labels(image, layout, transfer, options);
+        draw_labels(image, layout, transfer, options, colors.ink);
     } catch (const std::exception&) {
         // Labels are a courtesy: a font or text failure leaves the bar alone.
     }

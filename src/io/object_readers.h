@@ -32,10 +32,18 @@ std::span<const std::string_view> volume_style_keys();
 /// an object or of [render]; the key must be present.
 Integration read_integration(const TomlTable& table);
 
-/// A volume's look: `transfer`, `isosurfaces`, `shading`, `gradient_threshold`
-/// and `material`. [field_min, field_max] is the field's range, the default
-/// for a transfer function's range.
-VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
+/// The fields a volume's look depends on, with their ranges over every
+/// block drawn: the defaults of the transfer functions' ranges.
+struct StyleFields {
+    std::string field;
+    double field_min = 0.0, field_max = 1.0;
+    std::string color_field;  // empty: none
+    double color_min = 0.0, color_max = 1.0;
+};
+
+/// A volume's look: `transfer`, `color_transfer` (with a colour field),
+/// `isosurfaces`, `shading`, `gradient_threshold` and `material`.
+VolumeStyle read_volume_style(const TomlTable& object, const StyleFields& fields,
                               const std::filesystem::path& scene_folder);
 
 /// The object's `transform` key (identity when absent): a table

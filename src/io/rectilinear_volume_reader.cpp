@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 #include "grid/analytic_volume.h"
@@ -99,7 +100,15 @@ std::unique_ptr<Renderable> read_rectilinear_volume_object(const TomlTable& obje
     if (grid->fields().empty()) throw InputError(object.location_of("file"), "the volume holds no field", "a scalar field");
     const RectilinearVolumeSettings settings = read_settings(object, *grid);
     const auto [lo, hi] = valid_range(*grid, grid->field(settings.field));
-    VolumeStyle style = read_volume_style(object, lo, hi, scene_folder);
+    StyleFields fields;
+    fields.field = settings.field;
+    fields.field_min = lo;
+    fields.field_max = hi;
+    if (!settings.color_field.empty()) {
+        fields.color_field = settings.color_field;
+        std::tie(fields.color_min, fields.color_max) = valid_range(*grid, grid->field(settings.color_field));
+    }
+    VolumeStyle style = read_volume_style(object, fields, scene_folder);
     return std::make_unique<RectilinearVolume>(std::move(grid), settings, read_transform(object), std::move(style));
 }
 

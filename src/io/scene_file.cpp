@@ -8,8 +8,6 @@
 namespace hexray {
 namespace {
 
-constexpr int kMaxImageSide = 32768;
-
 int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
     const std::int64_t v = t.integer(key, fallback);
     if (v < lo || v > hi)
@@ -102,19 +100,6 @@ Light read_light(const TomlTable& t) {
     return light;
 }
 
-// No [[light]] at all (`light = []` asks for none): a headlight along the view and a little ambient light, so a
-// scene without lights still shows its shapes.
-std::vector<Light> default_lights(const CameraSettings& camera) {
-    Light head;
-    head.type = Light::Type::directional;
-    head.direction = camera.look_at - camera.eye;
-    head.intensity = 0.85;
-    Light ambient;
-    ambient.type = Light::Type::ambient;
-    ambient.intensity = 0.15;
-    return {head, ambient};
-}
-
 // One [[object]] may make several renderables (a multi-block grid).
 void read_object(const TomlTable& t, const std::filesystem::path& folder,
                  std::vector<std::unique_ptr<Renderable>>& objects) {
@@ -155,9 +140,13 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverr
     scene.source = path;
     if (auto t = root.table("image")) scene.image = read_image_settings(*t);
     if (auto t = root.table("camera")) scene.camera = read_camera(*t);
+    // No eye given: `hexray render` frames the scene's bounds.
+    const auto camera_table = root.table("camera");
+    if (!camera_table || (!camera_table->has("eye") && !camera_table->has("look_at"))) scene.framing = CameraFraming{};
     if (auto t = root.table("render")) scene.render = read_render_settings(*t);
     for_each_table(root, "light", [&](const TomlTable& t) { scene.lights.push_back(read_light(t)); });
-    if (!root.has("light")) scene.lights = default_lights(scene.camera);
+    scene.default_lights = !root.has("light");
+    if (scene.default_lights) scene.lights = default_lights(scene.camera);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
     for_each_table(root, "object", [&](const TomlTable& t) { read_object(t, folder, scene.objects); });
     return scene;

@@ -4,13 +4,14 @@
 #include <array>
 #include <stdexcept>
 
+#include "composite/colormap_presets.h"
 #include "io/colormap_file.h"
 #include "io/object_readers.h"
 
 namespace hexray {
 namespace {
 
-constexpr std::array<std::string_view, 6> kStyleKeys = {"transfer", "isosurfaces",         "shading",
+constexpr std::array<std::string_view, 7> kStyleKeys = {"transfer", "color_transfer", "isosurfaces", "shading",
                                                         "gradient_threshold", "material", kIntegrationKey};
 
 double unit_interval(const TomlTable& t, std::string_view key, double fallback) {
@@ -58,16 +59,38 @@ std::vector<Shell> read_shells(const TomlTable& t) {
     return shells;
 }
 
-// ParaView's colour presets with opacity points of our own.
-TransferFunction read_colormap_transfer(const TomlTable& t, double unit, const std::filesystem::path& folder) {
-    t.allow_only({"colormap", "name", "opacity", "opacity_unit"});
-    std::vector<ColorPoint> colors = read_paraview_colormap(resolve_existing_file(t, "colormap", folder), t.string("name", ""));
+// `opacity = [[value, opacity], ...]` in the field's values, or else
+// ParaView's default: a ramp from 0 at lo to 1 at hi.
+std::vector<OpacityPoint> read_opacity_points(const TomlTable& t, double lo, double hi) {
+    if (!t.has("opacity")) return {{lo, 0.0}, {hi, 1.0}};
     std::vector<OpacityPoint> opacities;
     for (const auto& r : rows_of(t, "opacity", 2)) {
         if (!(r[1] >= 0.0 && r[1] <= 1.0)) t.fail("opacity", "has an opacity outside [0, 1]", "0 ≤ opacity ≤ 1");
         opacities.push_back({r[0], r[1]});
     }
-    return TransferFunction(std::move(colors), std::move(opacities), unit);
+    return opacities;
+}
+
+// A colour map stretched over the range, as ParaView applies a preset: a
+// built-in one (`preset`, hexray render --list-presets) or one from a
+// ParaView JSON preset file (`colormap`, `name`). Their colours are sRGB
+// display values, decoded to the linear colours the renderer mixes.
+TransferFunction read_colormap_transfer(const TomlTable& t, double field_min, double field_max, double unit,
+                                        const std::filesystem::path& folder) {
+    t.allow_only({"preset", "colormap", "name", "range", "opacity", "opacity_unit"});
+    std::vector<ColorPoint> points;
+    if (t.has("colormap")) {
+        points = read_paraview_colormap(resolve_existing_file(t, "colormap", folder), t.string("name", ""));
+    } else {
+        if (t.has("name")) t.fail("name", "applies to a colormap file", "colormap = \"presets.json\"");
+        const std::string name = t.string("preset", "paper");
+        const ColormapPreset* preset = find_colormap_preset(name);
+        if (!preset) t.fail("preset", "is '" + name + "'", colormap_preset_choices());
+        points = preset->points;
+    }
+    auto [lo, hi] = read_range(t, field_min, field_max);
+    if (!(hi > lo)) hi = lo + 1.0;
+    return TransferFunction(stretch_colors(points, lo, hi, true), read_opacity_points(t, lo, hi), unit);
 }
 
 TransferFunction read_transfer_table(const TomlTable& t, double field_min, double field_max,
@@ -78,7 +101,6 @@ TransferFunction read_transfer_table(const TomlTable& t, double field_min, doubl
                          "one of preset, points, shells or colormap");
     const double unit = t.number("opacity_unit", 1.0);
     if (!(unit > 0.0)) t.fail("opacity_unit", "is not positive", "a positive length");
-    if (t.has("colormap")) return read_colormap_transfer(t, unit, folder);
     if (t.has("points")) {
         t.allow_only({"points", "opacity_unit"});
         std::vector<ColorPoint> colors;
@@ -98,11 +120,26 @@ TransferFunction read_transfer_table(const TomlTable& t, double field_min, doubl
             t.fail("shells", e.what());
         }
     }
-    t.allow_only({"preset", "range", "opacity_unit"});
-    const std::string preset = t.string("preset", "paper");
-    if (preset != "paper") t.fail("preset", "is '" + preset + "'", "\"paper\"");
-    const auto [lo, hi] = read_range(t, field_min, field_max);
-    return TransferFunction::paper(lo, hi > lo ? hi : lo + 1.0, unit);
+    return read_colormap_transfer(t, field_min, field_max, unit, folder);
+}
+
+// The colour field's map: `color_transfer` (any form; only its colours are
+// used), by default the transfer function's colour map stretched over the
+// colour field's range.
+TransferFunction with_color_field(const TomlTable& object, const TransferFunction& transfer,
+                                  const StyleFields& fields, const std::filesystem::path& folder) {
+    std::vector<ColorPoint> colors;
+    if (const auto t = object.table("color_transfer")) {
+        try {
+            colors = read_transfer_table(*t, fields.color_min, fields.color_max, folder).color_points();
+        } catch (const std::invalid_argument& e) {
+            object.fail("color_transfer", e.what());
+        }
+    } else {
+        const double hi = fields.color_max > fields.color_min ? fields.color_max : fields.color_min + 1.0;
+        colors = stretch_colors(transfer.color_points(), fields.color_min, hi, false);
+    }
+    return TransferFunction::with_color_map(transfer, std::move(colors));
 }
 
 std::vector<Isosurface> read_isosurfaces(const TomlTable& object) {
@@ -150,18 +187,23 @@ Integration read_integration(const TomlTable& table) {
     return *parsed;
 }
 
-VolumeStyle read_volume_style(const TomlTable& object, double field_min, double field_max,
+VolumeStyle read_volume_style(const TomlTable& object, const StyleFields& fields,
                               const std::filesystem::path& scene_folder) {
     VolumeStyle style;
+    const double field_max = fields.field_max > fields.field_min ? fields.field_max : fields.field_min + 1.0;
     if (const auto t = object.table("transfer")) {
         try {
-            style.transfer = read_transfer_table(*t, field_min, field_max, scene_folder);
+            style.transfer = read_transfer_table(*t, fields.field_min, field_max, scene_folder);
         } catch (const std::invalid_argument& e) {
             object.fail("transfer", e.what());
         }
     } else {
-        style.transfer = TransferFunction::paper(field_min, field_max > field_min ? field_max : field_min + 1.0);
+        style.transfer = TransferFunction::paper(fields.field_min, field_max);
     }
+    if (object.has("color_transfer") && fields.color_field.empty())
+        object.fail("color_transfer", "applies only with a color_field", "color_field = \"NAME\"");
+    if (!fields.color_field.empty()) style.transfer = with_color_field(object, style.transfer, fields, scene_folder);
+    style.colors_field = fields.color_field.empty() ? fields.field : fields.color_field;
     style.isosurfaces = read_isosurfaces(object);
     style.shading = object.boolean("shading", style.shading);
     style.gradient_threshold = object.number("gradient_threshold", style.gradient_threshold);

@@ -189,6 +189,13 @@ void CurvilinearVolume::find_boundary_faces() {
 // and faces behind the eye or outside the view are never candidates. The
 // walk's elements are the boundary faces and, after them, the cells a ray
 // may start in (start_cells).
+Bounds CurvilinearVolume::world_bounds() const {
+    Bounds b;
+    for (std::size_t n = 0; n < grid_->node_count(); ++n)
+        if (grid_->is_valid(n)) b.add(grid_->points()[n]);
+    return b;
+}
+
 std::vector<ScreenFootprint> CurvilinearVolume::prepare(const Camera& camera) {
     std::vector<FootprintPoint> points;
     points.reserve(grid_->node_count());

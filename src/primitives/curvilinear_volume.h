@@ -55,6 +55,8 @@ public:
     /// at its own step instead (cell_step), since no single world step
     /// serves a grid whose edges run from 0.0007 to 3.3 (the blunt fin's).
     double preferred_step() const override { return step_; }
+    /// The valid nodes' box (blanked and non-finite nodes left out).
+    Bounds world_bounds() const override;
     /// A cell's own sample step: half the mean length of its 12 edges.
     double cell_step(std::uint32_t cell) const { return cell_step_[cell]; }
 

@@ -81,6 +81,12 @@ std::vector<ScreenFootprint> RectilinearVolume::prepare(const Camera& camera) {
     return {builder.finish()};
 }
 
+Bounds RectilinearVolume::world_bounds() const {
+    Bounds b;
+    for (int c = 0; c < 8; ++c) b.add(placement_.point(box_corner(grid_->bounds_min(), grid_->bounds_max(), c)));
+    return b;
+}
+
 void RectilinearVolume::intersect(const Ray& ray, std::span<const ElementId>, std::uint32_t self,
                                   IntersectionList& list) const {
     // An affine map keeps the ray parameter: t in grid space is t in the world.

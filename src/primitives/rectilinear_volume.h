@@ -30,6 +30,8 @@ public:
     void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
                    IntersectionList& list) const override;
     double preferred_step() const override { return step_; }
+    /// The grid's box, placed: its 8 corners moved by the transform.
+    Bounds world_bounds() const override;
 
     const RectilinearGrid& grid() const { return *grid_; }
 

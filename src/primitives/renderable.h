@@ -20,6 +20,7 @@
 
 #include "composite/pixel.h"
 #include "composite/ray_integrator.h"
+#include "core/bounds.h"
 #include "core/camera.h"
 #include "core/light.h"
 #include "core/ray.h"
@@ -60,6 +61,9 @@ public:
     /// The largest sample spacing (world units) this object wants; the frame
     /// samples every volume at the smallest request. Surfaces want none (0).
     virtual double preferred_step() const { return 0.0; }
+    /// The box the object occupies in the world, for framing a camera on the
+    /// scene (core/camera_framing.h); empty for an object with no extent.
+    virtual Bounds world_bounds() const { return {}; }
     /// True where the object's image may hold features thinner than the
     /// pixels adaptive refinement traces (scanline/adaptive_refinement.h):
     /// a surface's edges, an isosurface's silhouette. Wherever such an

@@ -51,6 +51,12 @@ std::size_t TriangleMesh::zero_area_count() const {
     return static_cast<std::size_t>(std::count(zero_area_.begin(), zero_area_.end(), true));
 }
 
+Bounds TriangleMesh::world_bounds() const {
+    Bounds b;
+    for (const auto& p : positions_) b.add(p);
+    return b;
+}
+
 std::vector<ScreenFootprint> TriangleMesh::prepare(const Camera& camera) {
     std::vector<FootprintPoint> projected;
     projected.reserve(positions_.size());

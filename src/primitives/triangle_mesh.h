@@ -25,6 +25,8 @@ public:
     void shade(const Ray& ray, const Intersection& hit, const DepthInterval& interval,
                const ShadeContext& context, Pixel& pixel) const override;
 
+    Bounds world_bounds() const override;
+
     std::size_t triangle_count() const { return triangles_.size(); }
     /// Triangles with exactly zero area (collinear corners): never hit.
     std::size_t zero_area_count() const;

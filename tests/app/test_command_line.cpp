@@ -167,9 +167,9 @@ TEST(CommandLine, GoodSceneWritesTheImageAndSaysWhere) {
         << "no temporary file left beside it";
 }
 
-// Item 6: alpha is the opacity gathered from the objects; the background fills
-// RGB where they leave it and never counts in alpha.
-TEST(CommandLine, BackgroundFillsRgbButNotAlpha) {
+// The picture is opaque by default: the background fills every pixel the
+// objects leave, and alpha is 1 everywhere (issue 12).
+TEST(CommandLine, TheBackgroundIsOpaqueByDefault) {
     const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene(16, 12, 1));
     const Result r = hexray(dir, "render scene.toml -o picture.exr");
@@ -178,11 +178,56 @@ TEST(CommandLine, BackgroundFillsRgbButNotAlpha) {
     ASSERT_EQ(image.width(), 16);
     // The view is 4 × (4·16/12) world units; the 2 × 2 box covers the middle
     // half of the rows and 3/8 of the columns; the corner sees only background.
-    EXPECT_EQ(image.at(0, 0), glm::vec4(0.25f, 0.5f, 0.75f, 0.0f));
-    EXPECT_EQ(image.at(15, 11), glm::vec4(0.25f, 0.5f, 0.75f, 0.0f));
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
+    EXPECT_EQ(image.at(15, 11), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
     const glm::vec4 centre = image.at(8, 6);
     EXPECT_EQ(centre.w, 1.0f);
     EXPECT_GT(centre.x, centre.y) << "the box is red";
+}
+
+// A linear background of 0.5 is stored in a PNG as sRGB 188 of 255.
+TEST(CommandLine, PngHoldsTheBackgroundInSrgb) {
+    const fs::path dir = work_and_logs_dir();
+    std::string scene = small_scene(16, 12, 1);
+    scene.replace(scene.find("background = [0.25, 0.5, 0.75]"), 30, "background = [0.5, 0.5, 0.5]  ");
+    write_file(dir / "work" / "scene.toml", scene);
+    ASSERT_EQ(hexray(dir, "render scene.toml -o picture.png").status, 0);
+    const Image stored = read_stored_image(dir / "work" / "picture.png");
+    EXPECT_EQ(stored.at(0, 0), glm::vec4(188.0f / 255.0f, 188.0f / 255.0f, 188.0f / 255.0f, 1.0f));
+    EXPECT_EQ(image_color_space(dir / "work" / "picture.png"), "sRGB");
+}
+
+TEST(CommandLine, ScaleRendersAQuarterSizePreview) {
+    const fs::path dir = work_and_logs_dir();
+    write_file(dir / "work" / "scene.toml", small_scene(16, 12, 1));
+    ASSERT_EQ(hexray(dir, "render scene.toml -o picture.png --scale 0.25").status, 0);
+    const Image image = read_image(dir / "work" / "picture.png");
+    EXPECT_EQ(image.width(), 4);
+    EXPECT_EQ(image.height(), 3);
+}
+
+TEST(CommandLine, ListPresetsNamesEveryBuiltInColourMap) {
+    const fs::path dir = work_and_logs_dir();
+    const Result r = hexray(dir, "render --list-presets");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* name : {"paper", "viridis", "inferno", "cool_to_warm", "jet", "grayscale"})
+        EXPECT_NE(r.out.find(std::string(name) + " "), std::string::npos) << name << " in " << r.out;
+}
+
+// Without an eye, the camera frames the scene: a box far from the origin,
+// which the old default camera at (0, 0, 10) missed, fills the middle.
+TEST(CommandLine, WithoutACameraTheSceneIsFramed) {
+    const fs::path dir = work_and_logs_dir();
+    write_file(dir / "work" / "scene.toml",
+               "[image]\nwidth = 32\nheight = 32\nbackground = [0.0, 0.0, 0.0]\n"
+               "[[object]]\ntype = \"mesh\"\nshape = \"box\"\nsize = [2.0, 2.0, 2.0]\n"
+               "transform = { translate = [40.0, -30.0, 25.0] }\n");
+    const Result r = hexray(dir, "render scene.toml -o picture.exr");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "") << "no warning that nothing is in view";
+    const Image image = read_image(dir / "work" / "picture.exr");
+    EXPECT_GT(image.at(16, 16).x, 0.05f) << "the box is in the middle";
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)) << "and inside the view";
 }
 
 TEST(CommandLine, BadSceneExitsTwoWithOneLocatedLineAndWritesNothing) {
@@ -323,13 +368,13 @@ TEST(CommandLine, WidthAndHeightOverrideTheScene) {
     EXPECT_EQ(fields["rays"], "45");
 }
 
-TEST(CommandLine, WidthAloneKeepsTheSceneHeight) {
+TEST(CommandLine, WidthAloneKeepsTheScenesAspectRatio) {
     const fs::path dir = work_and_logs_dir();
     write_file(dir / "work" / "scene.toml", small_scene(16, 12, 1));
     ASSERT_EQ(hexray(dir, "render scene.toml -o picture.png --width 4").status, 0);
     const Image image = read_image(dir / "work" / "picture.png");
     EXPECT_EQ(image.width(), 4);
-    EXPECT_EQ(image.height(), 12);
+    EXPECT_EQ(image.height(), 3) << "16 x 12 at a width of 4";
 }
 
 TEST(CommandLine, DefaultOutputIsOutSceneStemPngInTheWorkingDirectory) {

@@ -397,3 +397,42 @@ TEST(TransferFunction, InvalidInputsThrow) {
 
 }  // namespace
 }  // namespace hexray
+
+namespace hexray {
+namespace {
+
+// A second colour field keeps its own colour map and range: colour is looked
+// up in the colour field's values, opacity in the opacity field's.
+TEST(TransferFunction, ASecondFieldsColourMapKeepsItsOwnDomain) {
+    const TransferFunction opacity = TransferFunction::paper(0.29, 4.83);
+    const TransferFunction both =
+        TransferFunction::with_color_map(opacity, {{0.0, {0.0, 0.0, 1.0}}, {3.39, {1.0, 0.0, 0.0}}});
+    EXPECT_TRUE(both.colors_a_second_field());
+    EXPECT_FALSE(opacity.colors_a_second_field());
+    EXPECT_DOUBLE_EQ(both.color_domain_min(), 0.0);
+    EXPECT_DOUBLE_EQ(both.color_domain_max(), 3.39);
+    EXPECT_DOUBLE_EQ(both.domain_min(), 0.29);
+    EXPECT_DOUBLE_EQ(both.domain_max(), 4.83);
+    EXPECT_NEAR(both.color(1.695).x, 0.5, 1e-9);
+    EXPECT_NEAR(both.color(1.695).z, 0.5, 1e-9);
+    EXPECT_NEAR(both.opacity(0.29 + 0.25 * (4.83 - 0.29)), 0.25, 1e-9);
+    // Only the opacity map's control points break a segment, and set the
+    // value resolution (the colour field's values are another quantity).
+    std::vector<double> splits;
+    both.control_values_between(-10.0, 10.0, splits);
+    EXPECT_EQ(splits, (std::vector<double>{0.29, 4.83}));
+    EXPECT_DOUBLE_EQ(both.value_resolution(), 4.83 - 0.29);
+}
+
+TEST(TransferFunction, OneFieldsColourDomainIsItsColourMapsSpan) {
+    const TransferFunction tf({{1.0, {0.0, 0.0, 0.0}}, {2.0, {1.0, 1.0, 1.0}}}, {{0.0, 0.0}, {5.0, 1.0}});
+    EXPECT_EQ(tf.color_domain_min(), 1.0);
+    EXPECT_EQ(tf.color_domain_max(), 2.0);
+    EXPECT_EQ(tf.domain_min(), 0.0);
+    EXPECT_EQ(tf.domain_max(), 5.0);
+    EXPECT_NEAR(tf.color(1.5).x, 0.5, 1e-9);
+    EXPECT_NEAR(tf.opacity(2.5), 0.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace hexray

@@ -8,15 +8,14 @@
 namespace hexray {
 namespace {
 
-TEST(Image, AddBackgroundFillsColourButNotAlpha) {
+// The picture is opaque: the background shows where the objects leave room.
+TEST(Image, AddBackgroundMakesThePictureOpaque) {
     Image image(2, 1);
     image.at(0, 0) = glm::vec4(0.25f, 0.0f, 0.0f, 0.25f);  // red at a quarter's opacity, premultiplied
     image.at(1, 0) = glm::vec4(0.0f);                       // nothing
     add_background(image, {0.0, 0.0, 1.0});
-    EXPECT_FLOAT_EQ(image.at(0, 0).x, 0.25f);
-    EXPECT_FLOAT_EQ(image.at(0, 0).z, 0.75f);
-    EXPECT_FLOAT_EQ(image.at(0, 0).w, 0.25f);
-    EXPECT_EQ(image.at(1, 0), glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.25f, 0.0f, 0.75f, 1.0f));
+    EXPECT_EQ(image.at(1, 0), glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
 }
 
 TEST(Image, AnOpaquePixelHidesTheBackground) {

@@ -1,8 +1,9 @@
-// write_image / read_image (src/io/image_file.h): PNG 8-bit, TIFF 16-bit and
-// EXR float, all RGBA with unassociated alpha, written through a temporary
-// file beside the target.
+// write_image / read_image (src/io/image_file.h): PNG 8-bit and TIFF 16-bit
+// (sRGB, unassociated alpha) and EXR float (linear, premultiplied), all RGBA,
+// written through a temporary file beside the target.
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -32,12 +33,11 @@ std::vector<std::string> names_in(const fs::path& dir) {
     return names;
 }
 
-// A 5 × 3 image with values that test the conversions: zero, one, in-between
-// values, partial and zero alpha with colour left in RGB (the background fills
-// RGB where the objects are transparent), and out-of-range values.
+// A 5 × 3 premultiplied frame (colour ≤ alpha) with values that test the
+// conversions: zero, one, in-between values, partial and tiny alpha.
 Image test_image() {
     Image image(5, 3);
-    const glm::vec4 values[15] = {
+    const glm::vec4 straight[15] = {
         {0.2f, 0.4f, 0.6f, 0.25f},  {0.0f, 0.0f, 0.0f, 0.0f},       {1.0f, 1.0f, 1.0f, 1.0f},
         {0.3f, 0.5f, 0.7f, 0.0f},   {0.123f, 0.456f, 0.789f, 0.5f}, {0.9f, 0.1f, 0.05f, 0.75f},
         {0.01f, 0.99f, 0.5f, 1.0f}, {0.6f, 0.3f, 0.2f, 0.1f},       {0.25f, 0.5f, 0.75f, 1.0f},
@@ -45,7 +45,10 @@ Image test_image() {
         {0.5f, 0.5f, 0.5f, 0.5f},   {0.05f, 0.15f, 0.25f, 0.9f},    {0.8f, 0.6f, 0.4f, 0.2f},
     };
     for (int y = 0; y < 3; ++y)
-        for (int x = 0; x < 5; ++x) image.at(x, y) = values[y * 5 + x];
+        for (int x = 0; x < 5; ++x) {
+            const glm::vec4 s = straight[y * 5 + x];
+            image.at(x, y) = glm::vec4(glm::vec3(s) * s.w, s.w);
+        }
     return image;
 }
 
@@ -69,25 +72,27 @@ void expect_round_trip(const fs::path& path, float tolerance) {
         << "nothing beside the target";
 }
 
-// Half a step of the format plus float noise in the conversion.
+// Half a step of the format, in linear units: sRGB's steepest decoding slope
+// is 2.4 / 1.055 (at 1), so half a step is at most 1.14 steps of linear.
+constexpr float kPngTolerance = 1.2f / 255.0f;
+constexpr float kTiffTolerance = 1.2f / 65535.0f;
+
 TEST(ImageFile, PngRoundTripIsWithinHalfAnEightBitStep) {
-    expect_round_trip(fresh_test_dir() / "image.png", 0.5f / 255.0f + 1e-6f);
+    expect_round_trip(fresh_test_dir() / "image.png", kPngTolerance);
 }
 
 TEST(ImageFile, TiffRoundTripIsWithinHalfASixteenBitStep) {
-    expect_round_trip(fresh_test_dir() / "image.tif", 0.5f / 65535.0f + 1e-7f);
+    expect_round_trip(fresh_test_dir() / "image.tif", kTiffTolerance);
 }
 
-TEST(ImageFile, TiffLongExtensionWorksToo) {
-    expect_round_trip(fresh_test_dir() / "image.tiff", 0.5f / 65535.0f + 1e-7f);
-}
+TEST(ImageFile, TiffLongExtensionWorksToo) { expect_round_trip(fresh_test_dir() / "image.tiff", kTiffTolerance); }
 
 TEST(ImageFile, ExrRoundTripIsExact) { expect_round_trip(fresh_test_dir() / "image.exr", 0.0f); }
 
 TEST(ImageFile, UppercaseExtensionIsAccepted) {
     EXPECT_TRUE(is_supported_image_extension("a/b.PNG"));
     EXPECT_TRUE(is_supported_image_extension("b.Exr"));
-    expect_round_trip(fresh_test_dir() / "IMAGE.PNG", 0.5f / 255.0f + 1e-6f);
+    expect_round_trip(fresh_test_dir() / "IMAGE.PNG", kPngTolerance);
 }
 
 TEST(ImageFile, SupportedExtensions) {
@@ -102,39 +107,63 @@ TEST(ImageFile, SupportedExtensions) {
     EXPECT_FALSE(is_supported_image_extension("x.png.gz"));
 }
 
-// The one pixel of the issue: RGB (0.2, 0.4, 0.6) with alpha 0.25 comes back
-// as (0.2, 0.4, 0.6), not (0.05, 0.1, 0.15) (multiplied) nor (0.8, 1.6, 2.4)
-// (divided), in every format.
-TEST(ImageFile, AlphaStaysUnassociatedInEveryFormat) {
+// Linear 0.5 is sRGB 0.7354 (1.055 · 0.5^(1/2.4) − 0.055): 188 of 255 and
+// 48192 of 65535; linear 0.0031308 is the sRGB curve's knee, 0.04045.
+TEST(ImageFile, PngAndTiffStoreSrgbEncodedColour) {
     const fs::path dir = fresh_test_dir();
-    for (const char* name : {"a.png", "a.tif", "a.exr"}) {
-        Image image(1, 1);
-        image.at(0, 0) = {0.2f, 0.4f, 0.6f, 0.25f};
+    Image image(3, 1);
+    image.at(0, 0) = {0.5f, 0.0f, 1.0f, 1.0f};
+    image.at(1, 0) = {0.0031308f, 0.21586f, 0.018f, 1.0f};
+    image.at(2, 0) = {1.5f, -0.5f, 0.5f, 1.0f};  // out of range: clamped after encoding
+    write_image(dir / "s.png", image);
+    write_image(dir / "s.tif", image);
+    const Image png = read_stored_image(dir / "s.png");
+    EXPECT_EQ(png.at(0, 0), glm::vec4(188.0f / 255.0f, 0.0f, 1.0f, 1.0f));
+    EXPECT_EQ(std::lround(png.at(1, 0).x * 255.0f), 10);   // 0.04045 · 255 = 10.3
+    EXPECT_EQ(std::lround(png.at(1, 0).y * 255.0f), 128);  // sRGB 128/255 is linear 0.21586
+    EXPECT_EQ(std::lround(png.at(1, 0).z * 255.0f), 36);   // 1.055 · 0.018^(1/2.4) − 0.055 = 0.1428
+    EXPECT_EQ(png.at(2, 0), glm::vec4(1.0f, 0.0f, 188.0f / 255.0f, 1.0f));
+    const Image tif = read_stored_image(dir / "s.tif");
+    EXPECT_NEAR(tif.at(0, 0).x * 65535.0f, 48192.0f, 1.0f);
+    EXPECT_NEAR(tif.at(1, 0).z * 65535.0f, 9360.0f, 1.0f);  // 0.142826 · 65535
+}
+
+TEST(ImageFile, ExrStoresTheFrameLinearAndPremultiplied) {
+    const fs::path path = fresh_test_dir() / "f.exr";
+    Image image(2, 1);
+    image.at(0, 0) = {0.1f, 0.2f, 0.05f, 0.25f};
+    image.at(1, 0) = {0.0f, 0.0f, 0.0f, 0.0f};  // a transparent background holds no colour
+    write_image(path, image);
+    const Image stored = read_stored_image(path);
+    EXPECT_EQ(stored.at(0, 0), image.at(0, 0));
+    EXPECT_EQ(stored.at(1, 0), image.at(1, 0));
+}
+
+// PNG and TIFF keep alpha unassociated: colour is divided by alpha, then
+// encoded, so a viewer compositing the file shows the frame.
+TEST(ImageFile, PngAndTiffStoreStraightColourBesideAlpha) {
+    const fs::path dir = fresh_test_dir();
+    for (const char* name : {"a.png", "a.tif"}) {
+        Image image(2, 1);
+        image.at(0, 0) = {0.25f, 0.0f, 0.125f, 0.5f};  // straight (0.5, 0, 0.25) at half opacity
+        image.at(1, 0) = {0.0f, 0.0f, 0.0f, 0.0f};
         write_image(dir / name, image);
-        const glm::vec4 p = read_image(dir / name).at(0, 0);
-        const float tol = std::string(name) == "a.png" ? 0.5f / 255.0f + 1e-6f : 0.5f / 65535.0f + 1e-7f;
-        EXPECT_NEAR(p.x, 0.2f, tol) << name;
-        EXPECT_NEAR(p.y, 0.4f, tol) << name;
-        EXPECT_NEAR(p.z, 0.6f, tol) << name;
-        EXPECT_NEAR(p.w, 0.25f, tol) << name;
+        const Image stored = read_stored_image(dir / name);
+        const float scale = std::string(name) == "a.png" ? 255.0f : 65535.0f;
+        EXPECT_NEAR(stored.at(0, 0).x * scale, 0.735357f * scale, 1.0f) << name;
+        EXPECT_EQ(stored.at(0, 0).y, 0.0f) << name;
+        EXPECT_NEAR(stored.at(0, 0).z * scale, 0.537099f * scale, 1.0f) << name;
+        EXPECT_NEAR(stored.at(0, 0).w * scale, 0.5f * scale, 0.51f) << name;
+        EXPECT_EQ(stored.at(1, 0), glm::vec4(0.0f)) << name;
     }
 }
 
-// Where nothing was hit, RGB is the background and alpha 0: a reader that
-// associates alpha would turn the background black.
-TEST(ImageFile, ColourUnderZeroAlphaSurvivesInEveryFormat) {
+TEST(ImageFile, MetadataNamesTheColourSpace) {
     const fs::path dir = fresh_test_dir();
-    for (const char* name : {"z.png", "z.tif", "z.exr"}) {
-        Image image(2, 1);
-        image.at(0, 0) = {0.3f, 0.5f, 0.7f, 0.0f};
-        image.at(1, 0) = {1.0f, 0.0f, 0.5f, 0.0f};
-        write_image(dir / name, image);
-        const Image read = read_image(dir / name);
-        const float tol = std::string(name) == "z.png" ? 0.5f / 255.0f + 1e-6f : 0.5f / 65535.0f + 1e-7f;
-        for (int x = 0; x < 2; ++x)
-            for (int c = 0; c < 4; ++c)
-                EXPECT_NEAR(read.at(x, 0)[c], image.at(x, 0)[c], tol) << name << " x " << x;
-    }
+    for (const char* name : {"m.png", "m.tif", "m.exr"}) write_image(dir / name, test_image());
+    EXPECT_EQ(image_color_space(dir / "m.png"), "sRGB");
+    EXPECT_EQ(image_color_space(dir / "m.tif"), "sRGB");
+    EXPECT_EQ(image_color_space(dir / "m.exr"), "Linear");
 }
 
 TEST(ImageFile, ExrKeepsValuesOutsideTheUnitRange) {
@@ -147,19 +176,6 @@ TEST(ImageFile, ExrKeepsValuesOutsideTheUnitRange) {
     const Image read = read_image(path);
     for (int x = 0; x < 3; ++x)
         for (int c = 0; c < 4; ++c) EXPECT_EQ(read.at(x, 0)[c], image.at(x, 0)[c]);
-}
-
-TEST(ImageFile, IntegerFormatsClampToTheUnitRange) {
-    const fs::path dir = fresh_test_dir();
-    for (const char* name : {"c.png", "c.tif"}) {
-        Image image(1, 1);
-        image.at(0, 0) = {1.5f, -0.5f, 0.5f, 2.0f};
-        write_image(dir / name, image);
-        const glm::vec4 p = read_image(dir / name).at(0, 0);
-        EXPECT_FLOAT_EQ(p.x, 1.0f) << name;
-        EXPECT_FLOAT_EQ(p.y, 0.0f) << name;
-        EXPECT_FLOAT_EQ(p.w, 1.0f) << name;
-    }
 }
 
 TEST(ImageFile, NonSquareImageKeepsItsShape) {
@@ -259,7 +275,7 @@ TEST(ImageFile, RgbImageReadsWithAlphaOne) {
     }
     Image read;
     try {
-        read = read_image(path);
+        read = read_stored_image(path);
     } catch (const InputError& e) {
         GTEST_SKIP() << "OpenImageIO here reads no PPM: " << e.what();
     }

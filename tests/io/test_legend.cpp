@@ -1,3 +1,7 @@
+// The colour legend: a bar on an opaque panel of its own along one edge,
+// labels in a colour that contrasts with the panel, and a free region beside
+// it where a framing camera puts the data.
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +11,7 @@
 namespace hexray {
 namespace {
 
-const glm::vec4 background{0.1f, 0.2f, 0.3f, 0.4f};
+const glm::vec4 background{0.1f, 0.2f, 0.3f, 1.0f};
 const char* const missing_font = "/nonexistent/hexray/no-such-font.ttf";
 
 Image filled_image(int width, int height) {
@@ -22,84 +26,112 @@ TransferFunction rainbow() {
                             {{-2.0, 0.0}, {6.0, 1.0}});
 }
 
-void expect_bar_shows(const Image& image, const TransferFunction& transfer) {
-    const LegendLayout layout = legend_layout(image.width(), image.height());
-    for (int y = layout.bar_top; y <= layout.bar_bottom(); ++y) {
-        const glm::dvec3 expected = transfer.color(legend_bar_value(layout, transfer, y));
-        for (int x = layout.bar_left; x < layout.bar_left + layout.bar_width; ++x) {
+LegendOptions options_at(LegendPosition position, std::string font = missing_font, std::string title = "") {
+    LegendOptions o;
+    o.position = position;
+    o.font = std::move(font);
+    o.title = std::move(title);
+    return o;
+}
+
+void expect_bar_shows(const Image& image, const TransferFunction& transfer, const LegendLayout& layout) {
+    const PixelRect& b = layout.bar;
+    ASSERT_GT(b.width, 0);
+    for (int y = b.y; y < b.bottom(); ++y)
+        for (int x = b.x; x < b.right(); ++x) {
+            const glm::dvec3 expected = transfer.color(legend_bar_value(layout, transfer, layout.vertical ? y : x));
             const glm::vec4 pixel = image.at(x, y);
             ASSERT_NEAR(pixel.x, expected.x, 1e-6) << x << "," << y;
             ASSERT_NEAR(pixel.y, expected.y, 1e-6) << x << "," << y;
             ASSERT_NEAR(pixel.z, expected.z, 1e-6) << x << "," << y;
             ASSERT_EQ(pixel.w, 1.0f) << x << "," << y;
         }
+}
+
+TEST(Legend, TheBarRunsFromTheLowestColourToTheHighest) {
+    const TransferFunction transfer = rainbow();
+    for (LegendPosition p : {LegendPosition::right, LegendPosition::left, LegendPosition::top, LegendPosition::bottom}) {
+        Image image = filled_image(320, 240);
+        const LegendOptions o = options_at(p);
+        draw_legend(image, transfer, o);
+        const LegendLayout layout = legend_layout(320, 240, o, transfer);
+        expect_bar_shows(image, transfer, layout);
+        const int low = layout.vertical ? layout.bar.bottom() - 1 : layout.bar.x;
+        const int high = layout.vertical ? layout.bar.y : layout.bar.right() - 1;
+        EXPECT_EQ(legend_bar_value(layout, transfer, low), -2.0);
+        EXPECT_EQ(legend_bar_value(layout, transfer, high), 6.0);
     }
 }
 
-/// Pixels for which `outside(x, y)` holds still show the background.
-template <typename Predicate>
-void expect_untouched(const Image& image, Predicate outside) {
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x)
-            if (outside(x, y)) {
-                ASSERT_EQ(image.at(x, y), background) << x << "," << y;
-            }
-}
-
-TEST(Legend, LayoutIsAVerticalBarAlongTheRightEdge) {
-    const LegendLayout layout = legend_layout(500, 400);
-    EXPECT_EQ(layout.bar_height, 240);
-    EXPECT_EQ(layout.bar_width, 20);
-    EXPECT_EQ(layout.bar_top, 80);
-    EXPECT_EQ(layout.bar_bottom(), 319);
-    EXPECT_GT(layout.bar_left, 450);
-    EXPECT_LT(layout.bar_left + layout.bar_width, 500);
-    EXPECT_TRUE(layout.labels);
-    EXPECT_EQ(legend_layout(40, 400).bar_width, 3);  // at least a few pixels
-    EXPECT_FALSE(legend_layout(63, 400).labels);
-    EXPECT_FALSE(legend_layout(400, 63).labels);
-}
-
-TEST(Legend, BarRunsFromDomainMinAtTheBottomToDomainMaxAtTheTop) {
+// The panel is opaque and wholly painted: every pixel of it differs from the
+// background and has alpha 1, whatever lay beneath (here a half-transparent
+// frame); nothing outside it changes.
+TEST(Legend, ThePanelIsOpaqueAndNothingOutsideItChanges) {
     const TransferFunction transfer = rainbow();
-    const LegendLayout layout = legend_layout(320, 240);
-    EXPECT_EQ(legend_bar_value(layout, transfer, layout.bar_bottom()), -2.0);
-    EXPECT_EQ(legend_bar_value(layout, transfer, layout.bar_top), 6.0);
-    const int middle = layout.bar_bottom() - (layout.bar_height - 1) / 2;
-    EXPECT_NEAR(legend_bar_value(layout, transfer, middle), 2.0, 8.0 / (layout.bar_height - 1));
-
-    Image image = filled_image(320, 240);
-    draw_legend(image, transfer, {"pressure", 5, ""});
-    expect_bar_shows(image, transfer);
-    const glm::vec4 bottom = image.at(layout.bar_left, layout.bar_bottom());
-    const glm::vec4 top = image.at(layout.bar_left + layout.bar_width - 1, layout.bar_top);
-    EXPECT_EQ(bottom, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
-    EXPECT_NEAR(top.x, 1.0f, 1e-6);
-    EXPECT_NEAR(top.y, 0.2f, 1e-6);
-    EXPECT_NEAR(top.z, 0.0f, 1e-6);
+    Image image(300, 200);
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 300; ++x) image.at(x, y) = {0.2f, 0.1f, 0.0f, 0.4f};
+    const LegendOptions o = options_at(LegendPosition::right, "", "density");
+    draw_legend(image, transfer, o);
+    const LegendLayout layout = legend_layout(300, 200, o, transfer);
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 300; ++x) {
+            if (layout.panel.contains(x, y)) ASSERT_EQ(image.at(x, y).w, 1.0f) << x << "," << y;
+            else ASSERT_EQ(image.at(x, y), glm::vec4(0.2f, 0.1f, 0.0f, 0.4f)) << x << "," << y;
+        }
 }
 
-TEST(Legend, PixelsAwayFromTheBarAreUntouched) {
-    Image image = filled_image(400, 300);
-    draw_legend(image, TransferFunction::paper(0.0, 1.0), {"a title", 5, ""});
-    const LegendLayout layout = legend_layout(400, 300);
-    expect_untouched(image, [&](int x, int y) {
-        return x < 200 || x >= layout.bar_left + layout.bar_width + 2 || y < layout.bar_top - 30 ||
-               y > layout.bar_bottom() + 20;
-    });
+TEST(Legend, ThePanelContrastsWithTheBackground) {
+    const LegendColors dark = legend_colors({0.0, 0.0, 0.0});
+    const LegendColors light = legend_colors({1.0, 1.0, 1.0});
+    EXPECT_EQ(dark.ink, glm::vec4(1.0f));
+    EXPECT_LT(dark.panel.x, 0.05f);
+    EXPECT_EQ(light.ink, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    EXPECT_GT(light.panel.x, 0.5f);
+    EXPECT_EQ(dark.panel.w, 1.0f);
+    EXPECT_EQ(light.panel.w, 1.0f);
+}
+
+// The free region and the panel do not overlap, and the free region is
+// most of the image.
+TEST(Legend, TheFreeRegionLeavesThePanelOut) {
+    for (LegendPosition p : {LegendPosition::right, LegendPosition::left, LegendPosition::top, LegendPosition::bottom}) {
+        const LegendLayout l = legend_layout(640, 480, options_at(p, "", "mach"), 8);
+        const ScreenRegion free = legend_free_region(l, 640, 480);
+        const bool apart = free.x1 <= l.panel.x || free.x0 >= l.panel.right() || free.y1 <= l.panel.y ||
+                           free.y0 >= l.panel.bottom();
+        EXPECT_TRUE(apart) << static_cast<int>(p);
+        EXPECT_GT((free.x1 - free.x0) * (free.y1 - free.y0), 0.6 * 640 * 480) << static_cast<int>(p);
+        EXPECT_GE(l.panel.x, 0);
+        EXPECT_LE(l.panel.right(), 640);
+        EXPECT_GE(l.panel.y, 0);
+        EXPECT_LE(l.panel.bottom(), 480);
+    }
+}
+
+TEST(Legend, SizeSetsTheBarLength) {
+    LegendOptions o = options_at(LegendPosition::right);
+    o.size = 0.25;
+    EXPECT_EQ(legend_layout(400, 400, o).bar.height, 100);
+    o.position = LegendPosition::bottom;
+    EXPECT_EQ(legend_layout(400, 400, o).bar.width, 100);
+}
+
+TEST(Legend, PositionsParse) {
+    EXPECT_EQ(parse_legend_position("left"), LegendPosition::left);
+    EXPECT_EQ(parse_legend_position("bottom"), LegendPosition::bottom);
+    EXPECT_FALSE(parse_legend_position("middle").has_value());
 }
 
 TEST(Legend, TinyImagesGetTheBarAlone) {
     const TransferFunction transfer = rainbow();
-    for (const auto& [width, height] : std::vector<std::pair<int, int>>{
-             {1, 1}, {2, 5}, {5, 2}, {3, 3}, {10, 10}, {63, 63}, {63, 200}, {200, 63}}) {
+    for (auto [width, height] : {std::pair{1, 1}, {2, 9}, {16, 16}, {63, 200}}) {
         Image image = filled_image(width, height);
-        draw_legend(image, transfer, {"title", 5, ""});
-        expect_bar_shows(image, transfer);
-        const LegendLayout layout = legend_layout(width, height);
-        EXPECT_GE(layout.bar_left, 0);
-        EXPECT_LE(layout.bar_left + layout.bar_width, width);
-        expect_untouched(image, [&](int x, int y) { return !layout.contains(x, y); });
+        draw_legend(image, transfer);
+        const LegendLayout layout = legend_layout(width, height, LegendOptions{}, transfer);
+        EXPECT_FALSE(layout.labels);
+        EXPECT_GE(layout.panel.x, 0);
+        EXPECT_LE(layout.panel.right(), width);
     }
     Image empty;
     EXPECT_NO_THROW(draw_legend(empty, transfer));
@@ -108,50 +140,53 @@ TEST(Legend, TinyImagesGetTheBarAlone) {
 TEST(Legend, AMissingFontStillDrawsTheBarAndTickMarks) {
     Image image = filled_image(300, 200);
     const TransferFunction transfer = rainbow();
-    EXPECT_NO_THROW(draw_legend(image, transfer, {"title", 3, missing_font}));
-    expect_bar_shows(image, transfer);
-    const LegendLayout layout = legend_layout(300, 200);
-    const int middle = layout.bar_bottom() - static_cast<int>(std::lround((layout.bar_height - 1) * 0.5));
-    for (int y : {layout.bar_bottom(), middle, layout.bar_top})
-        EXPECT_EQ(image.at(layout.bar_left - 1, y), glm::vec4(1.0f)) << "tick mark at row " << y;
-    expect_untouched(image, [&](int x, int y) {
-        return !layout.contains(x, y) && !(x >= layout.bar_left - 6 && x < layout.bar_left);
-    });
+    const LegendOptions o = options_at(LegendPosition::right, missing_font, "title");
+    EXPECT_NO_THROW(draw_legend(image, transfer, o));
+    const LegendLayout layout = legend_layout(300, 200, o, transfer);
+    expect_bar_shows(image, transfer, layout);
+    const glm::vec4 ink = legend_colors(o.background).ink;
+    for (int y : {layout.bar.bottom() - 1, layout.bar.y}) EXPECT_EQ(image.at(layout.bar.right(), y), ink) << y;
 }
 
-TEST(Legend, LabelsDrawNearTheBarWhenTheFontIsPresent) {
+// Labels land inside the panel, beside the bar, in the ink colour.
+TEST(Legend, LabelsDrawInsideThePanelWhenTheFontIsPresent) {
     if (!std::filesystem::exists(default_legend_font()))
         GTEST_SKIP() << "no font at " << default_legend_font() << " (Debian package fonts-dejavu-core)";
     const TransferFunction transfer = rainbow();
-    Image without_text = filled_image(300, 200);
-    draw_legend(without_text, transfer, {"", 5, missing_font});
-    Image with_text = filled_image(300, 200);
-    draw_legend(with_text, transfer, {"", 5, ""});
-    expect_bar_shows(with_text, transfer);
-
-    const LegendLayout layout = legend_layout(300, 200);
-    int changed = 0;
-    for (int y = 0; y < 200; ++y)
-        for (int x = 0; x < layout.bar_left; ++x)
-            if (with_text.at(x, y) != without_text.at(x, y)) {
-                ++changed;
-                EXPECT_GT(x, layout.bar_left - 100) << "a label pixel far from the bar at " << x << "," << y;
-            }
-    EXPECT_GT(changed, 20) << "the labels changed too few pixels";
-
-    Image titled = filled_image(300, 200);
-    draw_legend(titled, transfer, {"Mach", 5, ""});
-    int title_pixels = 0;
-    for (int y = 0; y < layout.bar_top - 5; ++y)
-        for (int x = 0; x < 300; ++x) title_pixels += titled.at(x, y) != with_text.at(x, y) ? 1 : 0;
-    EXPECT_GT(title_pixels, 10) << "the title drew too few pixels above the bar";
+    for (LegendPosition p : {LegendPosition::right, LegendPosition::bottom}) {
+        Image without_text = filled_image(300, 200);
+        draw_legend(without_text, transfer, options_at(p, missing_font, "Mach"));
+        Image with_text = filled_image(300, 200);
+        draw_legend(with_text, transfer, options_at(p, "", "Mach"));
+        const LegendLayout layout = legend_layout(300, 200, options_at(p, "", "Mach"), transfer);
+        int changed = 0;
+        for (int y = 0; y < 200; ++y)
+            for (int x = 0; x < 300; ++x)
+                if (with_text.at(x, y) != without_text.at(x, y)) {
+                    ++changed;
+                    ASSERT_TRUE(layout.panel.contains(x, y)) << "a label pixel outside the panel at " << x << "," << y;
+                    ASSERT_FALSE(layout.bar.contains(x, y)) << "a label over the bar at " << x << "," << y;
+                }
+        EXPECT_GT(changed, 60) << "the labels and title changed too few pixels";
+    }
 }
 
 TEST(Legend, AConstantTransferFunctionDrawsOneColour) {
     const TransferFunction flat({{3.0, {0.5, 0.25, 1.0}}}, {{3.0, 1.0}});
     Image image = filled_image(100, 100);
     draw_legend(image, flat);
-    expect_bar_shows(image, flat);
+    expect_bar_shows(image, flat, legend_layout(100, 100, LegendOptions{}, flat));
+}
+
+// With a second colour field the bar shows the colour map over that field's
+// values, not the opacity field's.
+TEST(Legend, ASecondColourFieldsMapIsShown) {
+    const TransferFunction opacity = TransferFunction::paper(0.29, 4.83);
+    const TransferFunction both =
+        TransferFunction::with_color_map(opacity, {{0.0, {0.0, 0.0, 1.0}}, {3.39, {1.0, 0.0, 0.0}}});
+    const LegendLayout layout = legend_layout(200, 200, LegendOptions{}, both);
+    EXPECT_EQ(legend_bar_value(layout, both, layout.bar.bottom() - 1), 0.0);
+    EXPECT_EQ(legend_bar_value(layout, both, layout.bar.y), 3.39);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "composite/colormap_presets.h"
 #include "core/error.h"
 #include "io/scene_file.h"
 #include "primitives/rectilinear_volume.h"
@@ -76,11 +77,31 @@ TEST(VolumeScene, ParaViewColormapWithOpacityPoints) {
     const fs::path dir = scene_dir();
     write(dir / "maps.json", R"([{"Name": "Two", "RGBPoints": [0.0, 1, 0, 0, 1.0, 0, 0, 1]}])");
     const Scene scene = read_scene(write(dir / "c.toml", kVolumeHead +
-        "transfer = { colormap = \"maps.json\", name = \"Two\", opacity = [[0.0, 0.0], [1.0, 1.0]] }\n"));
+        "transfer = { colormap = \"maps.json\", name = \"Two\", range = [0.0, 1.0], opacity = [[0.0, 0.0], [1.0, 1.0]] }\n"));
     const auto& t = only_volume(scene).style().transfer;
     EXPECT_NEAR(t.color(0.0).x, 1.0, 1e-12);
     EXPECT_NEAR(t.color(1.0).z, 1.0, 1e-12);
     EXPECT_NEAR(t.opacity(0.5), 0.5, 1e-3);
+}
+
+// ParaView's presets are normalised: the points, whatever their own values
+// (here -5 to 5), stretch over the field's range, or `range`; their sRGB
+// colours are decoded to linear (sRGB 0.5 is linear 0.214).
+TEST(VolumeScene, ColormapsAndPresetsStretchOverTheFieldsRange) {
+    const fs::path dir = scene_dir();
+    write(dir / "maps.json", R"([{"Name": "Grey", "RGBPoints": [-5.0, 0, 0, 0, 0.0, 0.5, 0.5, 0.5, 5.0, 1, 1, 1]}])");
+    const Scene scene = read_scene(write(dir / "c.toml", kVolumeHead + "transfer = { colormap = \"maps.json\" }\n"));
+    const auto& t = only_volume(scene).style().transfer;
+    const double lo = t.color_domain_min(), hi = t.color_domain_max();
+    EXPECT_GT(hi, lo);
+    EXPECT_NEAR(t.color(0.5 * (lo + hi)).x, 0.21404114, 1e-6);
+    EXPECT_NEAR(t.opacity(hi), 1.0, 1e-12) << "default opacity: a ramp over the range";
+    const Scene ranged = read_scene(write(dir / "v.toml", kVolumeHead + "transfer = { preset = \"viridis\", range = [2.0, 4.0] }\n"));
+    const auto& v = only_volume(ranged).style().transfer;
+    EXPECT_EQ(v.color_domain_min(), 2.0);
+    EXPECT_EQ(v.color_domain_max(), 4.0);
+    EXPECT_NEAR(v.color(2.0).x, srgb_to_linear(0.267004), 1e-12);
+    EXPECT_NEAR(v.color(4.0).y, srgb_to_linear(0.906157), 1e-12);
 }
 
 TEST(VolumeScene, IsosurfacesShadingAndMaterial) {
