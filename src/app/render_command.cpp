@@ -19,7 +19,7 @@
 #include "io/legend.h"
 #include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
-#include "io/scene_inputs.h"
+#include "io/scene_description.h"
 #include "scanline/frame.h"
 
 namespace hexray {
@@ -104,12 +104,11 @@ ImageSize resolved_size(const RenderOptions& options, int scene_width, int scene
     return size;
 }
 
-// Sized from the files the scene names before any of them is loaded.
-void check_render_memory(const RenderOptions& options, const std::vector<SceneOverride>& overrides) {
+// Sized from the scene's descriptions before anything they name is loaded.
+void check_render_memory(const RenderOptions& options, const SceneDescription& description) {
     const std::uint64_t limit = memory_limit(options.max_memory);
-    const SceneInputs inputs = read_scene_inputs(options.scene, overrides);
-    const ImageSize size = resolved_size(options, inputs.width, inputs.height);
-    check_memory_budget(estimate_render_memory(inputs, size.width, size.height), limit, options.scene);
+    check_memory_budget(estimate_render_memory(description, description.image.width, description.image.height), limit,
+                        options.scene);
 }
 
 void print_stats(const RenderOptions& options, const Scene& scene, const std::filesystem::path& out,
@@ -163,11 +162,16 @@ int run_render(const RenderOptions& options) {
 
     std::vector<SceneOverride> overrides;
     for (const std::string& o : options.overrides) overrides.push_back(parse_scene_override(o));
-    check_render_memory(options, overrides);
-    Scene scene = read_scene(options.scene, overrides);
-    const ImageSize size = resolved_size(options, scene.image.width, scene.image.height);
-    scene.image.width = size.width;
-    scene.image.height = size.height;
+    SceneDescription description = parse_scene(options.scene, overrides);
+    const ImageSize size = resolved_size(options, description.image.width, description.image.height);
+    description.image.width = size.width;
+    description.image.height = size.height;
+    if (options.print_scene) {
+        std::fputs(print_scene(description).c_str(), stdout);
+        return 0;
+    }
+    check_render_memory(options, description);
+    Scene scene = build_scene(description);
     frame_camera(scene);
     const auto loaded = Clock::now();
 
