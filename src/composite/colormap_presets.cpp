@@ -25,7 +25,7 @@ std::vector<ColorPoint> evenly(const std::vector<glm::dvec3>& samples) {
 std::vector<ColormapPreset> make_presets() {
     std::vector<ColormapPreset> presets;
     presets.push_back({"paper", "Wilhelms et al. 1990 (R): low values green, medium blue, high red",
-                       {{0.0, {0.0, 1.0, 0.0}}, {0.5, {0.0, 0.0, 1.0}}, {1.0, {1.0, 0.0, 0.0}}}});
+                       {{0.0, {0.0, 1.0, 0.0}}, {0.5, {0.0, 0.0, 1.0}}, {1.0, {1.0, 0.0, 0.0}}}, false});
     // matplotlib's _viridis_data (lib/matplotlib/_cm_listed.py; van der
     // Walt and Smith, CC0), entries 0, 16, ..., 240 and 255 of its 256.
     presets.push_back({"viridis", "matplotlib's _viridis_data, every 16th of its 256 entries",
@@ -116,10 +116,22 @@ std::vector<ColorPoint> stretch_colors(const std::vector<ColorPoint>& points, do
     std::vector<ColorPoint> out;
     if (points.empty()) return out;
     const double first = points.front().value, last = points.back().value;
-    for (const ColorPoint& p : points) {
-        const double f = last > first ? (p.value - first) / (last - first) : 0.0;
-        const double value = f >= 1.0 ? hi : lo + f * (hi - lo);
-        out.push_back({value, decode_srgb ? srgb_to_linear(p.color) : p.color});
+    const auto place = [&](double v) {
+        const double f = last > first ? (v - first) / (last - first) : 0.0;
+        return f >= 1.0 ? hi : lo + f * (hi - lo);
+    };
+    constexpr double kParts = 64.0;
+    const std::size_t pieces = points.size() > 1 ? points.size() - 1 : 1;
+    const int parts = decode_srgb ? static_cast<int>(std::ceil(kParts / static_cast<double>(pieces))) : 1;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const ColorPoint& p = points[i];
+        out.push_back({place(p.value), decode_srgb ? srgb_to_linear(p.color) : p.color});
+        if (i + 1 == points.size()) break;
+        const ColorPoint& q = points[i + 1];
+        for (int k = 1; k < parts && q.value > p.value; ++k) {
+            const double f = static_cast<double>(k) / parts;
+            out.push_back({place(p.value + f * (q.value - p.value)), srgb_to_linear(p.color + f * (q.color - p.color))});
+        }
     }
     if (out.size() == 1) out.push_back({hi, out.front().color});
     return out;

@@ -15,7 +15,10 @@ namespace hexray {
 struct ColormapPreset {
     std::string_view name;
     std::string_view source;  // where the control points come from
-    std::vector<ColorPoint> points;  // on [0, 1], sRGB-encoded colours
+    std::vector<ColorPoint> points;  // on [0, 1]
+    // The colours are sRGB display values, interpolated as displayed (as
+    // ParaView and matplotlib do); "paper" is hexray's own, in linear colour.
+    bool srgb = true;
 };
 
 /// Every built-in preset, "paper" first (R's, hexray's default).
@@ -31,9 +34,11 @@ double srgb_to_linear(double encoded);
 glm::dvec3 srgb_to_linear(const glm::dvec3& encoded);
 
 /// `points` (any range, e.g. ParaView's RGBPoints) stretched from their
-/// first and last value onto [lo, hi], as ParaView applies a preset to data,
-/// and decoded from sRGB to linear when `decode_srgb`. A single point
-/// becomes a constant over [lo, hi].
+/// first and last value onto [lo, hi], as ParaView applies a preset to data.
+/// With `decode_srgb` the colours are sRGB display values: each piece is cut
+/// into parts (some 64 parts in all) interpolated in sRGB, as the map is
+/// displayed, and decoded to linear, so the renderer's linear pieces follow
+/// the displayed map. A single point becomes a constant over [lo, hi].
 std::vector<ColorPoint> stretch_colors(const std::vector<ColorPoint>& points, double lo, double hi, bool decode_srgb);
 
 }  // namespace hexray

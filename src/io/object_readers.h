@@ -45,6 +45,7 @@ struct TransferDescription {
     // and decoded to linear when built, as ParaView applies a preset.
     std::string preset = "paper";
     std::vector<ColorPoint> colors;
+    bool colors_srgb = true;  // false for "paper", whose colours are linear
     std::optional<std::vector<OpacityPoint>> opacity;  // in the field's values; none: a ramp over the range
     std::optional<std::pair<double, double>> range;
     double opacity_unit = 1.0;

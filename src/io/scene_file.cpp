@@ -22,11 +22,12 @@ int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallb
 // `{ position = "right", size = 0.5, title = "" }`.
 void read_legend(const TomlTable& t, ImageSettings& s) {
     s.legend_title = t.string("legend_title", s.legend_title);
-    const auto table = t.table("legend");
-    if (!table) {
+    const toml::node* node = t.node("legend");
+    if (!node || !node->is_table()) {
         s.legend = t.boolean("legend", s.legend);
         return;
     }
+    const auto table = t.table("legend");
     table->allow_only({"position", "size", "title"});
     s.legend = true;
     s.legend_position = table->string("position", s.legend_position);
@@ -304,8 +305,7 @@ std::string print_scene(const SceneDescription& description) {
     write_section(out, "[image]", print_image(description.image));
     write_section(out, "[camera]", print_camera(description.camera, description.framing));
     write_section(out, "[render]", print_render(description.render));
-    if (!description.default_lights)  // the default headlight follows the framed camera: left to it
-        for (const Light& light : description.lights) write_section(out, "[[light]]", print_light(light));
+    for (const Light& light : description.lights) write_section(out, "[[light]]", print_light(light));
     for (const auto& object : description.objects) write_section(out, "[[object]]", object->to_toml());
     return out;
 }

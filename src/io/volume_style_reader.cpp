@@ -84,6 +84,7 @@ void read_colormap(const TomlTable& t, const std::filesystem::path& folder, Tran
         const ColormapPreset* preset = find_colormap_preset(style.preset);
         if (!preset) t.fail("preset", "is '" + style.preset + "'", colormap_preset_choices());
         style.colors = preset->points;
+        style.colors_srgb = preset->srgb;
     }
     style.opacity = read_opacity_points(t);
     style.range = read_range(t);
@@ -184,7 +185,10 @@ TransferDescription read_transfer(const TomlTable& object, std::string_view key,
         }
         transfer.keys = *object.node(key)->as_table();
     }
-    if (transfer.colors.empty()) transfer.colors = find_colormap_preset(transfer.preset)->points;
+    if (transfer.colors.empty()) {
+        transfer.colors = find_colormap_preset(transfer.preset)->points;
+        transfer.colors_srgb = find_colormap_preset(transfer.preset)->srgb;
+    }
     if (!transfer.fixed && !transfer.preset.empty()) transfer.keys.insert_or_assign("preset", transfer.preset);
     transfer.keys.insert_or_assign("opacity_unit", transfer.opacity_unit);
     return transfer;
@@ -194,7 +198,7 @@ TransferFunction TransferDescription::build(double field_min, double field_max) 
     if (fixed) return *fixed;
     auto [lo, hi] = range.value_or(std::pair{field_min, field_max < field_min ? field_min : field_max});
     if (!(hi > lo)) hi = lo + 1.0;
-    return TransferFunction(stretch_colors(colors, lo, hi, /*decode_srgb=*/true),
+    return TransferFunction(stretch_colors(colors, lo, hi, colors_srgb),
                             opacity.value_or(std::vector<OpacityPoint>{{lo, 0.0}, {hi, 1.0}}), opacity_unit);
 }
 

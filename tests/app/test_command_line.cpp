@@ -185,6 +185,24 @@ TEST(CommandLine, TheBackgroundIsOpaqueByDefault) {
     EXPECT_GT(centre.x, centre.y) << "the box is red";
 }
 
+// transparent_background keeps the objects' own alpha; EXR being
+// premultiplied, RGB holds no background where nothing was hit, and a PNG
+// stores the straight colour beside alpha.
+TEST(CommandLine, ATransparentBackgroundLeavesTheBackgroundOut) {
+    const fs::path dir = work_and_logs_dir();
+    std::string scene = small_scene(16, 12, 1);
+    scene.replace(scene.find("[camera]"), 8, "transparent_background = true\n\n[camera]");
+    write_file(dir / "work" / "scene.toml", scene);
+    ASSERT_EQ(hexray(dir, "render scene.toml -o picture.exr").status, 0);
+    ASSERT_EQ(hexray(dir, "render scene.toml -o picture.png").status, 0);
+    const Image exr = read_stored_image(dir / "work" / "picture.exr");
+    EXPECT_EQ(exr.at(0, 0), glm::vec4(0.0f));
+    EXPECT_EQ(exr.at(8, 6).w, 1.0f);
+    const Image png = read_stored_image(dir / "work" / "picture.png");
+    EXPECT_EQ(png.at(0, 0), glm::vec4(0.0f));
+    EXPECT_EQ(png.at(8, 6).w, 1.0f);
+}
+
 // A linear background of 0.5 is stored in a PNG as sRGB 188 of 255.
 TEST(CommandLine, PngHoldsTheBackgroundInSrgb) {
     const fs::path dir = work_and_logs_dir();

@@ -357,7 +357,7 @@ TEST_F(MalformedInput, SceneTypoNamesTheKey) {
     folder.write("scene.toml", "[camera]\neye = [0.0, 0.0, 5.0]\nfvo = 30.0\n");
     expect_refused("render scene.toml -o out.png",
                    "scene.toml:3:1: unknown key 'fvo' in [camera] (expected one of: projection, eye, look_at, up, "
-                   "fov, view_height)");
+                   "fov, view_height, view, azimuth, elevation, zoom)");
 }
 
 TEST_F(MalformedInput, SceneTypoInAnObject) {
@@ -535,7 +535,7 @@ TEST_F(MalformedInput, FailedRenderKeepsThePreviousImage) {
     folder.write("out.png", "previous");
     expect_refused("render scene.toml -o out.png",
                    "scene.toml:2:1: unknown key 'fvo' in [camera] (expected one of: projection, eye, look_at, up, "
-                   "fov, view_height)");
+                   "fov, view_height, view, azimuth, elevation, zoom)");
     EXPECT_EQ(folder.read("out.png"), "previous");
 }
 

@@ -105,7 +105,7 @@ TEST(NonFinite, TheFrameReplacesNonFiniteSamplesAndCountsThem) {
     EXPECT_EQ(stats.nonfinite_samples, 5u * 3 * 2);
     EXPECT_EQ(image.at(2, 1), glm::vec4(0.0f)) << "nothing: the frame holds no background";
     add_background(image, s.image.background);
-    EXPECT_EQ(image.at(2, 1), glm::vec4(0.25f, 0.5f, 0.75f, 0.0f)) << "the background, transparent";
+    EXPECT_EQ(image.at(2, 1), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f)) << "the background, opaque";
 }
 
 TEST(NonFinite, RectilinearVolumeValuesThatAreNotFiniteAreEmptyNodes) {
@@ -147,7 +147,7 @@ TEST(NonFinite, RenderSkipsCellsWithNonFiniteCoordinatesAndWritesNoNaNPixel) {
         test::CommandFolder folder;
         write_two_cells(folder, 0, bad);
         folder.write("scene.toml",
-                     "[image]\nwidth = 12\nheight = 8\n[camera]\nprojection = \"orthographic\"\n"
+                     "[image]\nwidth = 12\nheight = 8\ntransparent_background = true\n[camera]\nprojection = \"orthographic\"\n"
                      "eye = [1.0, 0.5, 5.0]\nlook_at = [1.0, 0.5, 0.5]\nview_height = 2.0\n"
                      "[[object]]\ntype = \"curvilinear_volume\"\ngrid = \"two.xyz\"\nsolution = \"two.q\"\n"
                      "field = \"density\"\ntransfer = { points = [[0.0, 1, 1, 1, 0.5], [2.0, 1, 0, 0, 0.5]] }\n");

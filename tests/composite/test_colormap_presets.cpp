@@ -36,6 +36,7 @@ TEST(ColormapPresets, EveryPresetRunsFromZeroToOneInOrder) {
         for (const ColorPoint& c : p.points)
             for (int k = 0; k < 3; ++k) EXPECT_TRUE(c.color[k] >= 0.0 && c.color[k] <= 1.0) << p.name;
         EXPECT_FALSE(p.source.empty()) << p.name;
+        EXPECT_EQ(p.srgb, p.name != "paper") << p.name;
     }
 }
 
@@ -91,8 +92,13 @@ TEST(ColormapPresets, StretchingMapsTheEndsOntoTheRange) {
     EXPECT_EQ(stretched[1].value, 15.0);
     EXPECT_EQ(stretched[2].value, 30.0);
     expect_color(stretched[1].color, {0.5, 0.5, 0.5});
+    // Decoded: cut into parts interpolated in sRGB (32 a piece here).
     const auto decoded = stretch_colors(points, 0.0, 1.0, true);
-    EXPECT_NEAR(decoded[1].color.x, srgb_to_linear(0.5), 1e-15);
+    ASSERT_EQ(decoded.size(), 65u);
+    EXPECT_EQ(decoded[32].value, 0.25);
+    EXPECT_NEAR(decoded[32].color.x, srgb_to_linear(0.5), 1e-15);
+    EXPECT_NEAR(decoded[48].color.x, srgb_to_linear(0.75), 1e-15) << "half way from sRGB 0.5 to 1";
+    EXPECT_EQ(decoded.back().value, 1.0);
     const auto single = stretch_colors({{2.0, {0.1, 0.2, 0.3}}}, 0.0, 4.0, false);
     ASSERT_EQ(single.size(), 2u);
     EXPECT_EQ(single[1].value, 4.0);

@@ -1015,7 +1015,11 @@ TEST(SceneFile, ObjectsKeepTheirOrder) {
 TEST(SceneFile, DemoSceneLoads) {
     const fs::path demo = fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "demo.toml";
     const Scene scene = read_scene(demo);
-    EXPECT_GE(scene.objects.size(), 3u) << "several meshes";
+    ASSERT_EQ(scene.objects.size(), 2u) << "the O-grid's flow and its wall";
+    EXPECT_EQ(scene.objects[0]->kind(), "curvilinear_volume");
+    EXPECT_EQ(scene.objects[1]->kind(), "grid_surface");
+    EXPECT_TRUE(scene.framing.has_value()) << "framed by default";
+    EXPECT_TRUE(scene.image.legend);
     EXPECT_GE(scene.lights.size(), 1u);
 }
 

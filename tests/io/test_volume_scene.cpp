@@ -94,7 +94,7 @@ TEST(VolumeScene, ColormapsAndPresetsStretchOverTheFieldsRange) {
     const auto& t = only_volume(scene).style().transfer;
     const double lo = t.color_domain_min(), hi = t.color_domain_max();
     EXPECT_GT(hi, lo);
-    EXPECT_NEAR(t.color(0.5 * (lo + hi)).x, 0.21404114, 1e-6);
+    EXPECT_NEAR(t.color(0.5 * (lo + hi)).x, 0.21404114, 2e-4);  // through the table
     EXPECT_NEAR(t.opacity(hi), 1.0, 1e-12) << "default opacity: a ramp over the range";
     const Scene ranged = read_scene(write(dir / "v.toml", kVolumeHead + "transfer = { preset = \"viridis\", range = [2.0, 4.0] }\n"));
     const auto& v = only_volume(ranged).style().transfer;

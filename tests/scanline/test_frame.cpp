@@ -106,7 +106,7 @@ TEST(Frame, TheFrameHoldsNoBackgroundUntilItIsAdded) {
     EXPECT_FLOAT_EQ(corner.x, 0.1f);
     EXPECT_FLOAT_EQ(corner.y, 0.2f);
     EXPECT_FLOAT_EQ(corner.z, 0.3f);
-    EXPECT_EQ(corner.w, 0.0f);
+    EXPECT_EQ(corner.w, 1.0f) << "the picture is opaque";
     // No lights: the triangle is black but opaque, hiding the background.
     const glm::vec4 centre = image.at(8, 8);
     EXPECT_EQ(centre, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
