@@ -28,15 +28,19 @@ CurvilinearVolumeSettings read_settings(const TomlTable& object) {
     return s;
 }
 
-std::pair<double, double> valid_range(const CurvilinearGrid& grid, const NamedField& field) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t n = 0; n < field.values.size(); ++n)
-        if (grid.is_valid(n) && std::isfinite(field.values[n])) {
-            lo = std::min(lo, static_cast<double>(field.values[n]));
-            hi = std::max(hi, static_cast<double>(field.values[n]));
-        }
-    return lo <= hi ? std::pair{lo, hi} : std::pair{0.0, 1.0};
-}
+// A field's range over the valid nodes of every block drawn: one colour
+// means one value across a multi-block grid.
+struct Range {
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+    void add(const CurvilinearGrid& grid, const NamedField& field) {
+        for (std::size_t n = 0; n < field.values.size(); ++n)
+            if (grid.is_valid(n) && std::isfinite(field.values[n])) {
+                lo = std::min(lo, static_cast<double>(field.values[n]));
+                hi = std::max(hi, static_cast<double>(field.values[n]));
+            }
+    }
+    std::pair<double, double> or_unit() const { return lo <= hi ? std::pair{lo, hi} : std::pair{0.0, 1.0}; }
+};
 
 CurvilinearGrid placed(CurvilinearGrid grid, const Transform& placement) {
     if (placement.matrix() == glm::dmat4(1.0)) return grid;
@@ -110,8 +114,8 @@ void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>
                                          std::vector<std::string>& warnings) const {
     GridSourceDescription::Loaded loaded = source_.load();
     CurvilinearVolumeSettings settings = settings_;
-    std::vector<std::unique_ptr<CurvilinearVolume>> volumes;
-    std::size_t usable_cells = 0;
+    std::vector<std::size_t> chosen;
+    Range field_range, color_range;
     for (std::size_t b = 0; b < loaded.blocks.size(); ++b) {
         if (!source_.selects(b)) continue;
         CurvilinearGrid& grid = loaded.blocks[b];
@@ -120,9 +124,18 @@ void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>
         settings.color_field = color_field_;
         source_.provide_field("field", settings.field, grid, solution, warnings);
         source_.provide_field("color_field", settings.color_field, grid, solution, warnings);
-        const auto [lo, hi] = valid_range(grid, grid.field(settings.field));
-        auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(grid), placement_));
-        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, style_.build(lo, hi));
+        field_range.add(grid, grid.field(settings.field));
+        if (!color_field_.empty()) color_range.add(grid, grid.field(color_field_));
+        chosen.push_back(b);
+    }
+    StyleFields fields{settings.field, field_range.or_unit().first, field_range.or_unit().second, color_field_,
+                       color_range.or_unit().first, color_range.or_unit().second};
+    const VolumeStyle style = style_.build(fields);
+    std::vector<std::unique_ptr<CurvilinearVolume>> volumes;
+    std::size_t usable_cells = 0;
+    for (std::size_t b : chosen) {
+        auto shared = std::make_shared<const CurvilinearGrid>(placed(std::move(loaded.blocks[b]), placement_));
+        auto volume = std::make_unique<CurvilinearVolume>(shared, settings, style);
         usable_cells += volume->usable_cell_count();
         // The blocks of one grid are one volume group: the ray integrator
         // keeps one isosurface state for them all, so a crossing between

@@ -39,8 +39,14 @@ std::unique_ptr<ObjectDescription> parse_grid_surface_object(const TomlTable& ob
 /// that need no range (points, shells, colormap) are built when read; the
 /// preset waits for the range (its own `range`, else the field's).
 struct TransferDescription {
-    std::optional<TransferFunction> fixed;
+    std::optional<TransferFunction> fixed;  // points, shells: in the field's own values
+    // A colour map (a built-in preset, or a ParaView preset file's RGBPoints):
+    // sRGB points on their own range, stretched over `range` (or the field's)
+    // and decoded to linear when built, as ParaView applies a preset.
     std::string preset = "paper";
+    std::vector<ColorPoint> colors;
+    bool colors_srgb = true;  // false for "paper", whose colours are linear
+    std::optional<std::vector<OpacityPoint>> opacity;  // in the field's values; none: a ramp over the range
     std::optional<std::pair<double, double>> range;
     double opacity_unit = 1.0;
     toml::table keys;  // as written, with its defaults, for printing
@@ -54,16 +60,31 @@ TransferDescription read_transfer(const TomlTable& object, std::string_view key,
 
 /// A volume's look: `transfer`, `isosurfaces`, `shading`, `gradient_threshold`,
 /// `material` and `integration`, read before the field's range is known.
+/// The fields a volume's look depends on, with their ranges over every
+/// block drawn: the defaults of the transfer functions' ranges.
+struct StyleFields {
+    std::string field;
+    double field_min = 0.0, field_max = 1.0;
+    std::string color_field;  // empty: none
+    double color_min = 0.0, color_max = 1.0;
+};
+
 struct VolumeStyleDescription {
     TransferDescription transfer;
+    // The colour field's map (only its colours count); none: the transfer
+    // function's colour map stretched over the colour field's range.
+    std::optional<TransferDescription> color_transfer;
     std::vector<Isosurface> isosurfaces;
     bool shading = false;
     double gradient_threshold = 0.0;
     Material material;
     std::optional<Integration> integration;  // none: [render]'s
 
-    /// The style over a field running from field_min to field_max.
-    VolumeStyle build(double field_min, double field_max) const;
+    /// The style over the fields' ranges and, where there is one, a colour
+    /// field's colours: the object must have said `color_field` exactly when
+    /// fields.color_field is not empty (read_volume_style checks
+    /// color_transfer against it).
+    VolumeStyle build(const StyleFields& fields) const;
     /// Adds its keys to an object's table.
     void print(toml::table& object) const;
 };
@@ -75,6 +96,7 @@ std::span<const std::string_view> volume_style_keys();
 Integration read_integration(const TomlTable& table);
 std::string_view integration_name(Integration integration);
 
+/// The object's volume style keys; `color_transfer` needs the object's `color_field`.
 VolumeStyleDescription read_volume_style(const TomlTable& object, const std::filesystem::path& scene_folder);
 
 /// The object's `transform` key (identity when absent): a table

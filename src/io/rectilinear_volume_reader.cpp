@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 #include "grid/analytic_volume.h"
@@ -131,8 +132,14 @@ public:
         RectilinearVolumeSettings settings = settings_;
         settings.field = field_name(keys_, "field", field_, *grid);
         settings.color_field = field_name(keys_, "color_field", color_field_, *grid);
-        const auto [lo, hi] = valid_range(*grid, grid->field(settings.field));
-        objects.push_back(std::make_unique<RectilinearVolume>(std::move(grid), settings, placement_, style_.build(lo, hi)));
+        StyleFields fields;
+        fields.field = settings.field;
+        std::tie(fields.field_min, fields.field_max) = valid_range(*grid, grid->field(settings.field));
+        if (!settings.color_field.empty()) {
+            fields.color_field = settings.color_field;
+            std::tie(fields.color_min, fields.color_max) = valid_range(*grid, grid->field(settings.color_field));
+        }
+        objects.push_back(std::make_unique<RectilinearVolume>(std::move(grid), settings, placement_, style_.build(fields)));
     }
 
     toml::table to_toml() const override {

@@ -22,6 +22,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,8 +57,10 @@ struct SceneDescription {
     std::unique_ptr<toml::table> document;
     ImageSettings image;
     CameraSettings camera;
+    std::optional<CameraFraming> framing;  // no eye given: frame the scene's bounds (Scene::framing)
     RenderSettings render;
     std::vector<Light> lights;
+    bool default_lights = false;  // no [[light]]: the headlight follows the camera
     std::vector<std::unique_ptr<ObjectDescription>> objects;
 };
 

@@ -4,13 +4,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/legend.h"
 #include "io/object_readers.h"
 #include "io/toml_table.h"
 
 namespace hexray {
 namespace {
-
-constexpr int kMaxImageSide = 32768;
 
 int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
     const std::int64_t v = t.integer(key, fallback);
@@ -19,8 +18,30 @@ int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallb
     return static_cast<int>(v);
 }
 
+// `legend = true | false`, or a table of its placement (which shows it):
+// `{ position = "right", size = 0.5, title = "" }`.
+void read_legend(const TomlTable& t, ImageSettings& s) {
+    s.legend_title = t.string("legend_title", s.legend_title);
+    const toml::node* node = t.node("legend");
+    if (!node || !node->is_table()) {
+        s.legend = t.boolean("legend", s.legend);
+        return;
+    }
+    const auto table = t.table("legend");
+    table->allow_only({"position", "size", "title"});
+    s.legend = true;
+    s.legend_position = table->string("position", s.legend_position);
+    if (!parse_legend_position(s.legend_position))
+        table->fail("position", "is '" + s.legend_position + "'", std::string(kLegendPositionChoices));
+    s.legend_size = table->number("size", s.legend_size);
+    if (!(s.legend_size > 0.0 && s.legend_size <= 1.0))
+        table->fail("size", "is " + std::to_string(s.legend_size), "a fraction of the image side in (0, 1]");
+    s.legend_title = table->string("title", s.legend_title);
+}
+
 ImageSettings read_image_settings(const TomlTable& t) {
-    t.allow_only({"width", "height", "samples_per_pixel", "background", "legend", "legend_title"});
+    t.allow_only({"width", "height", "samples_per_pixel", "background", "transparent_background", "legend",
+                  "legend_title"});
     ImageSettings s;
     s.width = bounded_integer(t, "width", s.width, 1, kMaxImageSide);
     s.height = bounded_integer(t, "height", s.height, 1, kMaxImageSide);
@@ -28,13 +49,30 @@ ImageSettings read_image_settings(const TomlTable& t) {
     s.background = t.vec3("background", s.background);
     if (glm::any(glm::lessThan(s.background, glm::dvec3(0.0))))
         t.fail("background", "has a negative component", "components ≥ 0");
-    s.legend = t.boolean("legend", s.legend);
-    s.legend_title = t.string("legend_title", s.legend_title);
+    s.transparent_background = t.boolean("transparent_background", s.transparent_background);
+    read_legend(t, s);
     return s;
 }
 
+// Without an eye, the camera frames the scene's bounds: from a named view,
+// turned by azimuth and elevation, brought closer by zoom.
+CameraFraming read_framing(const TomlTable& t) {
+    CameraFraming f;
+    if (t.has("eye") || t.has("look_at")) {
+        for (std::string_view key : {"view", "azimuth", "elevation", "zoom"})
+            if (t.has(key)) t.fail(key, "frames the scene, which an eye or look_at places by hand", "one or the other");
+    }
+    f.view = t.string("view", f.view);
+    if (!named_view(f.view)) t.fail("view", "is '" + f.view + "'", named_view_choices());
+    f.azimuth = t.number("azimuth", f.azimuth);
+    f.elevation = t.number("elevation", f.elevation);
+    f.zoom = t.number("zoom", f.zoom);
+    if (!(f.zoom > 0.0)) t.fail("zoom", "is " + std::to_string(f.zoom), "a positive factor");
+    return f;
+}
+
 CameraSettings read_camera(const TomlTable& t) {
-    t.allow_only({"projection", "eye", "look_at", "up", "fov", "view_height"});
+    t.allow_only({"projection", "eye", "look_at", "up", "fov", "view_height", "view", "azimuth", "elevation", "zoom"});
     CameraSettings c;
     const std::string projection = t.string("projection", "perspective");
     if (projection == "perspective") c.projection = Projection::perspective;
@@ -104,19 +142,6 @@ Light read_light(const TomlTable& t) {
     return light;
 }
 
-// No [[light]] at all (`light = []` asks for none): a headlight along the view and a little ambient light, so a
-// scene without lights still shows its shapes.
-std::vector<Light> default_lights(const CameraSettings& camera) {
-    Light head;
-    head.type = Light::Type::directional;
-    head.direction = camera.look_at - camera.eye;
-    head.intensity = 0.85;
-    Light ambient;
-    ambient.type = Light::Type::ambient;
-    ambient.intensity = 0.15;
-    return {head, ambient};
-}
-
 std::unique_ptr<ObjectDescription> parse_object(const TomlTable& t, const std::filesystem::path& folder) {
     const std::string type = t.string("type");
     if (type == "mesh") return parse_mesh_object(t, folder);
@@ -179,21 +204,33 @@ void write_section(std::string& out, const std::string& header, const toml::tabl
 }
 
 toml::table print_image(const ImageSettings& s) {
-    return toml::table{{"width", s.width},
-                       {"height", s.height},
-                       {"samples_per_pixel", s.samples_per_pixel},
-                       {"background", toml_vec3(s.background)},
-                       {"legend", s.legend},
-                       {"legend_title", s.legend_title}};
+    toml::table t{{"width", s.width},
+                  {"height", s.height},
+                  {"samples_per_pixel", s.samples_per_pixel},
+                  {"background", toml_vec3(s.background)},
+                  {"transparent_background", s.transparent_background}};
+    if (s.legend)
+        t.insert("legend", toml::table{{"position", s.legend_position}, {"size", s.legend_size}, {"title", s.legend_title}});
+    else
+        t.insert("legend", false);
+    return t;
 }
 
-toml::table print_camera(const CameraSettings& c) {
-    return toml::table{{"projection", c.projection == Projection::perspective ? "perspective" : "orthographic"},
-                       {"eye", toml_vec3(c.eye)},
-                       {"look_at", toml_vec3(c.look_at)},
-                       {"up", toml_vec3(c.up)},
-                       {"fov", c.fov_degrees},
-                       {"view_height", c.view_height}};
+toml::table print_camera(const CameraSettings& c, const std::optional<CameraFraming>& framing) {
+    toml::table t{{"projection", c.projection == Projection::perspective ? "perspective" : "orthographic"},
+                  {"fov", c.fov_degrees},
+                  {"view_height", c.view_height}};
+    if (framing) {
+        t.insert("view", framing->view);
+        t.insert("azimuth", framing->azimuth);
+        t.insert("elevation", framing->elevation);
+        t.insert("zoom", framing->zoom);
+    } else {
+        t.insert("eye", toml_vec3(c.eye));
+        t.insert("look_at", toml_vec3(c.look_at));
+        t.insert("up", toml_vec3(c.up));
+    }
+    return t;
 }
 
 toml::table print_render(const RenderSettings& r) {
@@ -230,10 +267,16 @@ SceneDescription parse_scene(const std::filesystem::path& path, const std::vecto
     root.allow_only({"image", "camera", "render", "light", "object"});
 
     if (auto t = root.table("image")) scene.image = read_image_settings(*t);
-    if (auto t = root.table("camera")) scene.camera = read_camera(*t);
+    const auto camera = root.table("camera");
+    if (camera) scene.camera = read_camera(*camera);
+    // No eye given: `hexray render` frames the scene's bounds.
+    if (!camera) scene.framing = CameraFraming{};
+    else if (!camera->has("eye") && !camera->has("look_at")) scene.framing = read_framing(*camera);
+    else read_framing(*camera);  // only to refuse framing keys beside an eye
     if (auto t = root.table("render")) scene.render = read_render_settings(*t);
     for_each_table(root, "light", [&](const TomlTable& t) { scene.lights.push_back(read_light(t)); });
-    if (!root.has("light")) scene.lights = default_lights(scene.camera);
+    scene.default_lights = !root.has("light");
+    if (scene.default_lights) scene.lights = default_lights(scene.camera);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
     for_each_table(root, "object", [&](const TomlTable& t) { scene.objects.push_back(parse_object(t, folder)); });
     return scene;
@@ -244,8 +287,10 @@ Scene build_scene(const SceneDescription& description) {
     scene.source = description.source;
     scene.image = description.image;
     scene.camera = description.camera;
+    scene.framing = description.framing;
     scene.render = description.render;
     scene.lights = description.lights;
+    scene.default_lights = description.default_lights;
     for (const auto& object : description.objects) object->build(scene.objects, scene.warnings);
     return scene;
 }
@@ -258,7 +303,7 @@ std::string print_scene(const SceneDescription& description) {
     std::string out = "# " + description.source.string() + " as hexray reads it, every default filled in\n\n";
     if (description.lights.empty()) out += "light = []  # no lights\n\n";  // a root key: before any [table]
     write_section(out, "[image]", print_image(description.image));
-    write_section(out, "[camera]", print_camera(description.camera));
+    write_section(out, "[camera]", print_camera(description.camera, description.framing));
     write_section(out, "[render]", print_render(description.render));
     for (const Light& light : description.lights) write_section(out, "[[light]]", print_light(light));
     for (const auto& object : description.objects) write_section(out, "[[object]]", object->to_toml());

@@ -61,6 +61,7 @@ public:
         mesh_.shade(ray, hit, interval, context, pixel);
     }
 
+    Bounds world_bounds() const override { return mesh_.world_bounds(); }
     std::size_t triangle_count() const { return mesh_.triangle_count(); }
     const TriangleMesh& mesh() const { return mesh_; }
 
