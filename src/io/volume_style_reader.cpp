@@ -130,6 +130,7 @@ std::vector<Isosurface> read_isosurfaces(const TomlTable& object) {
     const toml::node* node = object.node("isosurfaces");
     if (!node) return {};
     const toml::array* array = node->as_array();
+    if (array && array->empty()) return {};  // `isosurfaces = []`, as --print-scene writes none
     if (!array || !array->is_array_of_tables())
         object.fail_at(*node, "isosurfaces", "is " + describe_type(*node), "an array of { value, color, opacity } tables");
     std::vector<Isosurface> out;

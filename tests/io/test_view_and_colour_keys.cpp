@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "io/scene_description.h"
 #include "io/scene_file.h"
 #include "primitives/curvilinear_volume.h"
 #include "primitives/rectilinear_volume.h"
@@ -114,6 +115,20 @@ TEST(ViewAndColourKeys, TheColourFieldHasItsOwnMapAndRange) {
     EXPECT_EQ(o.color_domain_max(), 2.0);
     EXPECT_NEAR(o.color(2.0).x, 0.2140411, 2e-4) << "jet's dark red, sRGB 0.5 decoded";
     EXPECT_THAT(error_of(kVolume + "color_transfer = { preset = \"jet\" }\n"), HasSubstr("color_field"));
+}
+
+// --print-scene writes the framing and legend keys back, and what it writes
+// reads back (a volume without isosurfaces prints `isosurfaces = []`).
+TEST(ViewAndColourKeys, ThePrintedDemoReadsBack) {
+    const fs::path demo = fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "demo.toml";
+    const std::string printed = print_scene(parse_scene(demo));
+    EXPECT_THAT(printed, HasSubstr("view = '-z'"));
+    EXPECT_THAT(printed, HasSubstr("legend = { position = 'right'"));
+    const Scene again = read_scene(write(printed));
+    ASSERT_TRUE(again.framing.has_value());
+    EXPECT_EQ(again.framing->zoom, 2.6);
+    EXPECT_EQ(again.image.legend_title, "Mach number");
+    EXPECT_EQ(again.objects.size(), 2u);
 }
 
 }  // namespace
