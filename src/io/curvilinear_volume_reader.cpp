@@ -85,7 +85,7 @@ public:
         estimate.add("per-cell tables", saturating_multiply(nodes, CurvilinearVolume::table_bytes_per_cell()));
     }
 
-    void build(std::vector<std::unique_ptr<Renderable>>& objects) const override;
+    void build(std::vector<std::unique_ptr<Renderable>>& objects, std::vector<std::string>& warnings) const override;
 
     toml::table to_toml() const override {
         toml::table out{{"type", "curvilinear_volume"}};
@@ -110,7 +110,8 @@ private:
     VolumeStyleDescription style_;
 };
 
-void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& objects) const {
+void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& objects,
+                                         std::vector<std::string>& warnings) const {
     GridSourceDescription::Loaded loaded = source_.load();
     CurvilinearVolumeSettings settings = settings_;
     std::vector<std::size_t> chosen;
@@ -121,8 +122,8 @@ void CurvilinearVolumeDescription::build(std::vector<std::unique_ptr<Renderable>
         const FlowSolution* solution = loaded.solutions.empty() ? nullptr : &loaded.solutions[b];
         settings.field = field_.value_or(grid.fields().empty() ? "density" : grid.fields().front().name);
         settings.color_field = color_field_;
-        source_.provide_field("field", settings.field, grid, solution);
-        source_.provide_field("color_field", settings.color_field, grid, solution);
+        source_.provide_field("field", settings.field, grid, solution, warnings);
+        source_.provide_field("color_field", settings.color_field, grid, solution, warnings);
         field_range.add(grid, grid.field(settings.field));
         if (!color_field_.empty()) color_range.add(grid, grid.field(color_field_));
         chosen.push_back(b);

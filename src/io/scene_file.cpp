@@ -291,7 +291,7 @@ Scene build_scene(const SceneDescription& description) {
     scene.render = description.render;
     scene.lights = description.lights;
     scene.default_lights = description.default_lights;
-    for (const auto& object : description.objects) object->build(scene.objects);
+    for (const auto& object : description.objects) object->build(scene.objects, scene.warnings);
     return scene;
 }
 

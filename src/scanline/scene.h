@@ -56,6 +56,7 @@ struct Scene {
     std::vector<Light> lights;
     bool default_lights = false;  // no [[light]]: a headlight along the view, aimed once the camera is set
     std::vector<std::unique_ptr<Renderable>> objects;
+    std::vector<std::string> warnings;  // what loading found worth saying (a constant derived field, ...)
 };
 
 /// A scene without any [[light]] (`light = []` asks for none): a headlight
