@@ -12,6 +12,7 @@
 #include "app/info_command.h"
 #include "app/render_command.h"
 #include "app/resample_command.h"
+#include "app/splat_command.h"
 #include "core/error.h"
 
 namespace {
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
     add_info_command(app, info_options);
     hexray::ResampleOptions resample_options;
     hexray::add_resample_command(app, resample_options);
+    hexray::SplatOptions splat_options;
+    hexray::add_splat_command(app, splat_options);
 
     try {
         app.parse(argc, argv);
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("generate")) return hexray::run_generate(generate_options, std::cout);
         if (app.got_subcommand("info")) return hexray::run_info(info_options);
         if (app.got_subcommand("resample")) return hexray::run_resample(resample_options);
+        if (app.got_subcommand("splat")) return hexray::run_splat(splat_options);
     } catch (const hexray::InputError& e) {
         std::fprintf(stderr, "hexray: %s\n", e.what());
         return kExitInputError;

@@ -1,0 +1,267 @@
+#include "resample/splat_grid.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace hexray {
+namespace {
+
+/// Plane indices [begin, end).
+struct Span {
+    std::size_t begin = 0, end = 0;
+};
+
+// One axis of the output: which planes lie in [lo, hi]. Evenly spaced axes
+// (the constant spacing) guess by arithmetic and correct the guess against
+// the planes themselves, so the answer is exactly a binary search's.
+class PlaneAxis {
+public:
+    explicit PlaneAxis(const std::vector<double>& planes) : planes_(planes) {
+        const std::size_t n = planes.size();
+        if (n < 2) return;
+        const double step = (planes.back() - planes.front()) / static_cast<double>(n - 1);
+        uniform_ = step > 0.0;
+        for (std::size_t p = 0; p < n && uniform_; ++p)
+            uniform_ = std::abs(planes[p] - (planes.front() + static_cast<double>(p) * step)) <= 1e-6 * step;
+        inverse_step_ = uniform_ ? 1.0 / step : 0.0;
+    }
+
+    Span within(double lo, double hi) const {
+        const std::size_t n = planes_.size();
+        if (!uniform_) {
+            const auto b = std::lower_bound(planes_.begin(), planes_.end(), lo);
+            const auto e = std::upper_bound(b, planes_.end(), hi);
+            return {static_cast<std::size_t>(b - planes_.begin()), static_cast<std::size_t>(e - planes_.begin())};
+        }
+        std::size_t b = guess(lo);
+        while (b > 0 && planes_[b - 1] >= lo) --b;
+        while (b < n && planes_[b] < lo) ++b;
+        std::size_t e = std::max(b, guess(hi));
+        while (e > b && planes_[e - 1] > hi) --e;
+        while (e < n && planes_[e] <= hi) ++e;
+        return {b, e};
+    }
+
+    /// The cell holding c, as the plane below it: planes[c0] ≤ c < planes[c0 + 1];
+    /// the last cell for c on the last plane; nullopt outside. An axis of one
+    /// plane has the one "cell" 0, for c on that plane only.
+    std::optional<std::size_t> cell(double c) const {
+        const std::size_t n = planes_.size();
+        if (!(c >= planes_.front() && c <= planes_.back())) return std::nullopt;
+        if (n == 1) return 0;
+        const auto above = std::upper_bound(planes_.begin(), planes_.end(), c);
+        const auto c0 = static_cast<std::size_t>(above - planes_.begin()) - 1;
+        return std::min(c0, n - 2);
+    }
+
+    std::size_t size() const { return planes_.size(); }
+    double operator[](std::size_t p) const { return planes_[p]; }
+
+private:
+    std::size_t guess(double c) const {
+        const double g = std::ceil((c - planes_.front()) * inverse_step_);
+        if (!(g > 0.0)) return 0;
+        return g >= static_cast<double>(planes_.size()) ? planes_.size() : static_cast<std::size_t>(g);
+    }
+
+    const std::vector<double>& planes_;
+    bool uniform_ = false;
+    double inverse_step_ = 0.0;
+};
+
+struct Axes {
+    PlaneAxis x, y, z;
+};
+
+// Widening a footprint's bounds by this much keeps every node the exact
+// test d² ≤ r² admits, whatever the square roots of the bounds round to.
+constexpr double kWiden = 1.0 + 1e-9;
+
+double point_radius(const SplatPoints& points, const SplatSettings& s, std::size_t p) {
+    return points.radii.empty() ? s.radius : points.radii[p];
+}
+
+bool usable(const SplatPoints& points, std::size_t p, double r) {
+    const glm::dvec3& q = points.positions[p];
+    return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(points.values[p]) &&
+           std::isfinite(r) && r >= 0.0;
+}
+
+// The z-planes point p touches: within r for the A-buffer, its cell's two
+// for the Z-buffer. Empty for a point that reaches no node.
+Span z_footprint(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t p) {
+    const double r = point_radius(points, s, p);
+    if (!usable(points, p, r)) return {};
+    const glm::dvec3& q = points.positions[p];
+    if (s.filter != SplatFilter::zbuffer) return axes.z.within(q.z - r * kWiden, q.z + r * kWiden);
+    const auto ci = axes.x.cell(q.x), cj = axes.y.cell(q.y), ck = axes.z.cell(q.z);
+    if (!ci || !cj || !ck) return {};
+    return {*ck, std::min(*ck + 2, axes.z.size())};
+}
+
+// Points filed under each z-plane they touch, in input order: plane k's are
+// members[first[k] .. first[k + 1]).
+struct PlaneMembers {
+    std::vector<std::size_t> first;
+    std::vector<std::uint32_t> members;
+};
+
+PlaneMembers file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
+    const std::size_t n = points.size();
+    std::vector<Span> spans(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t p = range.begin(); p < range.end(); ++p) spans[p] = z_footprint(points, s, axes, p);
+    });
+    PlaneMembers filed;
+    filed.first.assign(axes.z.size() + 1, 0);
+    for (const Span& span : spans)
+        for (std::size_t k = span.begin; k < span.end; ++k) ++filed.first[k + 1];
+    for (std::size_t k = 0; k < axes.z.size(); ++k) filed.first[k + 1] += filed.first[k];
+    filed.members.resize(filed.first.back());
+    std::vector<std::size_t> next(filed.first.begin(), filed.first.end() - 1);
+    for (std::size_t p = 0; p < n; ++p)
+        for (std::size_t k = spans[p].begin; k < spans[p].end; ++k)
+            filed.members[next[k]++] = static_cast<std::uint32_t>(p);
+    return filed;
+}
+
+// Per node of the output: the A-buffer's Σ w·v and Σ w, or the Z-buffer's
+// value and distance² of the point that assigned it.
+struct Accumulator {
+    std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
+    std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+};
+
+// Calls visit(node, d2) for every node of plane k within r of point p.
+template <class Visit>
+void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, double r, Visit&& visit) {
+    const double r2 = r * r;
+    const double dz = axes.z[k] - q.z;
+    const double dz2 = dz * dz;
+    if (dz2 > r2) return;
+    const double ry = std::sqrt(r2 - dz2) * kWiden;
+    const Span js = axes.y.within(q.y - ry, q.y + ry);
+    const std::size_t nx = axes.x.size(), plane_base = k * axes.y.size();
+    for (std::size_t j = js.begin; j < js.end; ++j) {
+        const double dy = axes.y[j] - q.y;
+        const double dyz2 = dy * dy + dz2;
+        if (dyz2 > r2) continue;
+        const double rx = std::sqrt(r2 - dyz2) * kWiden;
+        const Span is = axes.x.within(q.x - rx, q.x + rx);
+        const std::size_t row = (plane_base + j) * nx;
+        for (std::size_t i = is.begin; i < is.end; ++i) {
+            const double dx = axes.x[i] - q.x;
+            const double d2 = dx * dx + dyz2;
+            if (d2 <= r2) visit(row + i, d2);
+        }
+    }
+}
+
+void splat_plane_abuffer(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+                         std::span<const std::uint32_t> members, Accumulator& acc) {
+    for (const std::uint32_t p : members) {
+        const FilterShape shape{s.filter, point_radius(points, s, p), s.sigmas};
+        const double v = points.values[p];
+        if (s.filter == SplatFilter::gaussian) {
+            const double sigma = shape.radius / shape.sigmas;
+            const double two_sigma2 = 2.0 * sigma * sigma;  // FilterShape::weight's arithmetic, node by node
+            for_nodes_within(axes, k, points.positions[p], shape.radius, [&](std::size_t node, double d2) {
+                const double w = std::exp(-d2 / two_sigma2);
+                acc.sum[node] += w * v;
+                acc.weight[node] += w;
+            });
+        } else {
+            for_nodes_within(axes, k, points.positions[p], shape.radius, [&](std::size_t node, double d2) {
+                const double t = (shape.radius - std::sqrt(d2)) / shape.radius;
+                const double w = t * t;
+                acc.sum[node] += w * v;
+                acc.weight[node] += w;
+            });
+        }
+    }
+}
+
+void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+                         std::span<const std::uint32_t> members, Accumulator& acc) {
+    for (const std::uint32_t p : members) {
+        const glm::dvec3& q = points.positions[p];
+        const double r2 = point_radius(points, s, p) * point_radius(points, s, p);
+        const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
+        const double dz = axes.z[k] - q.z;
+        for (std::size_t j = cj; j < std::min(cj + 2, axes.y.size()); ++j)
+            for (std::size_t i = ci; i < std::min(ci + 2, axes.x.size()); ++i) {
+                const double dx = axes.x[i] - q.x, dy = axes.y[j] - q.y;
+                const double d2 = dx * dx + (dy * dy + dz * dz);
+                const std::size_t node = i + axes.x.size() * (j + axes.y.size() * k);
+                if (d2 <= r2 && d2 < acc.weight[node]) {
+                    acc.weight[node] = d2;
+                    acc.sum[node] = points.values[p];
+                }
+            }
+    }
+}
+
+SplatResult finish(std::array<std::vector<double>, 3> planes, const Accumulator& acc, SplatFilter filter,
+                   const std::string& field_name) {
+    const std::size_t n = acc.sum.size();
+    std::vector<float> values(n, std::numeric_limits<float>::quiet_NaN());
+    std::vector<std::uint8_t> valid(n, 0);
+    std::vector<double> weights(n);
+    for (std::size_t node = 0; node < n; ++node) {
+        const double w = acc.weight[node];
+        if (filter == SplatFilter::zbuffer) {
+            weights[node] = std::sqrt(w);
+            if (w == std::numeric_limits<double>::infinity()) continue;
+            values[node] = static_cast<float>(acc.sum[node]);
+        } else {
+            weights[node] = w;
+            if (!(w > 0.0)) continue;
+            values[node] = static_cast<float>(acc.sum[node] / w);
+        }
+        valid[node] = 1;
+    }
+    RectilinearGrid grid(std::move(planes[0]), std::move(planes[1]), std::move(planes[2]));
+    grid.add_field(field_name, std::move(values));
+    grid.set_validity(std::move(valid));
+    return SplatResult{std::move(grid), std::move(weights)};
+}
+
+}  // namespace
+
+SplatResult splat_points(const SplatPoints& points, std::array<std::vector<double>, 3> planes,
+                         const SplatSettings& settings, const std::string& field_name, const SplatProgress& progress) {
+    if (points.values.size() != points.size() || (!points.radii.empty() && points.radii.size() != points.size()))
+        throw std::invalid_argument("splat_points: positions, values and radii differ in number");
+    if (points.size() >= std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("splat_points: more than 2^32 points");
+    const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
+    const std::size_t nodes = planes[0].size() * planes[1].size() * planes[2].size();
+    const bool zbuffer = settings.filter == SplatFilter::zbuffer;
+    Accumulator acc{std::vector<double>(nodes, 0.0),
+                    std::vector<double>(nodes, zbuffer ? std::numeric_limits<double>::infinity() : 0.0)};
+    const PlaneMembers filed = file_by_plane(points, settings, axes);
+    std::atomic<std::size_t> planes_done{0};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t k = range.begin(); k < range.end(); ++k) {
+                              const std::span<const std::uint32_t> members(filed.members.data() + filed.first[k],
+                                                                           filed.first[k + 1] - filed.first[k]);
+                              if (zbuffer)
+                                  splat_plane_zbuffer(points, settings, axes, k, members, acc);
+                              else
+                                  splat_plane_abuffer(points, settings, axes, k, members, acc);
+                              if (progress) progress(++planes_done, axes.z.size());
+                          }
+                      });
+    return finish(std::move(planes), acc, settings.filter, field_name);
+}
+
+}  // namespace hexray

@@ -1,0 +1,37 @@
+#include "resample/structured_points.h"
+
+#include <cmath>
+
+#include "resample/local_spacing.h"
+
+namespace hexray {
+
+void append_structured_points(const CurvilinearGrid& grid, const std::string& field, const CellRange& cells,
+                              SplatPoints& points, std::vector<double>* spacing) {
+    const std::vector<float>& values = grid.field(field).values;
+    for (std::size_t k = cells.k0; k <= cells.k1; ++k)
+        for (std::size_t j = cells.j0; j <= cells.j1; ++j)
+            for (std::size_t i = cells.i0; i <= cells.i1; ++i) {
+                const std::size_t node = grid.node_index(i, j, k);
+                if (!grid.is_valid(node) || !std::isfinite(values[node])) continue;
+                points.positions.push_back(grid.point(node));
+                points.values.push_back(values[node]);
+                if (spacing) spacing->push_back(structured_node_spacing(grid, cells, i, j, k));
+            }
+}
+
+CurvilinearGrid rectilinear_as_curvilinear(const RectilinearGrid& grid) {
+    const GridDims d = grid.dims();
+    std::vector<glm::dvec3> nodes;
+    nodes.reserve(grid.node_count());
+    for (std::size_t k = 0; k < d.nz; ++k)
+        for (std::size_t j = 0; j < d.ny; ++j)
+            for (std::size_t i = 0; i < d.nx; ++i) nodes.push_back(grid.node_position(i, j, k));
+    CurvilinearGrid out(d, std::move(nodes));
+    for (const NamedField& f : grid.fields()) out.add_field(f.name, f.values);
+    for (std::size_t n = 0; n < grid.node_count(); ++n)
+        if (!grid.is_valid(n)) out.set_valid(n, false);
+    return out;
+}
+
+}  // namespace hexray
