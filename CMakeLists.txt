@@ -30,6 +30,8 @@ pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 # so on Qt) being installed; its pkg-config file asks for the library alone.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(ZLIB REQUIRED)
+# nanoflann (header only, Debian libnanoflann-dev): the k-d tree behind splat --adaptive-radius.
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 
 add_library(hexray_warnings INTERFACE)
 target_compile_options(hexray_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -63,6 +65,7 @@ set(HEXRAY_LAYER_LIBS_composite glm::glm)
 set(HEXRAY_LAYER_LIBS_primitives glm::glm TBB::tbb)
 set(HEXRAY_LAYER_LIBS_scanline glm::glm TBB::tbb)
 set(HEXRAY_LAYER_LIBS_resample glm::glm TBB::tbb)
+set(HEXRAY_LAYER_INCLUDES_resample ${NANOFLANN_INCLUDE_DIR})
 # OpenImageIO and assimp are not among io's libraries: OIIO binds some 260
 # shared libraries at start-up (~0.3-0.6 s), assimp costs ~15 ms, so each
 # lives in a module below that io loads with dlopen only when an image or a
@@ -85,6 +88,9 @@ foreach(layer ${HEXRAY_LAYERS})
   if(layer_sources)
     add_library(hexray_${layer} STATIC ${layer_sources})
     target_include_directories(hexray_${layer} PUBLIC ${view})
+    if(HEXRAY_LAYER_INCLUDES_${layer})
+      target_include_directories(hexray_${layer} SYSTEM PRIVATE ${HEXRAY_LAYER_INCLUDES_${layer}})
+    endif()
     target_link_libraries(hexray_${layer} PRIVATE hexray_warnings ${HEXRAY_LAYER_LIBS_${layer}} ${below})
     target_compile_definitions(hexray_${layer} PUBLIC HEXRAY_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
   else()  # a layer with headers only (or none yet)

@@ -101,7 +101,9 @@ TEST(SplatCommand, StructuredGridsCarveAndDeriveMachFromTheSolution) {
     const nlohmann::json s = nlohmann::json::parse(carved.out);
     EXPECT_EQ(s["points"], 11 * 5 * 5);
     EXPECT_EQ(s["dims"], "11x5x5");
-    // A rectilinear volume's nodes splat back onto its own lattice unchanged.
+    // A rectilinear volume's nodes splat back onto its own lattice: each
+    // filled node keeps its value (its own point wins at distance 0); the
+    // Z-buffer also fills empty corners of cells that hold a point.
     const RectilinearGrid a = read_volume(folder.work() / "a.vti");
     char box[256];
     std::snprintf(box, sizeof box, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", a.bounds_min().x, a.bounds_max().x,
@@ -110,10 +112,12 @@ TEST(SplatCommand, StructuredGridsCarveAndDeriveMachFromTheSolution) {
         folder.hexray(std::string("splat a.vti --field mach --filter zbuffer --dims 20x20x3 -q -o back.vti --box ") + box);
     ASSERT_EQ(again.status, 0) << again.err;
     const RectilinearGrid back = read_volume(folder.work() / "back.vti");
-    EXPECT_EQ(back.validity(), a.validity());
     EXPECT_EQ(back.field("mach").values.size(), a.field("mach").values.size());
     for (std::size_t n = 0; n < a.node_count(); ++n)
-        if (a.is_valid(n)) EXPECT_EQ(back.field("mach").values[n], a.field("mach").values[n]);
+        if (a.is_valid(n)) {
+            EXPECT_TRUE(back.is_valid(n)) << n;
+            EXPECT_EQ(back.field("mach").values[n], a.field("mach").values[n]) << n;
+        }
 }
 
 TEST(SplatCommand, OneAndTwoThreadsWriteTheSameFile) {

@@ -150,7 +150,7 @@ TEST(SplatGrid, DensityWeightIsOneOnThePointAndZeroAtTheRadius) {
     s.radius = 0.2;  // exactly two planes away along each axis
     const SplatResult r = splat_points(p, cube_planes(11), s, "v");
     EXPECT_EQ(r.weights[r.grid.node_index(5, 5, 5)], 1.0);
-    EXPECT_DOUBLE_EQ(r.weights[r.grid.node_index(6, 5, 5)], 0.25);
+    EXPECT_NEAR(r.weights[r.grid.node_index(6, 5, 5)], 0.25, 1e-12);  // planes 0.1·n round
     // At d = r the weight is 0, so the node stays empty (0/0 is no value).
     EXPECT_EQ(r.weights[r.grid.node_index(7, 5, 5)], 0.0);
     EXPECT_FALSE(r.grid.is_valid(r.grid.node_index(7, 5, 5)));
@@ -214,7 +214,7 @@ TEST(SplatGrid, PointsWithoutAFiniteValueOrPositionAreLeftOut) {
     p.positions = {{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, {NAN, 0.5, 0.5}};
     p.values = {1.0f, NAN, 9.0f};
     SplatSettings s;
-    s.radius = 0.6;
+    s.radius = 0.9;  // the corners lie √3/2 from the centre
     for (SplatFilter f : kFilters) {
         s.filter = f;
         const SplatResult r = splat_points(p, cube_planes(2), s, "v");
