@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace hexray {
@@ -133,14 +134,22 @@ PlaneMembers file_by_plane(const SplatPoints& points, const SplatSettings& s, co
     return filed;
 }
 
-// Per node of the output: the A-buffer's Σ w·v and Σ w, or the Z-buffer's
-// value and distance² of the point that assigned it.
+// Per node of one output plane (x fastest): the A-buffer's Σ w·v and Σ w,
+// or the Z-buffer's value and distance² of the point that assigned it. One
+// plane's worth per thread, reused from plane to plane, so the sums never
+// take a whole grid of doubles.
 struct Accumulator {
     std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
     std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+
+    void reset(std::size_t nodes, bool zbuffer) {
+        sum.assign(nodes, 0.0);
+        weight.assign(nodes, zbuffer ? std::numeric_limits<double>::infinity() : 0.0);
+    }
 };
 
-// Calls visit(node, d2) for every node of plane k within r of point p.
+// Calls visit(node, d2) for every node of plane k within r of point p
+// (`node` counted within the plane).
 template <class Visit>
 void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, double r, Visit&& visit) {
     const double r2 = r * r;
@@ -149,14 +158,14 @@ void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     if (dz2 > r2) return;
     const double ry = std::sqrt(r2 - dz2) * kWiden;
     const Span js = axes.y.within(q.y - ry, q.y + ry);
-    const std::size_t nx = axes.x.size(), plane_base = k * axes.y.size();
+    const std::size_t nx = axes.x.size();
     for (std::size_t j = js.begin; j < js.end; ++j) {
         const double dy = axes.y[j] - q.y;
         const double dyz2 = dy * dy + dz2;
         if (dyz2 > r2) continue;
         const double rx = std::sqrt(r2 - dyz2) * kWiden;
         const Span is = axes.x.within(q.x - rx, q.x + rx);
-        const std::size_t row = (plane_base + j) * nx;
+        const std::size_t row = j * nx;
         for (std::size_t i = is.begin; i < is.end; ++i) {
             const double dx = axes.x[i] - q.x;
             const double d2 = dx * dx + dyz2;
@@ -200,7 +209,7 @@ void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, cons
             for (std::size_t i = ci; i < std::min(ci + 2, axes.x.size()); ++i) {
                 const double dx = axes.x[i] - q.x, dy = axes.y[j] - q.y;
                 const double d2 = dx * dx + (dy * dy + dz * dz);
-                const std::size_t node = i + axes.x.size() * (j + axes.y.size() * k);
+                const std::size_t node = i + axes.x.size() * j;
                 if (d2 <= r2 && d2 < acc.weight[node]) {
                     acc.weight[node] = d2;
                     acc.sum[node] = points.values[p];
@@ -209,29 +218,19 @@ void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, cons
     }
 }
 
-SplatResult finish(std::array<std::vector<double>, 3> planes, const Accumulator& acc, SplatFilter filter,
-                   const std::string& field_name) {
-    const std::size_t n = acc.sum.size();
-    std::vector<float> values(n, std::numeric_limits<float>::quiet_NaN());
-    std::vector<std::uint8_t> valid(n, 0);
-    std::vector<double> weights(n);
-    for (std::size_t node = 0; node < n; ++node) {
-        const double w = acc.weight[node];
-        if (filter == SplatFilter::zbuffer) {
-            weights[node] = std::sqrt(w);
-            if (w == std::numeric_limits<double>::infinity()) continue;
-            values[node] = static_cast<float>(acc.sum[node]);
-        } else {
-            weights[node] = w;
-            if (!(w > 0.0)) continue;
-            values[node] = static_cast<float>(acc.sum[node] / w);
-        }
-        valid[node] = 1;
+// The plane's nodes from its sums: Σ w·v / Σ w rounded to float once, the
+// Z-buffer's value, or NaN and validity 0 where nothing reached the node.
+void finish_plane(const Accumulator& acc, SplatFilter filter, std::size_t first, std::vector<float>& values,
+                  std::vector<std::uint8_t>& valid, std::vector<double>* weights) {
+    const bool zbuffer = filter == SplatFilter::zbuffer;
+    for (std::size_t n = 0; n < acc.sum.size(); ++n) {
+        const double w = acc.weight[n];
+        if (weights) (*weights)[first + n] = zbuffer ? std::sqrt(w) : w;
+        const bool reached = zbuffer ? w != std::numeric_limits<double>::infinity() : w > 0.0;
+        if (!reached) continue;
+        values[first + n] = static_cast<float>(zbuffer ? acc.sum[n] : acc.sum[n] / w);
+        valid[first + n] = 1;
     }
-    RectilinearGrid grid(std::move(planes[0]), std::move(planes[1]), std::move(planes[2]));
-    grid.add_field(field_name, std::move(values));
-    grid.set_validity(std::move(valid));
-    return SplatResult{std::move(grid), std::move(weights)};
 }
 
 }  // namespace
@@ -243,25 +242,35 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
     if (points.size() >= std::numeric_limits<std::uint32_t>::max())
         throw std::invalid_argument("splat_points: more than 2^32 points");
     const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
-    const std::size_t nodes = planes[0].size() * planes[1].size() * planes[2].size();
+    const std::size_t plane_nodes = planes[0].size() * planes[1].size();
+    const std::size_t nodes = plane_nodes * planes[2].size();
     const bool zbuffer = settings.filter == SplatFilter::zbuffer;
-    Accumulator acc{std::vector<double>(nodes, 0.0),
-                    std::vector<double>(nodes, zbuffer ? std::numeric_limits<double>::infinity() : 0.0)};
+    std::vector<float> values(nodes, std::numeric_limits<float>::quiet_NaN());
+    std::vector<std::uint8_t> valid(nodes, 0);
+    std::vector<double> weights(settings.keep_weights ? nodes : 0);
     const PlaneMembers filed = file_by_plane(points, settings, axes);
+    tbb::enumerable_thread_specific<Accumulator> accumulators;
     std::atomic<std::size_t> planes_done{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& range) {
+                          Accumulator& acc = accumulators.local();
                           for (std::size_t k = range.begin(); k < range.end(); ++k) {
                               const std::span<const std::uint32_t> members(filed.members.data() + filed.first[k],
                                                                            filed.first[k + 1] - filed.first[k]);
+                              acc.reset(plane_nodes, zbuffer);
                               if (zbuffer)
                                   splat_plane_zbuffer(points, settings, axes, k, members, acc);
                               else
                                   splat_plane_abuffer(points, settings, axes, k, members, acc);
+                              finish_plane(acc, settings.filter, k * plane_nodes, values, valid,
+                                           settings.keep_weights ? &weights : nullptr);
                               if (progress) progress(++planes_done, axes.z.size());
                           }
                       });
-    return finish(std::move(planes), acc, settings.filter, field_name);
+    RectilinearGrid grid(std::move(planes[0]), std::move(planes[1]), std::move(planes[2]));
+    grid.add_field(field_name, std::move(values));
+    grid.set_validity(std::move(valid));
+    return SplatResult{std::move(grid), std::move(weights)};
 }
 
 }  // namespace hexray

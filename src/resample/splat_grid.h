@@ -9,8 +9,9 @@
 // footprint crosses. A task alone writes its plane's nodes and visits its
 // points in input order, so each node's sum is added up, and each Z-buffer
 // tie decided, in the same order for any number of threads: the output is
-// bit for bit the same. Sums are kept in double and rounded to float once,
-// so a constant field comes out exactly constant.
+// bit for bit the same. Sums are kept in double, one plane at a time per
+// thread, and rounded to float once, so a constant field comes out exactly
+// constant.
 
 #include <array>
 #include <cstddef>
@@ -29,6 +30,8 @@ struct SplatSettings {
     double radius = 1.0;
     /// The Gaussian's standard deviations in one radius (M's n, --sigmas).
     double sigmas = 2.0;
+    /// Fill SplatResult::weights (a double per node; tests look at it).
+    bool keep_weights = false;
 };
 
 /// Called after each output plane, from the thread that finished it, with
@@ -38,8 +41,9 @@ using SplatProgress = std::function<void(std::size_t planes_done, std::size_t pl
 struct SplatResult {
     /// The planes given, one field `field_name`, the validity mask.
     RectilinearGrid grid;
-    /// Per node, x fastest: the A-buffer's Σ w, or for the Z-buffer the
-    /// distance to the point that assigned the node (+∞ where none did).
+    /// With keep_weights, per node, x fastest: the A-buffer's Σ w, or for the
+    /// Z-buffer the distance to the point that assigned the node (+∞ where
+    /// none did); empty otherwise.
     std::vector<double> weights;
 };
 

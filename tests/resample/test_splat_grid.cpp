@@ -42,6 +42,7 @@ TEST(SplatGrid, ConstantFieldComesOutExactlyConstantForEveryFilter) {
     for (SplatFilter f : kFilters) {
         SCOPED_TRACE(std::string(splat_filter_name(f)));
         SplatSettings s;
+        s.keep_weights = true;
         s.filter = f;
         s.radius = 0.09;
         const SplatResult r = splat_points(points, cube_planes(21), s, "v");
@@ -63,6 +64,7 @@ TEST(SplatGrid, ZBufferHoldsOnlyInputValuesTheNearestPointsOwn) {
     const SplatPoints points =
         random_points(2000, 11, [](const glm::dvec3&, std::size_t n) { return static_cast<float>(n) * 0.25f; });
     SplatSettings s;
+    s.keep_weights = true;
     s.filter = SplatFilter::zbuffer;
     s.radius = 0.2;
     const auto planes = cube_planes(11);
@@ -89,6 +91,7 @@ TEST(SplatGrid, ZBufferTiesGoToTheEarlierPoint) {
     const std::array<std::vector<double>, 3> one_cell{std::vector<double>{0.0, 1.0}, std::vector<double>{0.0, 1.0},
                                                       std::vector<double>{0.0, 1.0}};
     SplatSettings s;
+    s.keep_weights = true;
     s.filter = SplatFilter::zbuffer;
     s.radius = 10.0;
     SplatPoints p;
@@ -117,6 +120,7 @@ TEST(SplatGrid, SinglePointGivesTheFiltersOwnShape) {
     for (SplatFilter f : {SplatFilter::gaussian, SplatFilter::density}) {
         SCOPED_TRACE(std::string(splat_filter_name(f)));
         SplatSettings s;
+        s.keep_weights = true;
         s.filter = f;
         s.radius = 0.3;
         s.sigmas = 2.0;
@@ -146,6 +150,7 @@ TEST(SplatGrid, DensityWeightIsOneOnThePointAndZeroAtTheRadius) {
     p.positions = {{0.5, 0.5, 0.5}};
     p.values = {1.0f};
     SplatSettings s;
+    s.keep_weights = true;
     s.filter = SplatFilter::density;
     s.radius = 0.2;  // exactly two planes away along each axis
     const SplatResult r = splat_points(p, cube_planes(11), s, "v");
@@ -163,6 +168,7 @@ TEST(SplatGrid, OneThreadAndTwoGiveTheSameBits) {
     for (SplatFilter f : kFilters) {
         SCOPED_TRACE(std::string(splat_filter_name(f)));
         SplatSettings s;
+        s.keep_weights = true;
         s.filter = f;
         s.radius = 0.12;
         std::optional<SplatResult> one, two;
@@ -183,6 +189,7 @@ TEST(SplatGrid, PerPointRadiiReachAsFarAsEachPointsOwn) {
     p.values = {1.0f, 2.0f};
     p.radii = {0.05, 0.25};
     SplatSettings s;
+    s.keep_weights = true;
     s.radius = 100.0;  // unused: every point has its own
     const SplatResult r = splat_points(p, cube_planes(11), s, "v");
     std::size_t ones = 0, twos = 0;
@@ -199,6 +206,7 @@ TEST(SplatGrid, VariablePlanesAreSplattedOntoWhereTheyLie) {
     p.positions = {{0.1, 0.0, 0.0}};
     p.values = {3.0f};
     SplatSettings s;
+    s.keep_weights = true;
     s.filter = SplatFilter::density;
     s.radius = 0.15;
     const SplatResult r = splat_points(
@@ -214,6 +222,7 @@ TEST(SplatGrid, PointsWithoutAFiniteValueOrPositionAreLeftOut) {
     p.positions = {{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, {NAN, 0.5, 0.5}};
     p.values = {1.0f, NAN, 9.0f};
     SplatSettings s;
+    s.keep_weights = true;
     s.radius = 0.9;  // the corners lie √3/2 from the centre
     for (SplatFilter f : kFilters) {
         s.filter = f;
