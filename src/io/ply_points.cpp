@@ -206,7 +206,10 @@ SplatPoints read_ascii_vertices(const std::filesystem::path& path, const std::st
     std::istringstream in(bytes.substr(h.data_offset));
     std::string line;
     std::uint32_t number = h.lines;
-    for (std::size_t s = 0; s < skip_lines; ++s, ++number) std::getline(in, line);
+    for (std::size_t s = 0; s < skip_lines; ++s, ++number)
+        if (!std::getline(in, line))  // a count in the header beyond the file: stop, never loop on
+            throw InputError(SourceLocation(path, number), "the file ends before the vertex element",
+                             "the lines of every element the header lists before vertex");
     SplatPoints points;
     for (std::size_t v = 0; v < vertex.count; ++v) {
         ++number;

@@ -102,6 +102,10 @@ TEST(PointCloudFile, PlyMistakesAreLocated) {
     expect_input_error([&] { read_point_cloud(path, "v"); }, {"bad.ply:9", "non-number"});
     write_text(path, "ply\nformat ascii 2.0\nelement vertex 1\nproperty half x\n");
     expect_input_error([&] { read_point_cloud(path, "v"); }, {"bad.ply:4", "unknown property type 'half'"});
+    // A huge element count before the vertices ends at the file's end, at once.
+    write_text(path, "ply\nformat ascii 1.0\nelement junk 4611686018427387904\nproperty float a\nelement vertex 1\n"
+                     "property float x\nproperty float y\nproperty float z\nproperty float v\nend_header\n1\n");
+    expect_input_error([&] { read_point_cloud(path, "v"); }, {"bad.ply:11", "ends before the vertex element"});
     write_text(path, "PLY\n");
     expect_input_error([&] { read_point_cloud(path, "v"); }, {"bad.ply:1", "not a PLY file"});
     write_text(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
