@@ -10,10 +10,13 @@
 #include <memory>
 #include <mutex>
 
+#include <sys/resource.h>
+
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
 #include "app/stats_json.h"
 #include "core/error.h"
@@ -183,6 +186,9 @@ void print_stats(const ResampleOptions& o, const std::filesystem::path& out, con
     json.add("total_ms", ms_between(t.start, t.end));
     json.add("points_per_second_per_core",
              sample_s > 0.0 ? static_cast<double>(grid.node_count()) / sample_s / static_cast<double>(cores) : 0.0);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);  // page faults cost more than the sampling on some machines
+    json.add("page_faults", static_cast<long long>(usage.ru_minflt + usage.ru_majflt));
     json.add("walk", static_cast<long long>(counts.walk));
     json.add("fallback", static_cast<long long>(counts.fallback));
     json.add("outside", static_cast<long long>(counts.outside));
@@ -216,9 +222,14 @@ RectilinearGrid sample_with_progress(const OutputBox& box, const std::string& fi
 
 }  // namespace
 
+// Address space (not memory) for the input grid, the output arrays and the
+// file's bytes in huge pages; larger runs grow the heap past it as usual.
+constexpr std::size_t kHeapReserve = std::size_t{1} << 30;
+
 int run_resample(const ResampleOptions& o) {
     ResampleTimes t;
     t.start = Clock::now();
+    prepare_heap_for_large_arrays(kHeapReserve);
     std::unique_ptr<tbb::global_control> thread_limit;
     if (o.threads)
         thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

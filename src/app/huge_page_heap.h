@@ -1,0 +1,21 @@
+#pragma once
+// A command that fills large fresh arrays (a resample: the grid read, the
+// output field and mask, the file's bytes) pays for every 4 KiB page the
+// first time it is touched. On the paravirtualised machines hexray is
+// measured on a page fault costs 20–40 µs, so the page faults of a 13 MB
+// output cost more than sampling it (bench/README.md). This makes large
+// allocations come from the heap, keeps what is freed there for the next
+// array, and advises the heap for transparent huge pages: one fault per
+// 2 MiB. Linux with glibc only; elsewhere it does nothing.
+
+#include <cstddef>
+
+namespace hexray {
+
+/// Call once, early, from the main thread: reserves `bytes` of address
+/// space at the top of the heap (touched only as used) for huge pages.
+/// Returns whether the advice was taken (false elsewhere, or where the
+/// kernel has transparent huge pages off).
+bool prepare_heap_for_large_arrays(std::size_t bytes);
+
+}  // namespace hexray
