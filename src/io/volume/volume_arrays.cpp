@@ -1,5 +1,6 @@
 #include "io/volume/volume_arrays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -102,6 +103,25 @@ std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid, const V
     if (with_mask && (options.always_write_mask || !grid.all_valid())) {
         std::vector<float> mask(grid.validity().begin(), grid.validity().end());
         out.push_back({std::string(kValidityArrayName), ValueType::UInt8, std::move(mask)});
+    }
+    return out;
+}
+
+std::optional<std::vector<OutputArrayView>> array_views_for_writing(const RectilinearGrid& grid,
+                                                                     const VolumeWriteOptions& options, bool with_mask,
+                                                                     const SourceLocation& target) {
+    if (options.value_type != ValueType::Float32) return std::nullopt;
+    const auto& valid = grid.validity();
+    std::vector<OutputArrayView> out;
+    for (const NamedField* f : chosen_fields(grid, options, target)) {
+        for (std::size_t i = 0; i < f->values.size(); ++i)
+            if (!grid.is_valid(i) && !std::isnan(f->values[i])) return std::nullopt;
+        out.push_back({f->name, ValueType::Float32, std::as_bytes(std::span<const float>(f->values))});
+    }
+    if (with_mask && (options.always_write_mask || !grid.all_valid())) {
+        if (std::any_of(valid.begin(), valid.end(), [](std::uint8_t v) { return v > 1; })) return std::nullopt;
+        out.push_back({std::string(kValidityArrayName), ValueType::UInt8,
+                       std::as_bytes(std::span<const std::uint8_t>(valid))});
     }
     return out;
 }

@@ -6,6 +6,8 @@
 // node, and an empty node is written as NaN in float output.
 
 #include <array>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,6 +49,21 @@ struct OutputArray {
 /// field, a field named `valid`, or a grid without fields.
 std::vector<OutputArray> arrays_for_writing(const RectilinearGrid& grid, const VolumeWriteOptions& options,
                                             bool with_mask, const SourceLocation& target);
+
+/// An array as it goes to a file, still in the grid's own memory.
+struct OutputArrayView {
+    std::string name;
+    ValueType type;
+    std::span<const std::byte> bytes;  // native byte order
+};
+
+/// What arrays_for_writing gives, without copying a value: only where the
+/// grid's arrays already hold those bytes (options.value_type f32, every
+/// empty node of each field NaN, the mask all 0s and 1s, written as u8);
+/// nullopt where anything would have to change, and the caller copies.
+std::optional<std::vector<OutputArrayView>> array_views_for_writing(const RectilinearGrid& grid,
+                                                                     const VolumeWriteOptions& options, bool with_mask,
+                                                                     const SourceLocation& target);
 
 /// The grid's spacing, or InputError at `target` saying which format needs it.
 glm::dvec3 require_uniform_spacing(const RectilinearGrid& grid, const SourceLocation& target,

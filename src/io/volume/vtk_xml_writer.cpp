@@ -1,5 +1,7 @@
 // Writing VTK XML ImageData and RectilinearGrid files (see vtk_xml.h).
 
+#include <algorithm>
+#include <array>
 #include <limits>
 #include <pugixml.hpp>
 #include <sstream>
@@ -41,8 +43,19 @@ private:
     SourceLocation target_;
     VolumeWriteOptions options_;
     ByteOrder order_;
+    bool raw_appended() const { return options_.encoding == VolumeEncoding::Appended && !options_.compress; }
+    void add_arrays(pugi::xml_node point_data, const RectilinearGrid& grid);
+    void save(const std::string& text) const;
+
     pugi::xml_document doc_;
-    std::vector<std::byte> appended_;
+    std::vector<std::byte> appended_;  // compressed appended data
+    // Raw appended data, as parts of the file: each array's header (in
+    // raw_headers_) then its bytes, from the grid itself where they are
+    // already what is written (array_views_for_writing), else from encoded_.
+    std::size_t raw_size_ = 0;
+    std::vector<std::array<std::byte, 8>> raw_headers_;
+    std::vector<std::vector<std::byte>> encoded_;
+    std::vector<std::string_view> raw_parts_;
 };
 
 VtkXmlWriter::VtkXmlWriter(const std::filesystem::path& path, const VolumeWriteOptions& options)
@@ -73,7 +86,6 @@ std::string triple_text(glm::dvec3 v) {
 }
 
 void VtkXmlWriter::write(const RectilinearGrid& grid, VtkXmlKind kind) {
-    const auto arrays = arrays_for_writing(grid, options_, true, target_);
     pugi::xml_node root = doc_.append_child("VTKFile");
     root.append_attribute("type") = kind == VtkXmlKind::ImageData ? "ImageData" : "RectilinearGrid";
     root.append_attribute("version") = "1.0";
@@ -82,20 +94,7 @@ void VtkXmlWriter::write(const RectilinearGrid& grid, VtkXmlKind kind) {
         options_.header_type == VtkHeaderType::UInt64 ? "UInt64" : "UInt32";
     if (options_.compress) root.append_attribute("compressor") = "vtkZLibDataCompressor";
     pugi::xml_node piece = add_dataset(root, grid, kind);
-    pugi::xml_node point_data = piece.append_child("PointData");
-    point_data.append_attribute("Scalars") = arrays.front().name.c_str();
-    const bool ascii = options_.encoding == VolumeEncoding::Ascii;
-    if (options_.encoding == VolumeEncoding::Appended && !options_.compress) {
-        std::size_t bytes = 0;  // one allocation for the whole appended section
-        for (const auto& array : arrays) bytes += 8 + array.values.size() * value_size(array.type);
-        appended_.reserve(bytes);
-    }
-    for (const auto& array : arrays) {
-        // Encoded even for ascii: encoding is what checks that the values fit the type.
-        add_array(point_data, array.name, array.type,
-                  encode_values(array.values, array.type, order_, target_),
-                  ascii ? format_values(array.values, is_integer(array.type), 9) : "");
-    }
+    add_arrays(piece.append_child("PointData"), grid);
     piece.append_child("CellData");
     if (kind == VtkXmlKind::RectilinearGrid) {
         pugi::xml_node coordinates = piece.append_child("Coordinates");
@@ -104,17 +103,52 @@ void VtkXmlWriter::write(const RectilinearGrid& grid, VtkXmlKind kind) {
             const auto& planes = grid.planes(axis);
             std::string text;
             for (double p : planes) text += format_real(p) + " ";
-            add_array(coordinates, kNames[axis], ValueType::Float64,
-                      encode_doubles(planes, ValueType::Float64, order_, target_), text);
+            encoded_.push_back(encode_doubles(planes, ValueType::Float64, order_, target_));
+            add_array(coordinates, kNames[axis], ValueType::Float64, encoded_.back(), text);
         }
     }
-    const std::string text = document_text();
+    save(document_text());
+}
+
+void VtkXmlWriter::add_arrays(pugi::xml_node point_data, const RectilinearGrid& grid) {
+    // Reserved so the views into raw_headers_ and encoded_ stay put.
+    raw_headers_.reserve(grid.fields().size() + 4);
+    encoded_.reserve(grid.fields().size() + 4);
+    const bool native = order_ == native_byte_order();
+    if (raw_appended() && native)
+        if (const auto views = array_views_for_writing(grid, options_, true, target_)) {
+            point_data.append_attribute("Scalars") = views->front().name.c_str();
+            for (const auto& view : *views) add_array(point_data, view.name, view.type, view.bytes, "");
+            return;
+        }
+    const auto arrays = arrays_for_writing(grid, options_, true, target_);
+    point_data.append_attribute("Scalars") = arrays.front().name.c_str();
+    const bool ascii = options_.encoding == VolumeEncoding::Ascii;
+    if (options_.encoding == VolumeEncoding::Appended && options_.compress) {
+        std::size_t bytes = 0;  // one allocation for the whole appended section
+        for (const auto& array : arrays) bytes += 8 + array.values.size() * value_size(array.type);
+        appended_.reserve(bytes);
+    }
+    for (const auto& array : arrays) {
+        // Encoded even for ascii: encoding is what checks that the values fit the type.
+        encoded_.push_back(encode_values(array.values, array.type, order_, target_));
+        add_array(point_data, array.name, array.type, encoded_.back(),
+                  ascii ? format_values(array.values, is_integer(array.type), 9) : "");
+    }
+}
+
+// The raw bytes go to the file as they are, never copied into the text.
+void VtkXmlWriter::save(const std::string& text) const {
     if (options_.encoding != VolumeEncoding::Appended) return save_file(path_, {text});
-    // The raw bytes go to the file as they are, never copied into the text.
     const std::size_t end = text.rfind("</VTKFile>");
     const std::string_view xml(text);
-    save_file(path_, {xml.substr(0, end), "  <AppendedData encoding=\"raw\">\n   _", as_chars(appended_),
-                      "\n  </AppendedData>\n", xml.substr(end)});
+    std::vector<std::string_view> parts{xml.substr(0, end), "  <AppendedData encoding=\"raw\">\n   _"};
+    if (raw_appended())
+        parts.insert(parts.end(), raw_parts_.begin(), raw_parts_.end());
+    else
+        parts.push_back(as_chars(appended_));
+    parts.insert(parts.end(), {"\n  </AppendedData>\n", xml.substr(end)});
+    save_file(path_, parts);
 }
 
 pugi::xml_node VtkXmlWriter::add_dataset(pugi::xml_node root, const RectilinearGrid& grid, VtkXmlKind kind) {
@@ -148,10 +182,15 @@ void VtkXmlWriter::add_array(pugi::xml_node parent, const std::string& name, Val
     }
     if (options_.encoding == VolumeEncoding::Appended) {
         array.append_attribute("format") = "appended";
-        array.append_attribute("offset") = std::to_string(appended_.size()).c_str();
-        if (!options_.compress) {  // header and bytes straight in, no packed copy between
-            append_header_value(appended_, data.size());
-            appended_.insert(appended_.end(), data.begin(), data.end());
+        array.append_attribute("offset") = std::to_string(raw_appended() ? raw_size_ : appended_.size()).c_str();
+        if (raw_appended()) {  // the header, then the bytes where they lie: no copy
+            std::vector<std::byte> header;
+            append_header_value(header, data.size());
+            std::array<std::byte, 8>& kept = raw_headers_.emplace_back();
+            std::copy(header.begin(), header.end(), kept.begin());
+            raw_parts_.push_back({reinterpret_cast<const char*>(kept.data()), header.size()});
+            raw_parts_.push_back({reinterpret_cast<const char*>(data.data()), data.size()});
+            raw_size_ += header.size() + data.size();
             return;
         }
         const Packed packed = pack(data);
