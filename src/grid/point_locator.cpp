@@ -1,5 +1,6 @@
 #include "grid/point_locator.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -43,29 +44,111 @@ CellIndex PointLocator::walk_to_nearest_node(CellIndex node, const glm::dvec3& p
     return {at[0], at[1], at[2]};
 }
 
-// A few steps from cell to cell before R's walk: Newton's local coordinates
-// in the previous cell, where they fall outside [0, 1]³, say which
-// neighbour lies towards the point (one cell along each axis they leave),
-// and the shifted coordinates start Newton there.
-std::optional<BlockLocation> PointLocator::step_cells(const glm::dvec3& p, std::uint32_t cell,
-                                                      InversionHint& hint) const {
+std::optional<std::uint32_t> PointLocator::neighbour_towards(std::uint32_t cell, const glm::dvec3& local) const {
     const CellRange& r = cells_->range();
     const std::array<std::size_t, 3> lo{r.i0, r.j0, r.k0}, hi{r.i1, r.j1, r.k1};
+    const CellIndex c = cells_->cell_index(cell);
+    std::array<std::size_t, 3> n{c.i, c.j, c.k};
+    for (std::size_t a = 0; a < 3; ++a) {
+        const double l = local[static_cast<glm::length_t>(a)];
+        const int o = l < 0.0 ? -1 : l > 1.0 ? 1 : 0;
+        if (o < 0 ? n[a] == lo[a] : o > 0 && n[a] + 1 == hi[a]) return std::nullopt;  // towards the boundary
+        n[a] = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(n[a]) + o);
+    }
+    const std::uint32_t id = cells_->cell_id({n[0], n[1], n[2]});
+    if (!cells_->usable(id)) return std::nullopt;
+    return id;
+}
+
+namespace {
+
+// One cell along each axis the local coordinates leave [0, 1]³: the
+// coordinates shifted to the neighbour's start Newton there.
+void shift_hint(InversionHint& hint, const glm::dvec3& local) {
+    for (glm::length_t a = 0; a < 3; ++a) hint.local[a] -= local[a] < 0.0 ? -1.0 : local[a] > 1.0 ? 1.0 : 0.0;
+}
+
+}  // namespace
+
+// A few steps from cell to cell before R's walk: Newton's local coordinates
+// in the previous cell, where they fall outside [0, 1]³, say which
+// neighbour lies towards the point, and the shifted coordinates start
+// Newton there.
+std::optional<BlockLocation> PointLocator::step_cells(const glm::dvec3& p, std::uint32_t cell,
+                                                      InversionHint& hint) const {
     for (int step = 0; step < kCellSteps; ++step) {
         const auto local = cells_->map(cell).invert(p, hint);
         if (!local) return std::nullopt;
         if (within_cell(*local)) return BlockLocation{cell, CellContainment{glm::clamp(*local, 0.0, 1.0)}, hint};
-        const CellIndex c = cells_->cell_index(cell);
-        std::array<std::size_t, 3> n{c.i, c.j, c.k};
-        for (std::size_t a = 0; a < 3; ++a) {
-            const double l = (*local)[static_cast<glm::length_t>(a)];
-            const int o = l < 0.0 ? -1 : l > 1.0 ? 1 : 0;
-            if (o < 0 ? n[a] == lo[a] : o > 0 && n[a] + 1 == hi[a]) return std::nullopt;  // towards the boundary
-            n[a] = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(n[a]) + o);
-            hint.local[static_cast<glm::length_t>(a)] -= o;
+        const auto next = neighbour_towards(cell, *local);
+        if (!next) return std::nullopt;
+        shift_hint(hint, *local);
+        cell = *next;
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+// Where owner() keeps the cell found without looking at its neighbours.
+bool strictly_inside(const glm::dvec3& l) {
+    const double t = kContainmentTolerance;
+    return l.x > t && l.y > t && l.z > t && l.x < 1.0 - t && l.y < 1.0 - t && l.z < 1.0 - t;
+}
+
+// Newton's first guess from the last point; beyond this far outside the
+// cell it is taken as the way to the neighbour without refining it there.
+// The guess is off by about the square of the step in local units times
+// the cell's curvature, well below this on any cell a row crosses in a few
+// steps; a wrong neighbour costs only a step back.
+constexpr double kClearlyOutside = 0.02;
+
+bool clearly_outside(const glm::dvec3& l) {
+    return glm::any(glm::lessThan(l, glm::dvec3(-kClearlyOutside))) ||
+           glm::any(glm::greaterThan(l, glm::dvec3(1.0 + kClearlyOutside)));
+}
+
+}  // namespace
+
+void PointLocator::move_walk(CellWalk& walk, std::uint32_t cell, const InversionHint& hint) const {
+    if (walk.cell != cell) walk.map = cells_->map(cell);
+    walk.cell = cell;
+    walk.hint = hint;
+}
+
+std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, CellWalk& walk) const {
+    if (walk.cell >= cells_->cell_count() || !cells_->usable(walk.cell)) return std::nullopt;
+    InversionHint hint = walk.hint;
+    std::uint32_t cell = walk.cell;
+    const TrilinearMap* map = &walk.map;
+    TrilinearMap next_map;
+    for (int step = 0; step < kCellSteps; ++step) {
+        std::optional<glm::dvec3> local;
+        // The usual case: a step along an output row leaves the cell. The
+        // guess from the last point says so, and where it says so clearly,
+        // Newton there would only confirm it.
+        const glm::dvec3 guess = hint.local + hint.inverse_jacobian * (p - hint.world);
+        if (step == 0 && clearly_outside(guess) && hint.inverse_jacobian != glm::dmat3(0.0)) {
+            hint.local = guess;
+            hint.world = p;
+            local = guess;
+        } else {
+            local = map->invert(p, hint);
+            if (!local) return std::nullopt;
+            if (strictly_inside(*local) && !cells_->collapsed(cell)) {
+                if (cell != walk.cell) walk.map = *map;
+                walk.cell = cell;
+                walk.hint = hint;
+                return BlockLocation{cell, CellContainment{*local}, hint};
+            }
+            if (within_cell(*local)) return std::nullopt;  // near a face: owner()'s rule decides
         }
-        cell = cells_->cell_id({n[0], n[1], n[2]});
-        if (!cells_->usable(cell)) return std::nullopt;
+        const auto next = neighbour_towards(cell, *local);
+        if (!next) return std::nullopt;
+        shift_hint(hint, *local);
+        cell = *next;
+        next_map = cells_->map(cell);
+        map = &next_map;
     }
     return std::nullopt;
 }
@@ -178,7 +261,10 @@ std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::opti
     if (cells_->usable_cell_count() == 0 || !std::isfinite(p.x + p.y + p.z) || glm::any(glm::lessThan(p, cells_->bounds_min() - margin)) ||
         glm::any(glm::greaterThan(p, cells_->bounds_max() + margin)))
         return std::nullopt;
-    if (bins().candidates(p).empty()) return std::nullopt;
+    // No cell's box holds p (outside the grid, in a hole): no walk either.
+    const auto candidates = bins().candidates(p);
+    if (std::none_of(candidates.begin(), candidates.end(), [&](std::uint32_t c) { return cells_->box_holds(c, p); }))
+        return std::nullopt;
     if (previous && *previous < cells_->cell_count() && cells_->usable(*previous))
         if (auto found = from_walk(p, *previous, hint)) return owner(p, *found);
     return from_bins(p);

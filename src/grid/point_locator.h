@@ -35,6 +35,15 @@ namespace hexray {
 /// Which way a point was found.
 enum class LocatorPath { walk, fallback };
 
+/// The walk's state between consecutive points of one block: the cell the
+/// last point was found in, its trilinear map (built once, not once a
+/// point), and Newton's state at that point. cell ~0u: none.
+struct CellWalk {
+    std::uint32_t cell = ~0u;
+    TrilinearMap map;
+    InversionHint hint;
+};
+
 struct BlockLocation {
     std::uint32_t cell = 0;
     CellContainment at;
@@ -53,6 +62,18 @@ public:
     std::optional<BlockLocation> locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
                                         const InversionHint& hint) const;
 
+    /// The fast path for a point next to the last one (the next node of an
+    /// output row): from walk.cell, at most kCellSteps steps from cell to
+    /// cell guided by Newton's local coordinates, as locate() steps. It
+    /// answers only where that ends strictly inside a usable, uncollapsed
+    /// cell (more than kContainmentTolerance from each face), where the
+    /// rule above gives that cell whichever way it was reached; nullopt
+    /// otherwise (near a face, at the usable cells' boundary, far off):
+    /// then locate() decides. On an answer `walk` is moved to it.
+    std::optional<BlockLocation> step_within(const glm::dvec3& p, CellWalk& walk) const;
+    /// Points walk at `cell` with Newton's state `hint` (the map built once).
+    void move_walk(CellWalk& walk, std::uint32_t cell, const InversionHint& hint) const;
+
     /// The node (as i, j, k) where R's greedy walk from `start` stops: no
     /// neighbour along a grid edge, within the carve's nodes, is nearer p.
     CellIndex walk_to_nearest_node(CellIndex start, const glm::dvec3& p) const;
@@ -63,6 +84,10 @@ public:
 private:
     /// At most this many steps from cell to cell before R's walk.
     static constexpr int kCellSteps = 4;
+    /// The face neighbour towards local coordinates outside [0, 1]³ (one
+    /// cell along each axis they leave), or nullopt at the usable cells'
+    /// boundary.
+    std::optional<std::uint32_t> neighbour_towards(std::uint32_t cell, const glm::dvec3& local) const;
     std::optional<BlockLocation> step_cells(const glm::dvec3& p, std::uint32_t cell, InversionHint& hint) const;
     std::optional<BlockLocation> from_walk(const glm::dvec3& p, std::uint32_t previous, const InversionHint& hint) const;
     std::optional<BlockLocation> from_bins(const glm::dvec3& p) const;
