@@ -144,19 +144,40 @@ LocationCounts CurvilinearSampler::location_counts() const {
     return sum;
 }
 
+// Whether a block before `block` may hold p: then it answers first, and the
+// fast path, which looks only at `block`, must leave p to locate().
+bool CurvilinearSampler::earlier_block_may_hold(std::uint32_t block, const glm::dvec3& p) const {
+    for (std::uint32_t b = 0; b < block; ++b) {
+        const BlockCells& c = blocks_[b]->cells;
+        const glm::dvec3 margin(kCellBoxMargin * glm::length(c.bounds_max() - c.bounds_min()));
+        if (!glm::any(glm::lessThan(p, c.bounds_min() - margin)) && !glm::any(glm::greaterThan(p, c.bounds_max() + margin)))
+            return true;
+    }
+    return false;
+}
+
 std::optional<PointLocation> CurvilinearSampler::locate(const glm::dvec3& p, LocatorHint& hint) const {
     CountShard& counts = shared_->counts[this_threads_shard()];
+    if (hint.has_previous && !earlier_block_may_hold(hint.previous.block, p))
+        if (const auto found = blocks_[hint.previous.block]->locator.step_within(p, hint.walk)) {
+            counts.walk.fetch_add(1, std::memory_order_relaxed);
+            hint.previous.cell = found->cell;
+            hint.previous.local = *found->at.local;
+            hint.previous.has_local = true;
+            return hint.previous;
+        }
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
         const std::optional<std::uint32_t> previous =
             hint.has_previous && hint.previous.block == b ? std::optional(hint.previous.cell) : std::nullopt;
-        const auto found = blocks_[b]->locator.locate(p, previous, hint.inversion);
+        const auto found = blocks_[b]->locator.locate(p, previous, hint.walk.hint);
         if (!found) continue;
         (found->path == LocatorPath::walk ? counts.walk : counts.fallback).fetch_add(1, std::memory_order_relaxed);
         PointLocation at{b, found->cell, found->at.local.value_or(glm::dvec3(0.5)), found->at.local.has_value()};
+        if (!hint.has_previous || hint.previous.block != b) hint.walk.cell = ~0u;  // its map is another block's
         hint.has_previous = true;
         hint.previous = at;
         // Newton's state where Newton ran; a collapsed cell's starts afresh.
-        hint.inversion = found->at.local ? found->hint : InversionHint{};
+        blocks_[b]->locator.move_walk(hint.walk, found->cell, found->at.local ? found->hint : InversionHint{});
         return at;
     }
     counts.outside.fetch_add(1, std::memory_order_relaxed);

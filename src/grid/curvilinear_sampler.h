@@ -53,12 +53,13 @@ struct LocationCounts {
 };
 
 /// Per-thread state between consecutive locate() calls: the previous answer,
-/// where the next walk starts, and Newton's state there. Default-constructed:
-/// no previous answer.
+/// where the next walk starts, and Newton's state there (in `walk`, with the
+/// cell's map, for PointLocator::step_within). Default-constructed: no
+/// previous answer.
 struct LocatorHint {
     bool has_previous = false;
     PointLocation previous;
-    InversionHint inversion;
+    CellWalk walk;  // in previous.block, at previous.cell
 };
 
 struct CurvilinearBlock {
@@ -142,6 +143,7 @@ private:
     struct SampledCell;
     struct Shared;
 
+    bool earlier_block_may_hold(std::uint32_t block, const glm::dvec3& p) const;
     SampledCell& sampled_cell(std::uint32_t block, std::uint32_t cell) const;
     const PhysicalTrilinear* trilinear_fit(std::uint32_t block, std::uint32_t cell, std::size_t field) const;
     double value_at(const PointLocation& at, const glm::dvec3& p, std::size_t field) const;
