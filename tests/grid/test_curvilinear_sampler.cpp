@@ -203,6 +203,29 @@ TEST(CurvilinearSampler, WhereBlocksOverlapTheFirstBlockAnswers) {
     EXPECT_EQ(sampler.bounds_max().x, 2.0);
 }
 
+TEST(CurvilinearSampler, ARowsFastPathGivesTheValuesOfAFreshStartAtEveryPoint) {
+    // Consecutive points along rows (the fast path, warm Newton) against
+    // each point located afresh (the bins, cold Newton): same cells, so
+    // the same validity, and values equal to Newton's tolerance.
+    const auto g = make_curvilinear({"o_grid_cylinder", GridDims{33, 9, 4}});
+    const CurvilinearSampler sampler({{&g.grid, std::nullopt}}, "value", Interpolation::isoparametric);
+    const glm::dvec3 lo = g.grid.bounds_min(), hi = g.grid.bounds_max();
+    LocatorHint row;
+    std::size_t valid = 0;
+    for (int k = 0; k < 5; ++k)
+        for (int j = 0; j < 20; ++j)
+            for (int i = 0; i < 60; ++i) {
+                const glm::dvec3 p = lo + (hi - lo) * glm::dvec3(i / 59.0, (j + 0.5) / 20.0, (k + 0.5) / 5.0);
+                LocatorHint fresh;
+                const auto warm = sampler.value(p, row), cold = sampler.value(p, fresh);
+                ASSERT_EQ(warm.has_value(), cold.has_value()) << i << "," << j << "," << k;
+                if (!warm) continue;
+                ++valid;
+                EXPECT_NEAR(*warm, *cold, 1e-9 * std::max(1.0, std::abs(*cold)));
+            }
+    EXPECT_GT(valid, 3000u);
+}
+
 TEST(CurvilinearSampler, MissingFieldIsAnInputError) {
     const auto g = make_curvilinear({"warped_box", GridDims{3, 3, 3}});
     EXPECT_THROW(CurvilinearSampler({{&g.grid, std::nullopt}}, "density", Interpolation::nearest), InputError);

@@ -140,6 +140,91 @@ TEST(PointLocator, AFlattenedCellYieldsItsFaceToTheCellBesideIt) {
     }
 }
 
+// Output rows along x through the grid's bounds, as a resampling visits them.
+template <class Visit>
+void along_rows(const CurvilinearGrid& g, std::size_t n, Visit&& visit) {
+    const glm::dvec3 lo = g.bounds_min(), hi = g.bounds_max();
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t i = 0; i < 3 * n; ++i) {
+                const glm::dvec3 f(double(i) / double(3 * n - 1), (double(j) + 0.37) / double(n),
+                                   (double(k) + 0.61) / double(n));
+                visit(lo + (hi - lo) * f, i == 0);
+            }
+}
+
+TEST(PointLocator, StepWithinGivesTheGeneralLocatorsCellAndNewtonsCoordinatesAlongRows) {
+    for (const char* name : {"warped_box", "o_grid_cylinder"}) {
+        const auto g = make_curvilinear({name, GridDims{17, 9, 7}});
+        const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+        const PointLocator locator(cells);
+        CellWalk walk;
+        std::size_t fast = 0, points = 0;
+        double worst = 0.0;
+        along_rows(g.grid, 14, [&](const glm::dvec3& p, bool row_start) {
+            ++points;
+            // The general answer, from no previous cell (the bins): cold Newton.
+            const auto general = locator.locate(p, std::nullopt, {});
+            if (const auto found = row_start ? std::nullopt : locator.step_within(p, walk)) {
+                ++fast;
+                ASSERT_TRUE(general) << name << " point " << points;
+                EXPECT_EQ(found->cell, general->cell) << name << " point " << points;
+                ASSERT_TRUE(found->at.local && general->at.local);
+                worst = std::max(worst, glm::length(*found->at.local - *general->at.local));
+                EXPECT_EQ(walk.cell, found->cell);
+                return;
+            }
+            if (general) locator.move_walk(walk, general->cell, general->hint);
+        });
+        EXPECT_GT(fast, points / 2) << name << ": most points of a row are answered by the fast path";
+        // Newton stops within 1e-10 of the cell's size from either start;
+        // warm and cold agree far closer than anything a float output shows.
+        EXPECT_LT(worst, 1e-9) << name;
+    }
+}
+
+TEST(PointLocator, StepWithinLeavesPointsOnSharedFacesToTheOneCellRule) {
+    const auto g = make_curvilinear({"warped_box", GridDims{6, 6, 6}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    // A row of points on the face j = 3 between cells j = 2 and j = 3,
+    // entered from the upper cell: the face belongs to the lower one.
+    CellWalk walk;
+    const auto start = locator.locate(point_in_cell(g.grid, 0, 3, 2, {0.5, 0.5, 0.5}), std::nullopt, {});
+    ASSERT_TRUE(start);
+    locator.move_walk(walk, start->cell, start->hint);
+    for (std::size_t i = 0; i < 5; ++i)
+        for (double x : {0.25, 0.5, 0.75}) {
+            const glm::dvec3 p = point_in_cell(g.grid, i, 3, 2, {x, 0.0, 0.4});
+            EXPECT_FALSE(locator.step_within(p, walk)) << "cell " << i << " at " << x;
+            const auto owner = locator.locate(p, walk.cell, walk.hint);
+            ASSERT_TRUE(owner);
+            EXPECT_EQ(owner->cell, cells.cell_id({i, 2, 2}));
+            locator.move_walk(walk, owner->cell, owner->hint);
+        }
+    // Strictly inside again: the fast path answers.
+    const auto inside = locator.step_within(point_in_cell(g.grid, 4, 2, 2, {0.6, 0.5, 0.4}), walk);
+    ASSERT_TRUE(inside);
+    EXPECT_EQ(inside->cell, cells.cell_id({4, 2, 2}));
+}
+
+TEST(PointLocator, StepWithinDeclinesAtTheBoundaryAndAfterTooManySteps) {
+    const auto g = make_curvilinear({"warped_box", GridDims{9, 9, 9}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    CellWalk walk;
+    const auto start = locator.locate(point_in_cell(g.grid, 1, 4, 4, {0.5, 0.5, 0.5}), std::nullopt, {});
+    ASSERT_TRUE(start);
+    locator.move_walk(walk, start->cell, start->hint);
+    const CellWalk before = walk;
+    EXPECT_FALSE(locator.step_within({-1.5, 0.0, 0.0}, walk)) << "past the block's face";
+    EXPECT_FALSE(locator.step_within(point_in_cell(g.grid, 7, 4, 4, {0.5, 0.5, 0.5}), walk)) << "six cells on";
+    EXPECT_EQ(walk.cell, before.cell) << "a declined point leaves the walk where it was";
+    const auto near = locator.step_within(point_in_cell(g.grid, 3, 4, 4, {0.5, 0.5, 0.5}), walk);
+    ASSERT_TRUE(near) << "two cells on";
+    EXPECT_EQ(near->cell, cells.cell_id({3, 4, 4}));
+}
+
 TEST(PointLocator, PointsOutsideEveryCellAreOutside) {
     auto g = make_curvilinear({"warped_box", GridDims{5, 5, 5}});
     std::vector<std::int32_t> iblank(g.grid.node_count(), 1);

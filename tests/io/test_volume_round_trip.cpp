@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "io/volume/text_header.h"
 #include "io/volume/volume_test_support.h"
 #include "io/volume_file.h"
 
@@ -113,6 +114,30 @@ TEST(VolumeRoundTrip, EmptyNodesSurviveAsNaNAndTheValidMask) {
             }
         }
     }
+}
+
+TEST(VolumeRoundTrip, RawAppendedVtiIsTheSameWhetherTheGridsArraysAreWrittenInPlaceOrCopied) {
+    // NaN at the empty nodes already: the field and mask go out from the
+    // grid's own memory. A number there: copied and set to NaN. Same bytes.
+    auto in_place = sample_uniform_grid(ValueType::Float32);
+    in_place.set_valid(3, false);
+    in_place.set_valid(17, false);
+    auto copied = in_place;
+    in_place.field("density").values[3] = std::numeric_limits<float>::quiet_NaN();
+    in_place.field("density").values[17] = std::numeric_limits<float>::quiet_NaN();
+    copied.field("density").values[3] = 5.0f;
+    VolumeWriteOptions options;
+    options.encoding = VolumeEncoding::Appended;
+    options.always_write_mask = true;
+    const auto a = temp_path("raw_in_place.vti"), b = temp_path("raw_copied.vti");
+    write_volume(a, in_place, options);
+    write_volume(b, copied, options);
+    EXPECT_EQ(read_file_bytes(a), read_file_bytes(b));
+    const auto back = read_volume(a);
+    expect_same_grid(in_place, back);
+    EXPECT_TRUE(std::isnan(back.field("density").values[3]));
+    EXPECT_FALSE(back.is_valid(17));
+    EXPECT_TRUE(back.is_valid(4));
 }
 
 TEST(VolumeRoundTrip, SeveralFieldsKeepTheirNamesAndOrder) {
