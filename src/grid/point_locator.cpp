@@ -44,11 +44,11 @@ CellIndex PointLocator::walk_to_nearest_node(CellIndex node, const glm::dvec3& p
     return {at[0], at[1], at[2]};
 }
 
-std::optional<std::uint32_t> PointLocator::neighbour_towards(std::uint32_t cell, const glm::dvec3& local) const {
+// `cell` is moved to the neighbour only where there is one.
+std::optional<std::uint32_t> PointLocator::neighbour_towards(CellIndex& cell, const glm::dvec3& local) const {
     const CellRange& r = cells_->range();
     const std::array<std::size_t, 3> lo{r.i0, r.j0, r.k0}, hi{r.i1, r.j1, r.k1};
-    const CellIndex c = cells_->cell_index(cell);
-    std::array<std::size_t, 3> n{c.i, c.j, c.k};
+    std::array<std::size_t, 3> n{cell.i, cell.j, cell.k};
     for (std::size_t a = 0; a < 3; ++a) {
         const double l = local[static_cast<glm::length_t>(a)];
         const int o = l < 0.0 ? -1 : l > 1.0 ? 1 : 0;
@@ -57,6 +57,7 @@ std::optional<std::uint32_t> PointLocator::neighbour_towards(std::uint32_t cell,
     }
     const std::uint32_t id = cells_->cell_id({n[0], n[1], n[2]});
     if (!cells_->usable(id)) return std::nullopt;
+    cell = {n[0], n[1], n[2]};
     return id;
 }
 
@@ -76,11 +77,12 @@ void shift_hint(InversionHint& hint, const glm::dvec3& local) {
 // Newton there.
 std::optional<BlockLocation> PointLocator::step_cells(const glm::dvec3& p, std::uint32_t cell,
                                                       InversionHint& hint) const {
+    CellIndex index = cells_->cell_index(cell);
     for (int step = 0; step < kCellSteps; ++step) {
         const auto local = cells_->map(cell).invert(p, hint);
         if (!local) return std::nullopt;
         if (within_cell(*local)) return BlockLocation{cell, CellContainment{glm::clamp(*local, 0.0, 1.0)}, hint};
-        const auto next = neighbour_towards(cell, *local);
+        const auto next = neighbour_towards(index, *local);
         if (!next) return std::nullopt;
         shift_hint(hint, *local);
         cell = *next;
@@ -111,7 +113,10 @@ bool clearly_outside(const glm::dvec3& l) {
 }  // namespace
 
 void PointLocator::move_walk(CellWalk& walk, std::uint32_t cell, const InversionHint& hint) const {
-    if (walk.cell != cell) walk.map = cells_->map(cell);
+    if (walk.cell != cell) {
+        walk.maps[walk.current] = cells_->map(cell);
+        walk.index = cells_->cell_index(cell);
+    }
     walk.cell = cell;
     walk.hint = hint;
 }
@@ -120,8 +125,8 @@ std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, Cell
     if (walk.cell >= cells_->cell_count() || !cells_->usable(walk.cell)) return std::nullopt;
     InversionHint hint = walk.hint;
     std::uint32_t cell = walk.cell;
-    const TrilinearMap* map = &walk.map;
-    TrilinearMap next_map;
+    CellIndex index = walk.index;
+    std::size_t map = walk.current;  // a neighbour's map goes in the other slot, walk's own stays
     for (int step = 0; step < kCellSteps; ++step) {
         std::optional<glm::dvec3> local;
         // The usual case: a step along an output row leaves the cell. The
@@ -133,22 +138,23 @@ std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, Cell
             hint.world = p;
             local = guess;
         } else {
-            local = map->invert(p, hint);
+            local = walk.maps[map].invert(p, hint);
             if (!local) return std::nullopt;
             if (strictly_inside(*local) && !cells_->collapsed(cell)) {
-                if (cell != walk.cell) walk.map = *map;
                 walk.cell = cell;
+                walk.index = index;
+                walk.current = map;
                 walk.hint = hint;
                 return BlockLocation{cell, CellContainment{*local}, hint};
             }
             if (within_cell(*local)) return std::nullopt;  // near a face: owner()'s rule decides
         }
-        const auto next = neighbour_towards(cell, *local);
+        const auto next = neighbour_towards(index, *local);
         if (!next) return std::nullopt;
         shift_hint(hint, *local);
         cell = *next;
-        next_map = cells_->map(cell);
-        map = &next_map;
+        map = 1 - walk.current;
+        walk.maps[map] = cells_->map(cell);
     }
     return std::nullopt;
 }

@@ -22,6 +22,7 @@
 // Newton found no local coordinates) comes after every cell where Newton
 // did: a flattened cell does not take its face from the cell beside it.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -40,8 +41,11 @@ enum class LocatorPath { walk, fallback };
 /// point), and Newton's state at that point. cell ~0u: none.
 struct CellWalk {
     std::uint32_t cell = ~0u;
-    TrilinearMap map;
+    CellIndex index;  // cell's (i, j, k): no divisions to find a neighbour
+    std::array<TrilinearMap, 2> maps;  // cell's, and room for the next cell's
+    std::size_t current = 0;           // which of maps is cell's
     InversionHint hint;
+    const TrilinearMap& map() const { return maps[current]; }
 };
 
 struct BlockLocation {
@@ -87,7 +91,7 @@ private:
     /// The face neighbour towards local coordinates outside [0, 1]³ (one
     /// cell along each axis they leave), or nullopt at the usable cells'
     /// boundary.
-    std::optional<std::uint32_t> neighbour_towards(std::uint32_t cell, const glm::dvec3& local) const;
+    std::optional<std::uint32_t> neighbour_towards(CellIndex& cell, const glm::dvec3& local) const;
     std::optional<BlockLocation> step_cells(const glm::dvec3& p, std::uint32_t cell, InversionHint& hint) const;
     std::optional<BlockLocation> from_walk(const glm::dvec3& p, std::uint32_t previous, const InversionHint& hint) const;
     std::optional<BlockLocation> from_bins(const glm::dvec3& p) const;
