@@ -18,4 +18,9 @@ namespace hexray {
 /// kernel has transparent huge pages off).
 bool prepare_heap_for_large_arrays(std::size_t bytes);
 
+/// What the commands that fill large output grids (resample, splat) reserve:
+/// address space (not memory) for the input, the output arrays and the
+/// file's bytes in huge pages; larger runs grow the heap past it as usual.
+inline constexpr std::size_t kLargeArrayHeapReserve = std::size_t{1} << 30;
+
 }  // namespace hexray

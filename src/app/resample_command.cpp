@@ -222,14 +222,10 @@ RectilinearGrid sample_with_progress(const OutputBox& box, const std::string& fi
 
 }  // namespace
 
-// Address space (not memory) for the input grid, the output arrays and the
-// file's bytes in huge pages; larger runs grow the heap past it as usual.
-constexpr std::size_t kHeapReserve = std::size_t{1} << 30;
-
 int run_resample(const ResampleOptions& o) {
     ResampleTimes t;
     t.start = Clock::now();
-    prepare_heap_for_large_arrays(kHeapReserve);
+    prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     std::unique_ptr<tbb::global_control> thread_limit;
     if (o.threads)
         thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

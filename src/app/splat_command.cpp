@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
 #include "app/resample_command.h"  // the --dims, --box and --carve parsers
 #include "app/stats_json.h"
@@ -268,6 +269,7 @@ SplatSettings checked_settings(const SplatOptions& o) {
 int run_splat(const SplatOptions& o) {
     SplatTimes t;
     t.start = Clock::now();
+    prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     std::unique_ptr<tbb::global_control> thread_limit;
     if (o.threads)
         thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
