@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <memory>
 
-#include <tbb/global_control.h>
 #include <tbb/info.h>
 
 #include "app/memory_budget.h"
 #include "app/progress_bar.h"
+#include "app/thread_limit.h"
 #include "app/stats_json.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -148,10 +148,7 @@ int run_render(const RenderOptions& options) {
     }
     if (options.scene.empty()) throw InputError("render: a scene file is required (hexray render SCENE.toml)");
     const auto start = Clock::now();
-    std::unique_ptr<tbb::global_control> thread_limit;
-    if (options.threads)
-        thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                             static_cast<std::size_t>(*options.threads));
+    const auto thread_limit = limit_threads(options.threads);
     if (options.output && !is_supported_image_extension(*options.output))
         throw InputError(SourceLocation(*options.output),
                          "unsupported image format '" + options.output->extension().string() + "'",

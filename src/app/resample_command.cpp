@@ -18,6 +18,7 @@
 
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
+#include "app/thread_limit.h"
 #include "app/stats_json.h"
 #include "core/error.h"
 #include "grid/curvilinear_sampler.h"
@@ -226,10 +227,7 @@ int run_resample(const ResampleOptions& o) {
     ResampleTimes t;
     t.start = Clock::now();
     prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
-    std::unique_ptr<tbb::global_control> thread_limit;
-    if (o.threads)
-        thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                             static_cast<std::size_t>(*o.threads));
+    const auto thread_limit = limit_threads(o.threads);
     const auto method = parse_interpolation(o.method);
     if (!method)
         throw InputError("--method '" + o.method +

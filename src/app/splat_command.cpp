@@ -15,6 +15,7 @@
 
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
+#include "app/thread_limit.h"
 #include "app/resample_command.h"  // the --dims, --box and --carve parsers
 #include "app/stats_json.h"
 #include "core/error.h"
@@ -270,10 +271,7 @@ int run_splat(const SplatOptions& o) {
     SplatTimes t;
     t.start = Clock::now();
     prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
-    std::unique_ptr<tbb::global_control> thread_limit;
-    if (o.threads)
-        thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                             static_cast<std::size_t>(*o.threads));
+    const auto thread_limit = limit_threads(o.threads);
     SplatRun run;
     run.settings = checked_settings(o);
     run.out = splat_output_path(o.output, o.spacing == "variable");
