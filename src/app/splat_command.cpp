@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "app/grid_output_options.h"
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
 #include "app/thread_limit.h"
@@ -87,13 +88,7 @@ void add_splat_command(CLI::App& app, SplatOptions& o) {
     cmd->add_option("--box", o.box, "Output box x0,x1,y0,y1,z0,z1 (default: the points' bounds)");
     cmd->add_option("--carve", o.carve, "Structured input: only nodes i0:i1,j0:j1,k0:k1 (inclusive, from 0)");
     cmd->add_option("--block", o.block, "Structured input: only block N (from 0; default every block)");
-    cmd->add_option("-o,--output", o.output, "Output volume: .vti (default), .vtr, .vtk, .nrrd, .nhdr or .viper")
-        ->required();
-    cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-    cmd->add_option("--gamma", o.gas.gamma, "Ratio of specific heats (default 1.4)");
-    cmd->add_option("--gas-constant", o.gas.gas_constant, "Gas constant R (default 1)");
-    cmd->add_flag("--stats", o.stats, "Print timings and counts as one JSON line on stdout");
-    cmd->add_flag("-q,--quiet", o.quiet, "No progress bar and no messages");
+    add_grid_output_options(*cmd, o);
     add_plot3d_layout_options(*cmd, o);
 }
 

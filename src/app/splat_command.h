@@ -11,8 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "app/grid_output_options.h"
 #include "app/plot3d_layout_options.h"
-#include "grid/derived_fields.h"
 
 namespace CLI {
 class App;
@@ -20,7 +20,7 @@ class App;
 
 namespace hexray {
 
-struct SplatOptions : Plot3dLayoutOptions {
+struct SplatOptions : Plot3dLayoutOptions, GridOutputOptions {
     std::filesystem::path input;
     std::optional<std::filesystem::path> solution;
     std::string field;
@@ -35,11 +35,6 @@ struct SplatOptions : Plot3dLayoutOptions {
     std::optional<std::string> box;    // --box x0,x1,y0,y1,z0,z1
     std::optional<std::string> carve;  // --carve i0:i1,j0:j1,k0:k1
     std::optional<std::size_t> block;  // --block N, 0-based
-    std::filesystem::path output;
-    std::optional<int> threads;
-    GasConstants gas;
-    bool stats = false;
-    bool quiet = false;
 };
 
 void add_splat_command(CLI::App& app, SplatOptions& options);
