@@ -109,12 +109,7 @@ TEST(BlockCells, AFlattenedCellHoldsItsPlaneByTheExactTest) {
     // Two cells stacked along k, the lower one pressed flat (its k = 1 nodes
     // on its k = 0 ones): its Jacobian vanishes everywhere, Newton always
     // fails, and only the exact test can say that it holds its own plane.
-    const auto grid = test::grid_from(
-        GridDims{2, 2, 3},
-        [](std::size_t i, std::size_t j, std::size_t k) {
-            return glm::dvec3(static_cast<double>(i), static_cast<double>(j), k == 2 ? 1.0 : 0.0);
-        },
-        [](const glm::dvec3& p) { return p.x + p.z; });
+    const auto grid = test::flattened_cell_under_a_unit_cell();
     const BlockCells cells(*grid, {&grid->field("value")}, std::nullopt);
     InversionHint hint;
     const auto flat = cells.contains(0, {0.25, 0.5, 0.0}, hint);

@@ -123,12 +123,7 @@ TEST(PointLocator, AFlattenedCellYieldsItsFaceToTheCellBesideIt) {
     // The lower of two stacked cells pressed flat: on the plane both hold
     // the point, the flat one only by the exact test; the one with local
     // coordinates answers, from either start.
-    const auto grid = test::grid_from(
-        GridDims{2, 2, 3},
-        [](std::size_t i, std::size_t j, std::size_t k) {
-            return glm::dvec3(static_cast<double>(i), static_cast<double>(j), k == 2 ? 1.0 : 0.0);
-        },
-        [](const glm::dvec3& p) { return p.x + p.z; });
+    const auto grid = test::flattened_cell_under_a_unit_cell();
     const BlockCells cells(*grid, {&grid->field("value")}, std::nullopt);
     const PointLocator locator(cells);
     for (std::optional<std::uint32_t> start : {std::optional<std::uint32_t>(0u), std::optional<std::uint32_t>(1u),

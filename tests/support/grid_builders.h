@@ -26,6 +26,18 @@ std::shared_ptr<CurvilinearGrid> grid_from(GridDims dims, Position&& position, F
     return grid;
 }
 
+/// Two unit cells stacked along k, the lower one pressed flat (its k = 1
+/// nodes on its k = 0 ones, so its Jacobian vanishes everywhere), carrying
+/// "value" = x + z: a cell only the exact containment test can place.
+inline std::shared_ptr<CurvilinearGrid> flattened_cell_under_a_unit_cell() {
+    return grid_from(
+        GridDims{2, 2, 3},
+        [](std::size_t i, std::size_t j, std::size_t k) {
+            return glm::dvec3(static_cast<double>(i), static_cast<double>(j), k == 2 ? 1.0 : 0.0);
+        },
+        [](const glm::dvec3& p) { return p.x + p.z; });
+}
+
 /// The trilinear map of cell (i, j, k) at local l, from the grid's nodes: a
 /// point that cell holds at exactly known local coordinates.
 inline glm::dvec3 point_in_cell(const CurvilinearGrid& g, std::size_t i, std::size_t j, std::size_t k,
