@@ -119,6 +119,15 @@ add_library(hexray_lib INTERFACE)
 target_link_libraries(hexray_lib INTERFACE ${below} glm::glm TBB::tbb)
 add_dependencies(hexray_lib hexray_oiio hexray_assimp)
 
+# LeakSanitizer (GCC 12, glibc 2.36) can crash scanning the dynamic TLS of
+# libraries that arrive by dlopen, when TBB's threads are exiting (CI saw
+# "Tracer caught signal 11" under load). In a sanitizer build the modules'
+# libraries are linked up front, so their TLS is static; the modules are still
+# dlopen'ed as in every build.
+if(HEXRAY_SANITIZE)
+  target_link_libraries(hexray_lib INTERFACE -Wl,--no-as-needed PkgConfig::OIIO assimp::assimp -Wl,--as-needed)
+endif()
+
 add_executable(hexray src/app/main.cpp)
 target_link_libraries(hexray PRIVATE hexray_lib hexray_warnings CLI11::CLI11)
 add_dependencies(hexray hexray_oiio hexray_assimp)
