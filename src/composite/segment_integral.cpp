@@ -46,8 +46,22 @@ constexpr double kNodes4[4] = {-0.8611363115940526, -0.3399810435848563, 0.33998
 constexpr double kWeights4[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
 constexpr double kThinDepth = 0.25;
 
-// ∫₀ᴸ T(s) ds, T = exp(−depth).
-double integral_of_transmittance(const OpticalDepth& depth, double length, double total_depth) {
+// The 2-point rule, for the thinnest pieces whose extinction also changes
+// little: most cells of a fine grid. Its error grows with the depth and the
+// extinction's change across the piece; within the bounds below it stays
+// under 3e-7 of the colour (measured against a quadrature-free reference,
+// tests/composite/test_segment_integral.cpp), inside this file's 1e-6, for
+// half the 4-point rule's logarithms and exponentials at the nodes.
+constexpr double kNodes2[2] = {-0.5773502691896258, 0.5773502691896258};
+constexpr double kThinnestDepth = 1.0 / 32.0;
+constexpr double kThinnestChange = 1.0 / 16.0;  // of the extinction, across the piece
+
+// ∫₀ᴸ T(s) ds, T = exp(−depth); `gentle`: the extinction changes by at
+// most kThinnestChange of itself across the piece.
+double integral_of_transmittance(const OpticalDepth& depth, double length, double total_depth, bool gentle) {
+    if (gentle && total_depth <= kThinnestDepth)
+        return 0.5 * length *
+               (std::exp(-depth(0.5 * length * (kNodes2[0] + 1.0))) + std::exp(-depth(0.5 * length * (kNodes2[1] + 1.0))));
     if (total_depth <= kThinDepth) {
         double sum = 0.0;
         for (int q = 0; q < 4; ++q) sum += kWeights4[q] * std::exp(-depth(0.5 * length * (kNodes4[q] + 1.0)));
@@ -83,8 +97,11 @@ SegmentColor integrate_piece(const LinearPiece& piece, double opacity_unit) {
         out.premultiplied = piece.color0 * out.alpha;
         return out;
     }
+    // −ln u ≥ 1 − u, so the extinction changes across the piece by at most
+    // |Δα| / (min(α) · min(1 − α)) of itself: no logarithm needed to tell.
+    const bool gentle = std::abs(a1 - a0) <= kThinnestChange * std::min(a0, a1) * std::min(1.0 - a0, 1.0 - a1);
     const double t_integral = a0 == a1 && total > 0.0 ? (1.0 - t_end) * length / total
-                                                      : integral_of_transmittance(depth, length, total);
+                                                      : integral_of_transmittance(depth, length, total, gentle);
     out.premultiplied = piece.color0 - piece.color1 * t_end + (piece.color1 - piece.color0) * (t_integral / length);
     return out;
 }

@@ -143,5 +143,34 @@ TEST(SegmentIntegral, ThinAndThickPiecesMatchTheirQuadratureFreeReference) {
     }
 }
 
+// The 2-point rule's domain (optical depth ≤ 1/32, the extinction moving by
+// at most 1/16 of itself: |Δα| ≤ min(α) · min(1 − α) / 16) at and inside its
+// bounds, nearly transparent to nearly opaque: within the module's 1e-6 of
+// the colour (measured: below 3e-7 at the bounds). α0 = 1e-4 only with the
+// widest change: closer, the reference's own depth (a difference of
+// u ln u − u) loses its digits.
+TEST(SegmentIntegral, TheThinnestGentlePiecesMatchTheReference) {
+    const glm::dvec3 c0{0.9, 0.1, 0.4}, c1{0.1, 0.8, 0.6};
+    for (const double alpha0 : {1e-4, 1e-3, 0.3, 0.9})
+        for (const double change : {1.0 / 16.0, -1.0 / 16.0, 1e-2})
+            for (const double depth : {1e-6, 1e-3, 1.0 / 32.0}) {
+                if (alpha0 == 1e-4 && change == 1e-2) continue;
+                // α1 just inside the bound on its side (a fixed point: the bound holds α1).
+                double alpha1 = alpha0;
+                for (int i = 0; i < 60; ++i)
+                    alpha1 = alpha0 + 0.999 * change * std::min(alpha0, alpha1) * std::min(1.0 - alpha0, 1.0 - alpha1);
+                // The length that gives `depth`: the extinction is about −ln of the mean 1 − α.
+                const double length = 0.999 * depth / -std::log(1.0 - 0.5 * (alpha0 + alpha1));
+                const LinearPiece piece{length, alpha0, alpha1, c0, c1};
+                const SegmentColor got = integrate_piece(piece, 1.0), want = piece_reference(piece, 1.0);
+                EXPECT_NEAR(got.alpha, want.alpha, 1e-12 * want.alpha) << alpha0 << " " << change << " " << depth;
+                const double allowed =
+                    1e-6 * std::max({want.premultiplied.x, want.premultiplied.y, want.premultiplied.z});
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_NEAR(got.premultiplied[c], want.premultiplied[c], allowed)
+                        << alpha0 << " " << change << " " << depth << " " << c;
+            }
+}
+
 }  // namespace
 }  // namespace hexray
