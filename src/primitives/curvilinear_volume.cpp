@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -356,18 +357,33 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     const auto& edges = cell_corner_edges();
     const auto& of_triangle = triangle_edges();
     std::array<EdgeFunction, kCellEdgeCount> e;
-    for (std::size_t i = 0; i < kCellEdgeCount; ++i)
+    unsigned positive = 0, negative = 0;  // bit i: edge i's perturbed sign
+    for (std::size_t i = 0; i < kCellEdgeCount; ++i) {
         e[i] = edge_function(cell.corners[static_cast<std::size_t>(edges[i][0])],
                              cell.corners[static_cast<std::size_t>(edges[i][1])]);
+        positive |= static_cast<unsigned>(e[i].sign > 0) << i;
+        negative |= static_cast<unsigned>(e[i].sign < 0) << i;
+    }
     unsigned skipped = zero_area_[cell.id];  // zero area: decided exactly, once
     if (entry_triangle >= 0) skipped |= 1u << entry_triangle;
+    // The triangles whose three edge functions share a non-zero sign
+    // (u = E(b→c), v = E(c→a) = −E(a→c), w = E(a→b)), found without a
+    // branch per triangle: which ones the ray crosses is unpredictable.
+    unsigned candidates = 0;
+    for (std::size_t t = 0; t < 12; ++t) {
+        const auto [ab, ac, bc] = of_triangle[t];
+        const unsigned same = (1u << ab) | (1u << bc), opposite = 1u << ac;
+        const bool up = (positive & same) == same && (negative & opposite) == opposite;
+        const bool down = (negative & same) == same && (positive & opposite) == opposite;
+        candidates |= static_cast<unsigned>(up || down) << t;
+    }
+    candidates &= ~skipped;
     std::array<ExitHit, 12> crossed;
     std::size_t count = 0;
-    for (std::size_t t = 0; t < 12; ++t) {
-        if (skipped & (1u << t)) continue;
+    for (; candidates != 0; candidates &= candidates - 1) {
+        const auto t = static_cast<std::size_t>(std::countr_zero(candidates));
         const auto [ab, ac, bc] = of_triangle[t];
-        const int sign = e[bc].sign;  // u = E(b→c), v = E(c→a) = −E(a→c), w = E(a→b)
-        if (sign == 0 || -e[ac].sign != sign || e[ab].sign != sign) continue;
+        const int sign = e[bc].sign;
         const CornerTriangle& c = triangles[t];
         const auto hit = hit_from_edges(frame, cell.corners[static_cast<std::size_t>(c[0])],
                                         cell.corners[static_cast<std::size_t>(c[1])],
