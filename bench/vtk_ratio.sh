@@ -13,6 +13,10 @@
 # SIZE: the frame's width and height on both sides (issue 13: the ratio
 # must not grow from 256 to 1024). THREADS (default 2) sets hexray's
 # --threads for all but the one-thread row; VTK's mapper uses every core.
+# BASELINE=path/to/another/hexray adds that build's default and every-pixel
+# rows to each round (before and after a change, interleaved with VTK in
+# one run); RECTILINEAR=0 leaves out the rectilinear line; EXTRA_ROWS=0 the
+# trilinear and one-thread rows (null in the JSON), for a shorter run.
 #
 # Needs ../shared/data/bluntfin, python3-vtk9 and xvfb (see bench/README.md);
 # prints {"skipped": ...} and exits 0 where any of them is absent.
@@ -32,38 +36,55 @@ command -v xvfb-run >/dev/null || skip "xvfb-run is not installed"
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-hexray_ms=() every_ms=() trilinear_ms=() one_thread_ms=() vtk_ms=()
+baseline=${BASELINE:-}
+hexray_ms=() every_ms=() trilinear_ms=() one_thread_ms=() vtk_ms=() base_ms=() base_every_ms=()
 render_ms() {  # THREADS [--set ...]
     local n=$1
     shift
-    "$hexray" render scenes/bluntfin.toml --set "object.0.grid=$PWD/$data/bluntfinxyz.bin" \
+    "${binary:-$hexray}" render scenes/bluntfin.toml --set "object.0.grid=$PWD/$data/bluntfinxyz.bin" \
         --set "object.0.solution=$PWD/$data/bluntfinq.bin" -q --stats -o "$out/frame.exr" \
         --width "$size" --height "$size" --threads "$n" "$@" |
         sed -n 's/.*"render_ms": \([0-9.]*\).*/\1/p'
 }
+load_start=$(cut -d' ' -f1 /proc/loadavg)  # the machine's 1-minute load average, before and after
 for ((r = 0; r < rounds; r++)); do
     hexray_ms+=("$(render_ms "$threads")")
     every_ms+=("$(render_ms "$threads" --set render.adaptive_tolerance=0)")
-    trilinear_ms+=("$(render_ms "$threads" --set render.adaptive_tolerance=0 --set object.0.interpolation=trilinear)")
-    one_thread_ms+=("$(render_ms 1 --set render.adaptive_tolerance=0)")
+    if [[ ${EXTRA_ROWS:-1} != 0 ]]; then
+        trilinear_ms+=("$(render_ms "$threads" --set render.adaptive_tolerance=0 --set object.0.interpolation=trilinear)")
+        one_thread_ms+=("$(render_ms 1 --set render.adaptive_tolerance=0)")
+    fi
+    if [[ -n $baseline ]]; then
+        base_ms+=("$(binary=$baseline render_ms "$threads")")
+        base_every_ms+=("$(binary=$baseline render_ms "$threads" --set render.adaptive_tolerance=0)")
+    fi
     vtk=$(xvfb-run -a -s "-screen 0 1100x1100x24" /usr/bin/python3 bench/vtk_reference.py --frames 3 --size "$size" |
         tail -n 1)
     vtk_ms+=("$(sed -n 's/.*"ms_median": \([0-9.]*\).*/\1/p' <<<"$vtk")")
 done
 /usr/bin/python3 - "$size" "$threads" "${hexray_ms[*]}" "${every_ms[*]}" "${trilinear_ms[*]}" "${one_thread_ms[*]}" \
-    "${vtk_ms[*]}" <<'PY'
+    "${vtk_ms[*]}" "${base_ms[*]}" "${base_every_ms[*]}" "$load_start $(cut -d' ' -f1 /proc/loadavg)" <<'PY'
 import json, statistics, sys
 size, threads = int(sys.argv[1]), int(sys.argv[2])
 h, e, t, o, v = ([float(x) for x in arg.split()] for arg in sys.argv[3:8])
-hm, em, tm, om, vm = (statistics.median(x) for x in (h, e, t, o, v))
-print(json.dumps({"size": size, "threads": threads, "hexray_render_ms": h, "hexray_every_pixel_ms": e,
-                  "hexray_trilinear_every_pixel_ms": t, "hexray_one_thread_every_pixel_ms": o, "vtk_ms_median": v,
-                  "hexray_median": hm, "hexray_every_pixel_median": em, "hexray_trilinear_every_pixel_median": tm,
-                  "hexray_one_thread_every_pixel_median": om, "vtk_median": vm,
-                  "ratio": round(hm / vm, 3), "ratio_every_pixel": round(em / vm, 3),
-                  "ratio_trilinear_every_pixel": round(tm / vm, 3), "thread_speedup": round(om / em, 2),
-                  "targets": {"ratio": 0.1, "ratio_every_pixel": 0.5, "thread_speedup": 1.8}}))
+hm, em, vm = (statistics.median(x) for x in (h, e, v))
+tm, om = (statistics.median(x) if x else None for x in (t, o))
+def ratio(a, b): return round(a / b, 3) if a is not None else None
+row = {"size": size, "threads": threads, "load_average": [float(x) for x in sys.argv[10].split()], "hexray_render_ms": h,
+       "hexray_every_pixel_ms": e, "hexray_trilinear_every_pixel_ms": t, "hexray_one_thread_every_pixel_ms": o,
+       "vtk_ms_median": v, "hexray_median": hm, "hexray_every_pixel_median": em,
+       "hexray_trilinear_every_pixel_median": tm, "hexray_one_thread_every_pixel_median": om, "vtk_median": vm,
+       "ratio": ratio(hm, vm), "ratio_every_pixel": ratio(em, vm),
+       "ratio_trilinear_every_pixel": ratio(tm, vm), "thread_speedup": round(om / em, 2) if om else None,
+       "targets": {"ratio": 0.1, "ratio_every_pixel": 0.5, "thread_speedup": 1.8}}
+if sys.argv[8]:
+    b, be = ([float(x) for x in arg.split()] for arg in sys.argv[8:10])
+    row.update({"baseline_render_ms": b, "baseline_every_pixel_ms": be,
+                "baseline_ratio": round(statistics.median(b) / vm, 3),
+                "baseline_ratio_every_pixel": round(statistics.median(be) / vm, 3)})
+print(json.dumps(row))
 PY
+[[ ${RECTILINEAR:-1} == 0 ]] && exit 0
 # Issue 13's rectilinear rows against vtkFixedPointVolumeRayCastMapper: one
 # more JSON line (bench/vtk_rectilinear.py).
 xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py --rounds "$rounds" --hexray "$hexray"

@@ -47,7 +47,7 @@ constexpr double kWeights4[4] = {0.3478548451374538, 0.6521451548625461, 0.65214
 constexpr double kThinDepth = 0.25;
 
 // The 2-point rule, for the thinnest pieces whose extinction also changes
-// little: most cells of a fine grid. Its error grows with the depth and the
+// little: the thin cells of a fine grid. Its error grows with the depth and the
 // extinction's change across the piece; within the bounds below it stays
 // under 3e-7 of the colour (measured against a quadrature-free reference,
 // tests/composite/test_segment_integral.cpp), inside this file's 1e-6, for
