@@ -15,9 +15,10 @@ AutoAdjustSampleDistances off and ImageSampleDistance 1):
                 (src/grid/analytic_volume.cpp); step half the spacing
 Both sides sample at the same distance with opacity corrected for it against
 the same unit distance (1 world unit), through matching piecewise-linear
-colour and opacity maps, trilinear interpolation. hexray uses the "sampled"
-integration, which is what VTK's mapper does (hexray's default,
-"preintegrated", is a different and costlier quadrature).
+colour and opacity maps, trilinear interpolation. hexray is timed with the "sampled"
+integration, which is what VTK's mapper does, and with its default,
+"preintegrated" (a pre-integration table per step, as the rectilinear
+marcher has it; --integration picks), each against the same VTK frame.
 
 Rounds are interleaved (every row's hexray frame, then VTK's, then the next
 row), and each figure is the median over rounds; VTK's figure per round is
@@ -27,6 +28,7 @@ not in VTK's figure either). Prints one JSON line.
 
     xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py \\
         [--rounds 3] [--hexray build/hexray] [--threads 2] [--size 512] [--rows iron,iron_shaded,blobs256]
+        [--integration sampled,preintegrated]
 """
 
 import argparse
@@ -74,7 +76,7 @@ def toml_list(values):
     return "[" + ", ".join(repr(float(v)) if not isinstance(v, (list, tuple)) else toml_list(v) for v in values) + "]"
 
 
-def hexray_scene(name, row, size, folder):
+def hexray_scene(name, row, size, folder, integration):
     eye, centre, fov = view(row["lo"], row["hi"])
     iron = name.startswith("iron")
     colors, opacity = (IRON_COLORS, IRON_OPACITY) if iron else (BLOB_COLORS, BLOB_OPACITY)
@@ -86,7 +88,7 @@ def hexray_scene(name, row, size, folder):
     direction = [c - e for c, e in zip(centre, eye)]
     lines = [
         "[image]", f"width = {size}", f"height = {size}", "background = [0.0, 0.0, 0.0]",
-        "[render]", "adaptive_tolerance = 0.0", 'integration = "sampled"', f"step = {row['step']!r}",
+        "[render]", "adaptive_tolerance = 0.0", f'integration = "{integration}"', f"step = {row['step']!r}",
         "[camera]", f"eye = {toml_list(eye)}", f"look_at = {toml_list(centre)}", f"fov = {fov}",
         "[[light]]", 'type = "directional"', f"direction = {toml_list(direction)}", "intensity = 1.0",
         "[[object]]", 'type = "rectilinear_volume"', source,
@@ -245,6 +247,8 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--size", type=int, default=512)
     ap.add_argument("--rows", default="iron,iron_shaded,blobs256")
+    ap.add_argument("--integration", default="sampled,preintegrated",
+                    help="hexray integrations timed against each VTK frame, comma-separated")
     ap.add_argument("--images", help="write each row's last frames here (NAME.png, NAME_vtk.png)")
     args = ap.parse_args()
     names = args.rows.split(",")
@@ -255,28 +259,36 @@ def main():
         print(json.dumps({"skipped": f"{args.hexray} is not built"}))
         return 0
     vtk.vtkMultiThreader.SetGlobalMaximumNumberOfThreads(args.threads)
+    integrations = args.integration.split(",")
+    loads = []  # the machine is shared: the 1-minute load average at each round's start, and at the end
     with tempfile.TemporaryDirectory() as folder:
-        scenes = {n: hexray_scene(n, ROWS[n], args.size, folder) for n in names}
+        scenes = {(n, i): hexray_scene(f"{n}_{i}", ROWS[n], args.size, folder, i) for n in names for i in integrations}
         renderers = {n: VtkRow(n, ROWS[n], args.size) for n in names}
-        h = {n: [] for n in names}
+        h = {key: [] for key in scenes}
         v = {n: [] for n in names}
         for _ in range(args.rounds):
+            loads.append(os.getloadavg()[0])
             for n in names:
-                out = os.path.join(args.images or folder, f"{n}.png")
-                h[n].append(hexray_ms(os.path.abspath(args.hexray), scenes[n], args.threads, out, folder))
+                for i in integrations:
+                    out = os.path.join(args.images or folder, f"{n}_{i}.png")
+                    h[(n, i)].append(hexray_ms(os.path.abspath(args.hexray), scenes[(n, i)], args.threads, out, folder))
                 v[n].append(renderers[n].frame_ms(args.frames))
         if args.images:
             for n in names:
                 renderers[n].png(os.path.join(args.images, f"{n}_vtk.png"))
+    loads.append(os.getloadavg()[0])
     result = {"vtk": vtk.vtkVersion.GetVTKVersion(), "size": args.size, "threads": args.threads,
-              "rounds": args.rounds}
+              "rounds": args.rounds, "load_1min": loads}
     for n in names:
-        hm, vm = statistics.median(h[n]), statistics.median(v[n])
+        vm = statistics.median(v[n])
         samples = box_samples(ROWS[n], args.size)
         per = lambda ms: round(ms * 1e6 * args.threads / samples, 1)  # ns per box sample per core
-        result[n] = {"hexray_ms": h[n], "vtk_ms": [round(x, 1) for x in v[n]], "hexray_median": hm,
-                     "vtk_median": round(vm, 1), "ratio": round(hm / vm, 3), "box_samples_M": round(samples / 1e6, 2),
-                     "hexray_ns_per_sample_core": per(hm), "vtk_ns_per_sample_core": per(vm)}
+        result[n] = {"vtk_ms": [round(x, 1) for x in v[n]], "vtk_median": round(vm, 1),
+                     "box_samples_M": round(samples / 1e6, 2), "vtk_ns_per_sample_core": per(vm)}
+        for i in integrations:
+            hm = statistics.median(h[(n, i)])
+            result[n][i] = {"hexray_ms": h[(n, i)], "hexray_median": hm, "ratio": round(hm / vm, 3),
+                            "hexray_ns_per_sample_core": per(hm)}
     print(json.dumps(result))
     return 0
 

@@ -92,17 +92,23 @@ bool RayIntegrator::integrate(double a, double b, Pixel& pixel) {
     return any_preintegrated ? integrate_preintegrated(a, b, dt, pixel) : integrate_sampled(a, b, dt, pixel);
 }
 
-// One sampled span alone on the ray: its volume may composite the stretch
-// itself (VolumeSource::composite_sampled), carrying the group's last sample.
+// One span alone on the ray: its volume may composite the stretch itself
+// (VolumeSource::composite_sampled or composite_preintegrated), carrying the
+// group's last sample.
 std::optional<bool> RayIntegrator::composite_alone(double a, double b, double dt, Pixel& pixel) {
     if (open_.size() != 1) return std::nullopt;
     const VolumeSpan& span = open_.front();
-    if (setup_->integration(span.object) != Integration::sampled) return std::nullopt;
+    const VolumeSource& source = *setup_->source(span.object);
+    const bool sampled = setup_->integration(span.object) == Integration::sampled;
+    if (!sampled && source.spans_are_cells()) return std::nullopt;  // breakpoints at faces, not positions
     Track& track = tracks_[setup_->group(span.object)];
     PreviousSample previous{track.has_previous, track.t, track.value};
     const SampledStretch stretch{a, b, setup_->samples().t0, dt, tolerance_t_};
-    const auto opaque = setup_->source(span.object)->composite_sampled(
-        ray_, span.element, stretch, setup_->lights(), previous, pixel, keep_crossings_ ? &kept_crossings_ : nullptr);
+    std::vector<double>* crossings = keep_crossings_ ? &kept_crossings_ : nullptr;
+    const auto opaque =
+        sampled ? source.composite_sampled(ray_, span.element, stretch, setup_->lights(), previous, pixel, crossings)
+                : source.composite_preintegrated(ray_, span.element, stretch, setup_->lights(), previous, pixel,
+                                                 crossings);
     if (opaque) {
         track.has_previous = previous.valid;
         track.t = previous.t;

@@ -98,6 +98,18 @@ public:
         return std::nullopt;
     }
 
+    /// The same for a pre-integrated span alone on the ray: the stretch's
+    /// breakpoints are a, the positions t0 + k·dt strictly inside (a, b), and
+    /// b, as RayIntegrator's own pre-integration has them; `previous` is the
+    /// group's last value, which it updates.
+    virtual std::optional<bool> composite_preintegrated(const Ray& /*ray*/, std::uint32_t /*element*/,
+                                                        const SampledStretch& /*stretch*/,
+                                                        std::span<const Light> /*lights*/,
+                                                        PreviousSample& /*previous*/, Pixel& /*pixel*/,
+                                                        std::vector<double>* /*crossings*/) const {
+        return std::nullopt;
+    }
+
     const VolumeStyle& style() const { return style_; }
     bool has_color_field() const { return has_color_field_; }
     /// Volumes of one group (the blocks of one multi-block grid) share the

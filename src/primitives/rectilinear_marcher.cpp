@@ -4,7 +4,10 @@
 #include <array>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "composite/isosurface.h"
+#include "composite/segment_integral.h"
 #include "composite/shading.h"
 #include "grid/empty_block_radii.h"
 #include "grid/node_gradients.h"
@@ -53,10 +56,13 @@ struct RectilinearMarcher::RayLighting {
         return result;
     }
 
-    // The lit colour of albedo `c` at world gradient g, as shade_phong.
-    glm::vec3 shade(const glm::vec3& c, const glm::vec3& g) const {
+    // Phong at world gradient g as shade_phong, affine in the albedo c:
+    // lit = c · scale + offset (composite/segment_integral.h's AffineLight).
+    void factors(const glm::vec3& g, glm::vec3& scale, glm::vec3& offset) const {
+        scale = glm::vec3(1.0f);
+        offset = glm::vec3(0.0f);
         const float magnitude = glm::length(g);
-        if (!(magnitude > threshold) || magnitude == 0.0f) return c;
+        if (!(magnitude > threshold) || magnitude == 0.0f) return;
         glm::vec3 n = g / magnitude;
         if (glm::dot(n, to_viewer) < 0.0f) n = -n;
         glm::vec3 d(0.0f), s(0.0f);
@@ -67,7 +73,14 @@ struct RectilinearMarcher::RayLighting {
             const float n_dot_h = glm::dot(n, h[i]);
             if (n_dot_h > 0.0f) s += radiance[i] * power(n_dot_h);
         }
-        return c * (ambient + diffuse * d) + specular * s;
+        scale = ambient + diffuse * d;
+        offset = specular * s;
+    }
+    // The lit colour of albedo `c` at world gradient g.
+    glm::vec3 shade(const glm::vec3& c, const glm::vec3& g) const {
+        glm::vec3 scale, offset;
+        factors(g, scale, offset);
+        return c * scale + offset;
     }
 };
 
@@ -114,7 +127,11 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
     if (style.shading || !style.isosurfaces.empty()) gradients_ = node_gradients(grid, field);
     for (int a = 0; a < 3; ++a) top_[a] = static_cast<float>(n_[a] - 1);
     float largest = 0.0f;
-    for (const float v : field.values) largest = std::max(largest, std::abs(v));
+    for (const float v : field.values) {
+        largest = std::max(largest, std::abs(v));
+        value_range_.lo = std::min(value_range_.lo, static_cast<double>(v));
+        value_range_.hi = std::max(value_range_.hi, static_cast<double>(v));
+    }
     // Float trilinear interpolation errs by a few ulps of the largest value.
     level_tolerance_ = 1e-5 * (static_cast<double>(largest) + 1e-30);
     if (blocks_) index_blocks(*blocks_);
@@ -150,6 +167,10 @@ bool RectilinearMarcher::crosses_any(double a, double b) const {
     return false;
 }
 
+glm::dvec3 RectilinearMarcher::index_at(const Ray& ray, double t) const {
+    return (placement_.inverse_point(ray.at(t)) - origin_) * inverse_spacing_;
+}
+
 IndexRay RectilinearMarcher::index_ray(const Ray& ray, double t_first, double dt) const {
     const glm::dvec3 u = (placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_;
     const glm::dvec3 du = placement_.inverse_vector(ray.direction) * inverse_spacing_ * dt;
@@ -165,6 +186,19 @@ RectilinearMarcher::Cell RectilinearMarcher::locate(const glm::vec3& u) const {
     c.k = std::min(static_cast<int>(z), n_[2] - 2);
     c.f = glm::vec3(x - static_cast<float>(c.i), y - static_cast<float>(c.j), z - static_cast<float>(c.k));
     return c;
+}
+
+std::size_t RectilinearMarcher::node_of(const Cell& c) const {
+    return static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
+           stride_z_ * static_cast<std::size_t>(c.k);
+}
+
+// The node gradients interpolated at the cell's point, in index units.
+glm::vec3 RectilinearMarcher::index_gradient(const Cell& c) const {
+    glm::vec3 g;
+    const float* p = gradients_.data() + 3 * node_of(c);
+    for (int a = 0; a < 3; ++a) g[a] = trilinear8<float>(p + a, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
+    return g;
 }
 
 double RectilinearMarcher::value(const glm::dvec3& u) const {
@@ -193,19 +227,36 @@ glm::dvec3 RectilinearMarcher::world_gradient(const glm::dvec3& u) const {
     return gradient_to_world_d_ * g;
 }
 
-RectilinearMarcher::StepTables RectilinearMarcher::build_tables(double step) const {
-    StepTables t{StepTransferTable(style_->transfer, step), {}};
+std::unique_ptr<const RectilinearMarcher::StepTables> RectilinearMarcher::build_tables(double step) const {
+    auto t = std::make_unique<StepTables>(StepTransferTable(style_->transfer, step));
     if (!blocks_) return t;
-    t.invisible.assign(blocks_->block_count(), 0);
-    for (std::size_t b = 0; b < t.invisible.size(); ++b) {
+    t->invisible.assign(blocks_->block_count(), 0);
+    for (std::size_t b = 0; b < t->invisible.size(); ++b) {
         const ValueRange& r = blocks_->range(b);
-        bool hidden = t.table.max_alpha(r.min, r.max) <= 0.0f;
+        bool hidden = t->table.max_alpha(r.min, r.max) <= 0.0f;
         for (const Isosurface& iso : style_->isosurfaces)
             hidden = hidden && (r.max < iso.value || r.min >= iso.value);  // entirely on one side
-        t.invisible[b] = hidden;
+        t->invisible[b] = hidden;
     }
-    t.invisible = empty_block_radii(t.invisible, blocks_->blocks_along());
+    t->invisible = empty_block_radii(t->invisible, blocks_->blocks_along());
     return t;
+}
+
+namespace {
+
+// The table's rows on every thread: the frame's first pre-integrated ray
+// builds it, and the rays waiting for it join in.
+void parallel_rows(std::size_t rows, const std::function<void(std::size_t)>& build_row) {
+    tbb::parallel_for(std::size_t{0}, rows, [&](std::size_t r) { build_row(r); });
+}
+
+}  // namespace
+
+const PreintegrationTable& RectilinearMarcher::preintegration_table(double step) const {
+    const StepTables& t = tables_for(step);
+    tbb::collaborative_call_once(t.preintegration_once,
+                   [&] { t.preintegration = std::make_unique<const PreintegrationTable>(style_->transfer, step, value_range_, parallel_rows); });
+    return *t.preintegration;
 }
 
 // A frame asks for one step; the table for it is built once, by the first
@@ -219,7 +270,7 @@ const RectilinearMarcher::StepTables& RectilinearMarcher::tables_for(double step
     if (known != tables_.end()) {
         found = known->get();
     } else {
-        tables_.push_back(std::make_unique<const StepTables>(build_tables(step)));
+        tables_.push_back(build_tables(step));
         found = tables_.back().get();
     }
     latest_.store(found, std::memory_order_release);
@@ -290,10 +341,7 @@ void RectilinearMarcher::add_crossings(const Ray& ray, const SampledStretch& str
                                        std::vector<double>* crossings) const {
     std::array<std::pair<double, const Isosurface*>, kMaxIsosurfaces> found{};
     std::size_t count = 0;
-    const auto index_at = [&](double s) {
-        return (placement_.inverse_point(ray.at(s)) - origin_) * inverse_spacing_;
-    };
-    const auto along_ray = [&](double s) { return value(index_at(s)); };
+    const auto along_ray = [&](double s) { return value(index_at(ray, s)); };
     for (const Isosurface& iso : style_->isosurfaces) {
         if (!crosses_level(previous.value, v, iso.value)) continue;
         const double tc =
@@ -302,17 +350,19 @@ void RectilinearMarcher::add_crossings(const Ray& ray, const SampledStretch& str
         for (; at > 0 && found[at - 1].first > tc; --at) found[at] = found[at - 1];
         found[at] = {tc, &iso};
     }
-    const glm::dvec3 to_viewer = -glm::normalize(ray.direction);
-    for (std::size_t c = 0; c < count; ++c) {
-        const auto [tc, iso] = found[c];
-        const glm::dvec3 g = world_gradient(index_at(tc));
-        const double magnitude = glm::length(g);
-        const glm::dvec3 color = magnitude > 0.0 ? shade_phong(iso->color, ray.at(tc), g / magnitude, to_viewer,
-                                                              lights, style_->material)
-                                                 : iso->color;
-        acc.add(glm::vec3(color * iso->opacity), static_cast<float>(iso->opacity));
-        if (crossings) crossings->push_back(tc);
-    }
+    for (std::size_t c = 0; c < count; ++c) add_surface(ray, lights, found[c].first, *found[c].second, acc, crossings);
+}
+
+// Isosurface `iso` crossed at t, lit by the interpolated gradient there.
+void RectilinearMarcher::add_surface(const Ray& ray, std::span<const Light> lights, double t, const Isosurface& iso,
+                                     Accumulator& acc, std::vector<double>* crossings) const {
+    const glm::dvec3 g = world_gradient(index_at(ray, t));
+    const double magnitude = glm::length(g);
+    const glm::dvec3 color = magnitude > 0.0 ? shade_phong(iso.color, ray.at(t), g / magnitude,
+                                                          -glm::normalize(ray.direction), lights, style_->material)
+                                             : iso.color;
+    acc.add(glm::vec3(color * iso.opacity), static_cast<float>(iso.opacity));
+    if (crossings) crossings->push_back(t);
 }
 
 std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledStretch& stretch,
@@ -400,6 +450,160 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
     }
     pixel.composite_premultiplied(glm::dvec3(acc.color), acc.alpha);
     return opaque || pixel.is_opaque();
+}
+
+// The stretch [ta, tb] along which the value goes linearly from va to vb,
+// integrated exactly (composite/segment_integral.h), cut at the isosurface
+// crossings (refined on the field), each composited in depth order; lit by
+// the gradient at its middle, as the generic pre-integration.
+void RectilinearMarcher::add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                                   const RayLighting& light, double ta, double va, double tb, double vb,
+                                   Accumulator& acc, std::vector<double>* crossings) const {
+    if (!(tb > ta)) return;
+    AffineLight affine;
+    if (light.lit && !gradients_.empty()) {
+        glm::vec3 scale, offset;
+        light.factors(glm::vec3(world_gradient(index_at(ray, 0.5 * (ta + tb)))), scale, offset);
+        affine = {glm::dvec3(scale), glm::dvec3(offset)};
+    }
+    std::array<std::pair<double, const Isosurface*>, kMaxIsosurfaces> found{};
+    std::size_t count = 0;
+    const auto along_ray = [&](double s) { return value(index_at(ray, s)); };
+    for (const Isosurface& iso : style_->isosurfaces) {
+        if (!crosses_level(va, vb, iso.value)) continue;
+        const double tc = refine_crossing(along_ray, ta, va, tb, vb, iso.value, stretch.crossing_tolerance);
+        std::size_t at = count++;  // insertion, nearest first
+        for (; at > 0 && found[at - 1].first > tc; --at) found[at] = found[at - 1];
+        found[at] = {tc, &iso};
+    }
+    const auto add_part = [&](double v0, double v1, double length) {
+        if (!(length > 0.0)) return;
+        const SegmentColor part = integrate_segment(style_->transfer, v0, v1, length, affine);
+        acc.add(glm::vec3(part.premultiplied), static_cast<float>(part.alpha));
+    };
+    double t = ta, v = va;
+    for (std::size_t c = 0; c < count; ++c) {
+        const auto [tc, iso] = found[c];
+        if (tc > t) {
+            add_part(v, iso->value, tc - t);
+            t = tc;
+            v = iso->value;
+        }
+        add_surface(ray, lights, tc, *iso, acc, crossings);
+    }
+    add_part(v, vb, tb - t);
+}
+
+std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, const SampledStretch& stretch,
+                                                                std::span<const Light> lights,
+                                                                PreviousSample& previous, Pixel& pixel,
+                                                                std::vector<double>* crossings) const {
+    const auto light = lighting(ray, lights);
+    if (!light || style_->isosurfaces.size() > kMaxIsosurfaces) return std::nullopt;
+    const StepTables& tables = tables_for(stretch.dt);
+    const PreintegrationTable& table = preintegration_table(stretch.dt);
+    // The generic path's breakpoints: a, the positions strictly inside (a, b), b.
+    const double first = std::floor((stretch.a - stretch.t0) / stretch.dt) + 1.0;
+    const double last = std::ceil((stretch.b - stretch.t0) / stretch.dt) - 1.0;
+    const int n = last < first ? 0 : static_cast<int>(last - first) + 1;
+    const double t_first = stretch.t0 + first * stretch.dt;
+    const glm::dvec3 u0 = index_at(ray, t_first);
+    const glm::dvec3 du = placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt;
+    const IndexRay index{glm::vec3(u0), glm::vec3(du)};
+    const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
+    const bool skipping = blocks_ && !tables.invisible.empty();
+    const bool lit = light->lit && !gradients_.empty();
+    const bool surfaces = !style_->isosurfaces.empty();
+    Accumulator acc(pixel.alpha(), pixel.threshold());
+    std::uint64_t interpolated = 0, skipped = 0;
+
+    // The value at the stretch's front, joined to the group's last one: a
+    // level between them is crossed at the front (as the generic path has it).
+    double va = value(index_at(ray, stretch.a));
+    if (previous.valid && std::abs(previous.t - stretch.a) <= stretch.crossing_tolerance &&
+        std::abs(va - previous.value) <= 1e-9 * (std::max(std::abs(va), std::abs(previous.value)) +
+                                                 style_->transfer.value_resolution()))
+        va = previous.value;
+    if (surfaces && previous.valid)
+        for (const Isosurface& iso : style_->isosurfaces)
+            if (crosses_level(previous.value, va, iso.value)) add_surface(ray, lights, stretch.a, iso, acc, crossings);
+    const double vb = value(index_at(ray, stretch.b));
+    const auto sample = [&](const Cell& c, int j) {
+        ++interpolated;
+        double v = trilinear8<float>(values_ + node_of(c), 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        if (surfaces && near_level(v)) v = value(u0 + static_cast<double>(j) * du);
+        return v;
+    };
+
+    if (n == 0) {
+        add_exact(ray, stretch, lights, *light, stretch.a, va, stretch.b, vb, acc, crossings);
+    } else {
+        Cell front = locate(index.at(0));
+        double v_front = sample(front, 0);
+        add_exact(ray, stretch, lights, *light, stretch.a, va, t_first, v_front, acc, crossings);
+        glm::vec3 g_front(0.0f);
+        bool g_known = false;
+        int j = 0;  // the step [j, j + 1] comes next
+        while (j + 1 < n && !acc.opaque()) {
+            const Cell back = locate(index.at(j + 1));
+            const double v_back = sample(back, j + 1);
+            const double ta = t_first + j * stretch.dt;
+            glm::vec3 g_back(0.0f);
+            bool g_back_known = false;
+            if (surfaces && crosses_any(v_front, v_back)) {
+                add_exact(ray, stretch, lights, *light, ta, v_front, ta + stretch.dt, v_back, acc, crossings);
+            } else {
+                const PreintegrationTable::Entry e =
+                    table.at(static_cast<float>(v_front), static_cast<float>(v_back));
+                if (e.alpha > 0.0f) {
+                    glm::vec3 color(e.r, e.g, e.b);
+                    if (lit) {
+                        if (!g_known) g_front = index_gradient(front);
+                        g_back = index_gradient(back);
+                        g_back_known = true;
+                        glm::vec3 scale, offset;
+                        light->factors(gradient_to_world_ * (0.5f * (g_front + g_back)), scale, offset);
+                        color = color * scale + e.alpha * offset;
+                    }
+                    acc.add(color, e.alpha);
+                }
+            }
+            int next = j + 1;
+            front = back;
+            v_front = v_back;
+            g_front = g_back;
+            g_known = g_back_known;
+            if (skipping) {
+                const std::size_t b = block_part_[0][static_cast<std::size_t>(back.i)] +
+                                      block_part_[1][static_cast<std::size_t>(back.j)] +
+                                      block_part_[2][static_cast<std::size_t>(back.k)];
+                // Samples j + 1 up to the exit lie in one cube of hidden
+                // blocks, holding no visible value and no level: the steps
+                // between them add nothing; the last one's value is taken.
+                if (tables.invisible[b]) {
+                    const int exit = std::min(block_exit(index, inverse_du, j + 1, back, tables.invisible[b]), n);
+                    if (exit - 1 > next) {
+                        skipped += static_cast<std::uint64_t>(exit - 1 - next);
+                        next = exit - 1;
+                        front = locate(index.at(next));
+                        v_front = sample(front, next);
+                        g_known = false;
+                    }
+                }
+            }
+            j = next;
+        }
+        if (!acc.opaque())
+            add_exact(ray, stretch, lights, *light, t_first + (n - 1) * stretch.dt, v_front, stretch.b, vb, acc,
+                      crossings);
+    }
+    previous = {true, stretch.b, vb};
+    if (counts_) {
+        counts_->interpolated += interpolated;
+        counts_->skipped += skipped;
+    }
+    pixel.composite_premultiplied(glm::dvec3(acc.color), acc.alpha);
+    return acc.opaque() || pixel.is_opaque();
 }
 
 }  // namespace hexray

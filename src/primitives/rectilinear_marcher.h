@@ -15,14 +15,29 @@
 // (Phong, directional and ambient lights), isosurface crossings between
 // consecutive samples refined on the field, surfaces in front of the sample's
 // medium. Nothing here allocates per ray.
+//
+// It pre-integrates too (composite_preintegrated): the generic
+// pre-integration's breakpoints (the stretch's ends and the positions
+// inside it), each step between two positions taken as linear between the
+// values at its ends and looked up in a pre-integration table over (front,
+// back) value (composite/preintegration_table.h), lit by the mean of the two
+// ends' node gradients; the two cut steps at the stretch's ends, and a step
+// an isosurface cuts, are integrated exactly (composite/segment_integral.h).
+// Unlike the generic path it does not subdivide a step where the field is
+// not linear along it (a trilinear field is cubic along a ray): at half a
+// cell a step the two differ by the field's curvature over the step.
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
 
+#include <tbb/collaborative_call_once.h>
+
+#include "composite/preintegration_table.h"
 #include "composite/step_transfer_table.h"
 #include "composite/volume_source.h"
 #include "core/transform.h"
@@ -63,6 +78,11 @@ public:
     std::optional<bool> composite(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                                   PreviousSample& previous, Pixel& pixel, std::vector<double>* crossings) const;
 
+    /// VolumeSource::composite_preintegrated's contract; nullopt for a point light.
+    std::optional<bool> composite_preintegrated(const Ray& ray, const SampledStretch& stretch,
+                                                std::span<const Light> lights, PreviousSample& previous, Pixel& pixel,
+                                                std::vector<double>* crossings) const;
+
     /// The ray's sample positions t_first + j·dt in index space.
     IndexRay index_ray(const Ray& ray, double t_first, double dt) const;
     /// The exact trilinear value at index-space point u (clamped onto the grid).
@@ -75,22 +95,31 @@ public:
     /// Null without skipping.
     const ValueRangeBlocks* blocks() const { return blocks_ ? &*blocks_ : nullptr; }
     const StepTransferTable& table(double step) const { return tables_for(step).table; }
+    /// Built on first use: only pre-integrated rays need it.
+    const PreintegrationTable& preintegration_table(double step) const;
     void count_into(MarchCounts* counts) { counts_ = counts; }
 
 private:
     struct StepTables {
+        explicit StepTables(StepTransferTable t) : table(std::move(t)) {}
         StepTransferTable table;
         // Per block of `blocks_`: 0 where it shows, else its empty_block_radii
         // radius (grid/empty_block_radii.h): how far a ray may jump from it.
         std::vector<std::uint8_t> invisible;
+        // Collaborative: rays waiting for the table help build it.
+        mutable tbb::collaborative_once_flag preintegration_once;
+        mutable std::unique_ptr<const PreintegrationTable> preintegration;
     };
     struct RayLighting;
     struct Accumulator;
     struct Cell;
 
     const StepTables& tables_for(double step) const;
-    StepTables build_tables(double step) const;
+    std::unique_ptr<const StepTables> build_tables(double step) const;
     [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
+    [[gnu::always_inline]] inline std::size_t node_of(const Cell& c) const;
+    [[gnu::always_inline]] inline glm::vec3 index_gradient(const Cell& c) const;
+    glm::dvec3 index_at(const Ray& ray, double t) const;
     void index_blocks(const ValueRangeBlocks& blocks);
     bool near_level(double v) const;
     bool crosses_any(double a, double b) const;
@@ -99,14 +128,21 @@ private:
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                        const PreviousSample& previous, double t, double v, Accumulator& acc,
                        std::vector<double>* crossings) const;
+    void add_surface(const Ray& ray, std::span<const Light> lights, double t, const Isosurface& iso, Accumulator& acc,
+                     std::vector<double>* crossings) const;
+    void add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                   const RayLighting& light, double ta, double va, double tb, double vb, Accumulator& acc,
+                   std::vector<double>* crossings) const;
 
     const RectilinearGrid* grid_;
     const float* values_;
     const VolumeStyle* style_;
     std::optional<ValueRangeBlocks> blocks_;
     int n_[3];
-    float top_[3];
-    double level_tolerance_ = 0.0;  // float values this near a level are taken again in double                                // n − 1: the last node's index
+    float top_[3];                  // n − 1: the last node's index
+    double level_tolerance_ = 0.0;  // float values this near a level are taken again in double
+    PreintegrationTable::Range value_range_{std::numeric_limits<double>::infinity(),
+                                            -std::numeric_limits<double>::infinity()};  // the field's
     std::vector<std::uint32_t> block_part_[3];    // per cell: its block's index, this axis's part
     std::size_t stride_y_, stride_z_;
     std::vector<float> gradients_;  // node_gradients, when needed

@@ -72,6 +72,15 @@ std::optional<bool> RectilinearVolume::composite_sampled(const Ray& ray, std::ui
     return marcher_->composite(ray, stretch, lights, previous, pixel, crossings);
 }
 
+std::optional<bool> RectilinearVolume::composite_preintegrated(const Ray& ray, std::uint32_t,
+                                                               const SampledStretch& stretch,
+                                                               std::span<const Light> lights,
+                                                               PreviousSample& previous, Pixel& pixel,
+                                                               std::vector<double>* crossings) const {
+    if (!marcher_) return std::nullopt;
+    return marcher_->composite_preintegrated(ray, stretch, lights, previous, pixel, crossings);
+}
+
 std::vector<std::uint8_t> RectilinearVolume::classify_blocks() const {
     std::vector<std::uint8_t> invisible(blocks_->block_count(), 0);
     for (std::size_t b = 0; b < invisible.size(); ++b) {

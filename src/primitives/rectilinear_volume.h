@@ -53,6 +53,10 @@ public:
     std::optional<bool> composite_sampled(const Ray& ray, std::uint32_t element, const SampledStretch& stretch,
                                           std::span<const Light> lights, PreviousSample& previous, Pixel& pixel,
                                           std::vector<double>* crossings) const override;
+    /// The marcher's pre-integration, where it has one (as composite_sampled).
+    std::optional<bool> composite_preintegrated(const Ray& ray, std::uint32_t element, const SampledStretch& stretch,
+                                                std::span<const Light> lights, PreviousSample& previous, Pixel& pixel,
+                                                std::vector<double>* crossings) const override;
     /// Null where the general sampler does all the work.
     RectilinearMarcher* marcher() { return marcher_.get(); }
 

@@ -42,11 +42,11 @@ VolumeStyle style(bool shading, bool isosurface) {
 }
 
 Scene scene(std::shared_ptr<RectilinearGrid> grid, const VolumeStyle& look, bool fast, bool skip,
-            const Transform& placement = Transform()) {
+            const Transform& placement = Transform(), Integration integration = Integration::sampled) {
     Scene s;
     s.image.width = s.image.height = 32;
     s.render.adaptive_tolerance = 0.0;
-    s.render.integration = Integration::sampled;
+    s.render.integration = integration;
     s.camera.eye = {2.2, 1.4, 3.1};
     s.camera.fov_degrees = 40.0;
     s.lights = {Light{Light::Type::directional, {-0.4, -1.0, -0.6}, {}, 0.9, glm::dvec3(1.0)},
@@ -138,6 +138,43 @@ TEST(RectilinearMarcher, SkippingChangesNothingAndJumpsSamples) {
     EXPECT_LT(counts[1].interpolated, counts[0].interpolated);
 }
 
+// The pre-integrated march against the generic pre-integration (which
+// subdivides each step until the field is linear along it): the steps'
+// curvature, the table's bilinear lookup and the averaged gradient are the
+// difference.
+TEST(RectilinearMarcher, PreintegratedFramesMatchTheGeneralPreintegration) {
+    auto grid = blobs(33);
+    const Transform placement = Transform(glm::dmat4(glm::dvec4(1.2, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, -1.0, 0.0),
+                                                     glm::dvec4(0.0, 1.1, 0.0, 0.0), glm::dvec4(0.1, 0.0, 0.2, 1.0)));
+    for (const bool lit : {false, true})
+        for (const bool iso : {false, true}) {
+            const VolumeStyle look = style(lit, iso);
+            const Image slow = render(scene(grid, look, false, false, placement, Integration::preintegrated));
+            Scene fast_scene = scene(grid, look, true, true, placement, Integration::preintegrated);
+            MarchCounts counts;
+            static_cast<RectilinearVolume&>(*fast_scene.objects.front()).marcher()->count_into(&counts);
+            const Image fast = render_frame(fast_scene);
+            double coverage = 0.0;
+            EXPECT_LT(max_difference(slow, fast, &coverage), lit ? 2e-2 : 3e-3) << "lit " << lit << " iso " << iso;
+            EXPECT_GT(coverage, 20.0);
+            EXPECT_GT(counts.interpolated, 1000u);  // the marcher did the work
+        }
+}
+
+TEST(RectilinearMarcher, PreintegratedSkippingChangesNothing) {
+    auto grid = blobs(41);
+    MarchCounts counts[2];
+    Image images[2];
+    for (const bool skip : {false, true}) {
+        Scene s = scene(grid, style(true, true), true, skip, Transform(), Integration::preintegrated);
+        static_cast<RectilinearVolume&>(*s.objects.front()).marcher()->count_into(&counts[skip]);
+        images[skip] = render_frame(s);
+    }
+    EXPECT_LT(max_difference(images[0], images[1]), 1e-5);
+    EXPECT_EQ(counts[0].skipped, 0u);
+    EXPECT_GT(counts[1].skipped, counts[1].interpolated / 4);
+}
+
 TEST(RectilinearMarcher, SkippedBlocksHoldNoValueWithOpacityOrALevel) {
     auto grid = blobs(41);
     const VolumeStyle look = style(false, true);
@@ -174,7 +211,7 @@ TEST(RectilinearMarcher, SkippedBlocksHoldNoValueWithOpacityOrALevel) {
     EXPECT_GT(kept, 0);
 }
 
-TEST(RectilinearMarcher, CrossingsAreTheGeneralSamplersCrossings) {
+void expect_generic_crossings(Integration integration) {
     auto grid = blobs(33);
     VolumeStyle look = style(false, true);
     look.transfer = TransferFunction({{0.0, glm::dvec3(1.0)}}, {{0.0, 0.0}});
@@ -195,7 +232,7 @@ TEST(RectilinearMarcher, CrossingsAreTheGeneralSamplersCrossings) {
             v->intersect(ray, std::vector<ElementId>{0}, 0, list);
             list.sort();
             ASSERT_EQ(list.size(), 2u);
-            const IntegratorSetup setup({v}, Integration::sampled, {}, SamplePositions{0.0, 0.017});
+            const IntegratorSetup setup({v}, integration, {}, SamplePositions{0.0, 0.017});
             RayIntegrator integrator(setup);
             integrator.keep_crossings(true);
             integrator.begin_ray(ray);
@@ -209,6 +246,12 @@ TEST(RectilinearMarcher, CrossingsAreTheGeneralSamplersCrossings) {
         found += static_cast<int>(crossings[0].size());
     }
     EXPECT_GT(found, 20);
+}
+
+TEST(RectilinearMarcher, CrossingsAreTheGeneralSamplersCrossings) { expect_generic_crossings(Integration::sampled); }
+
+TEST(RectilinearMarcher, PreintegratedCrossingsAreTheGeneralPreintegrationsCrossings) {
+    expect_generic_crossings(Integration::preintegrated);
 }
 
 TEST(RectilinearMarcher, APointLightLeavesTheStretchToTheIntegrator) {
