@@ -535,12 +535,36 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
         return v;
     };
 
+    // A step cut short at the stretch's front or back: the table's step
+    // between the same values, its opacity corrected for the length (exact:
+    // at fixed end values the optical depth scales with the length; the
+    // colour's weighting along it is the full step's), lit at its middle.
+    const auto add_cut_step = [&](double ta, double v0, double tb, double v1) {
+        if (!(tb > ta)) return;
+        if (surfaces && crosses_any(v0, v1)) {
+            add_exact(ray, stretch, lights, *light, ta, v0, tb, v1, acc, crossings);
+            return;
+        }
+        const PreintegrationTable::Entry e = table.at(static_cast<float>(v0), static_cast<float>(v1));
+        if (!(e.alpha > 0.0f)) return;
+        const float alpha =
+            e.alpha >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (tb - ta) / stretch.dt));
+        glm::vec3 color = glm::vec3(e.r, e.g, e.b) * (alpha / e.alpha);
+        if (lit) {
+            glm::vec3 scale, offset;
+            const glm::vec3 g = index_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb)))));
+            light->factors(gradient_to_world_ * g, scale, offset);
+            color = color * scale + alpha * offset;
+        }
+        acc.add(color, alpha);
+    };
+
     if (n == 0) {
-        add_exact(ray, stretch, lights, *light, stretch.a, va, stretch.b, vb, acc, crossings);
+        add_cut_step(stretch.a, va, stretch.b, vb);
     } else {
         Cell front = locate(index.at(0));
         double v_front = sample(front, 0);
-        add_exact(ray, stretch, lights, *light, stretch.a, va, t_first, v_front, acc, crossings);
+        add_cut_step(stretch.a, va, t_first, v_front);
         glm::vec3 g_front(0.0f);
         bool g_known = false;
         int j = 0;  // the step [j, j + 1] comes next
@@ -593,9 +617,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
             }
             j = next;
         }
-        if (!acc.opaque())
-            add_exact(ray, stretch, lights, *light, t_first + (n - 1) * stretch.dt, v_front, stretch.b, vb, acc,
-                      crossings);
+        if (!acc.opaque()) add_cut_step(t_first + (n - 1) * stretch.dt, v_front, stretch.b, vb);
     }
     previous = {true, stretch.b, vb};
     if (counts_) {

@@ -21,8 +21,10 @@
 // inside it), each step between two positions taken as linear between the
 // values at its ends and looked up in a pre-integration table over (front,
 // back) value (composite/preintegration_table.h), lit by the mean of the two
-// ends' node gradients; the two cut steps at the stretch's ends, and a step
-// an isosurface cuts, are integrated exactly (composite/segment_integral.h).
+// ends' node gradients; the two steps cut short at the stretch's ends take
+// the table's step between their values with the opacity corrected for their
+// length, and a step an isosurface cuts is integrated exactly
+// (composite/segment_integral.h).
 // Unlike the generic path it does not subdivide a step where the field is
 // not linear along it (a trilinear field is cubic along a ray): at half a
 // cell a step the two differ by the field's curvature over the step.
