@@ -17,6 +17,7 @@
 #include "io/image_file.h"
 #include "composite/colormap_presets.h"
 #include "io/legend.h"
+#include "primitives/octree_volume.h"
 #include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
 #include "io/scene_description.h"
@@ -111,6 +112,25 @@ void check_render_memory(const RenderOptions& options, const SceneDescription& d
                         options.scene);
 }
 
+// The octrees' size and build time (part of load_ms), summed over every octree volume.
+void add_octree_stats(const Scene& scene, StatsJson& json) {
+    long long leaves = 0, samples = 0;
+    int depth = -1;
+    double build_ms = 0.0;
+    for (const auto& object : scene.objects)
+        if (const auto* octree = dynamic_cast<const OctreeVolume*>(object.get())) {
+            leaves += static_cast<long long>(octree->tree().leaves.size());
+            samples += static_cast<long long>(octree->tree().sample_count);
+            depth = std::max(depth, octree->tree().depth);
+            build_ms += std::chrono::duration<double, std::milli>(octree->tree().build_time).count();
+        }
+    if (depth < 0) return;
+    json.add("octree_samples", samples);
+    json.add("octree_leaves", leaves);
+    json.add("octree_depth", depth);
+    json.add("octree_build_ms", build_ms);
+}
+
 void print_stats(const RenderOptions& options, const Scene& scene, const std::filesystem::path& out,
                  const FrameStats& frame, const RenderTimes& times) {
     StatsJson json;
@@ -126,6 +146,7 @@ void print_stats(const RenderOptions& options, const Scene& scene, const std::fi
     json.add("element_tests", static_cast<long long>(frame.element_tests));
     json.add("volume_spans", static_cast<long long>(frame.volume_spans));
     json.add("nonfinite_samples", static_cast<long long>(frame.nonfinite_samples));
+    add_octree_stats(scene, json);
     json.add("load_ms", ms_between(times.start, times.loaded));
     json.add("prepare_ms", frame.prepare_ms);
     json.add("render_ms", frame.render_ms);

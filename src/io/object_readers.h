@@ -1,7 +1,7 @@
 #pragma once
 // The [[object]] kinds of a scene file, one reader file each
 // (mesh_object_reader.cpp, rectilinear_volume_reader.cpp,
-// curvilinear_volume_reader.cpp, grid_surface_reader.cpp), and the pieces
+// curvilinear_volume_reader.cpp, octree_volume_reader.cpp, grid_surface_reader.cpp), and the pieces
 // they share. Each parse_* reads and checks its table into an
 // ObjectDescription (io/scene_description.h) without loading anything.
 
@@ -30,6 +30,11 @@ std::unique_ptr<ObjectDescription> parse_rectilinear_volume_object(const TomlTab
 /// generated one; one volume per block.
 std::unique_ptr<ObjectDescription> parse_curvilinear_volume_object(const TomlTable& object,
                                                                    const std::filesystem::path& scene_folder);
+
+/// `type = "octree_volume"` (R §6): a curvilinear grid from any grid source,
+/// drawn through an octree of its nodes; one volume for every block drawn.
+std::unique_ptr<ObjectDescription> parse_octree_volume_object(const TomlTable& object,
+                                                              const std::filesystem::path& scene_folder);
 
 /// `type = "grid_surface"`: faces of a structured grid picked by index.
 std::unique_ptr<ObjectDescription> parse_grid_surface_object(const TomlTable& object,

@@ -147,9 +147,10 @@ std::unique_ptr<ObjectDescription> parse_object(const TomlTable& t, const std::f
     if (type == "mesh") return parse_mesh_object(t, folder);
     if (type == "rectilinear_volume") return parse_rectilinear_volume_object(t, folder);
     if (type == "curvilinear_volume") return parse_curvilinear_volume_object(t, folder);
+    if (type == "octree_volume") return parse_octree_volume_object(t, folder);
     if (type == "grid_surface") return parse_grid_surface_object(t, folder);
     t.fail("type", "object type '" + type + "' is not supported",
-           "\"mesh\", \"rectilinear_volume\", \"curvilinear_volume\" or \"grid_surface\"");
+           "\"mesh\", \"rectilinear_volume\", \"curvilinear_volume\", \"octree_volume\" or \"grid_surface\"");
 }
 
 // Calls `read` on each table of the array of tables `key` ([[key]]).
