@@ -145,9 +145,8 @@ void OctreeVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& ob
         build_octree(grids, *owned->sampler, static_cast<std::size_t>(settings_.max_samples)));
     const auto [lo, hi] = valid_range(owned->grids, field);
     const VolumeStyle style = style_.build(StyleFields{field, lo, hi, "", 0.0, 1.0});
-    // Leaf sampling needs only the tree: the grids go once it is built.
-    std::shared_ptr<const CurvilinearSampler> sampler;
-    if (settings_.volume.sampling == OctreeSampling::original) sampler = {owned, &*owned->sampler};
+    // Leaf sampling asks the grid too, in the leaves across its boundary (primitives/octree_volume.h).
+    std::shared_ptr<const CurvilinearSampler> sampler(owned, &*owned->sampler);
     objects.push_back(std::make_unique<OctreeVolume>(std::move(tree), std::move(sampler), settings_.volume, style));
 }
 

@@ -58,27 +58,30 @@ OctreeVolume::OctreeVolume(std::shared_ptr<const Octree> tree, std::shared_ptr<c
       serial_(next_serial.fetch_add(1)) {
     if (sampling_ == OctreeSampling::original && !sampler_)
         throw std::invalid_argument("OctreeVolume: original sampling needs the curvilinear sampler");
-    drawn_ = classify_leaves();
+    how_ = classify_leaves();
 }
 
 std::vector<std::uint8_t> OctreeVolume::classify_leaves() const {
-    std::vector<std::uint8_t> drawn(tree_->leaves.size(), 0);
-    for (std::size_t l = 0; l < drawn.size(); ++l) {
+    std::vector<std::uint8_t> how(tree_->leaves.size(), kSkipped);
+    for (std::size_t l = 0; l < how.size(); ++l) {
         const OctreeLeaf& leaf = tree_->leaves[l];
+        // Only a leaf the grid certainly misses (no node in it, no corner inside) has nothing to give.
+        const bool may_hold_grid = leaf.samples > 0 || !leaf.is_empty();
         if (sampling_ == OctreeSampling::original) {
-            // Values come from the grid, not the corners: only a leaf the
-            // grid certainly misses (no node in it, no corner inside) is skipped.
-            drawn[l] = leaf.samples > 0 || !leaf.is_empty();
+            how[l] = may_hold_grid ? kFromGrid : kSkipped;
             continue;
         }
-        if (!leaf.is_complete()) continue;  // a corner outside the grid: empty
+        if (!leaf.is_complete()) {
+            how[l] = sampler_ && may_hold_grid ? kFromGrid : kSkipped;
+            continue;
+        }
         const auto [lo, hi] = std::minmax_element(leaf.corners.begin(), leaf.corners.end());
         // The trilinear interpolant stays within its corners' range.
         bool visible = style().transfer.max_opacity(*lo, *hi) > 0.0;
         for (const Isosurface& iso : style().isosurfaces) visible = visible || (*lo <= iso.value && iso.value <= *hi);
-        drawn[l] = visible;
+        how[l] = visible ? kFromCorners : kSkipped;
     }
-    return drawn;
+    return how;
 }
 
 double OctreeVolume::leaf_step(std::uint32_t leaf) const {
@@ -116,7 +119,7 @@ void OctreeVolume::visit(const Ray& ray, std::uint32_t n, double ta, double tb, 
                          IntersectionList& list) const {
     const OctreeNode& node = tree_->nodes[n];
     if (node.is_leaf()) {
-        if (!drawn_[node.leaf]) return;
+        if (how_[node.leaf] == kSkipped) return;
         list.add(Intersection{ta, self, node.leaf, IntersectionKind::volume_entry, leaf_step(node.leaf), 0.0});
         list.add(Intersection{tb, self, node.leaf, IntersectionKind::volume_exit, 0.0, 0.0});
         return;
@@ -141,7 +144,7 @@ void OctreeVolume::visit(const Ray& ray, std::uint32_t n, double ta, double tb, 
 
 std::optional<double> OctreeVolume::value_at(const glm::dvec3& world, std::uint32_t element, FieldRole,
                                              VolumeRayState* state) const {
-    if (sampling_ == OctreeSampling::original) return original_value(world, element, state);
+    if (how_[element] == kFromGrid) return original_value(world, element, state);
     const OctreeLeaf& leaf = tree_->leaves[element];
     const OctreeNode& node = tree_->nodes[leaf.node];
     const glm::dvec3 u = glm::clamp((world - node.lo) / (node.hi - node.lo), glm::dvec3(0.0), glm::dvec3(1.0));
@@ -175,7 +178,7 @@ std::optional<double> OctreeVolume::original_value(const glm::dvec3& world, std:
 }
 
 glm::dvec3 OctreeVolume::gradient_at(const glm::dvec3& world, std::uint32_t element) const {
-    if (sampling_ == OctreeSampling::original) return central_differences(*this, world, element);
+    if (how_[element] == kFromGrid) return central_differences(*this, world, element);
     const OctreeLeaf& leaf = tree_->leaves[element];
     const OctreeNode& node = tree_->nodes[leaf.node];
     const glm::dvec3 size = node.hi - node.lo;

@@ -4,10 +4,16 @@
 // ray descends the tree front to back, cutting its interval at each node's
 // three mid-planes, and hands the ray integrator one span per leaf it
 // crosses, sampled at a step that follows the leaf's size (half its
-// shortest edge, never more than the object's `step`). Leaves with an empty
-// corner (outside the grid) and leaves whose corner values are invisible and
-// hold no isosurface level get no span. Two ways to take values (R §6's two):
-//  - leaf: trilinear between the leaf's eight corners;
+// shortest edge, never more than the object's `step`). Leaves whose corner
+// values are invisible and hold no isosurface level get no span, nor do
+// leaves the grid misses (every corner empty, no node inside). Two ways to
+// take values (R §6's two):
+//  - leaf: trilinear between the leaf's eight corners. A leaf with an empty
+//    corner straddles the grid's boundary (the O-grid's wall): R's octree
+//    leaves it empty, which leaves a gap up to a leaf wide along every
+//    curved boundary; given the sampler, such a leaf takes the grid's values
+//    instead (as `original` does), so the boundary stays where the grid has
+//    it. Without a sampler it gets no span;
 //  - original: the octree only starts each ray's point location (the cell of
 //    the first sample in the leaf the ray first samples); values come from
 //    the curvilinear sampler, as a curvilinear volume's do.
@@ -30,7 +36,8 @@ struct OctreeVolumeSettings {
 class OctreeVolume final : public BatchedVolume<OctreeVolume> {
 public:
     /// `sampler` (its field 0 is the tree's field) is needed for `original`
-    /// sampling only; it may be null for `leaf`.
+    /// sampling; for `leaf` it may be null (leaves straddling the grid's
+    /// boundary then get no span).
     OctreeVolume(std::shared_ptr<const Octree> tree, std::shared_ptr<const CurvilinearSampler> sampler,
                  const OctreeVolumeSettings& settings, VolumeStyle style);
 
@@ -45,7 +52,9 @@ public:
     /// A leaf's sample step: half its shortest edge, at most `step`.
     double leaf_step(std::uint32_t leaf) const;
     /// Whether a ray through the leaf gets a span there.
-    bool leaf_drawn(std::uint32_t leaf) const { return drawn_[leaf] != 0; }
+    bool leaf_drawn(std::uint32_t leaf) const { return how_[leaf] != kSkipped; }
+    /// Whether its values come from the curvilinear grid rather than its corners.
+    bool leaf_from_grid(std::uint32_t leaf) const { return how_[leaf] == kFromGrid; }
     const Octree& tree() const { return *tree_; }
 
     std::optional<double> value_at(const glm::dvec3& world, std::uint32_t element, FieldRole role,
@@ -64,7 +73,9 @@ private:
     OctreeSampling sampling_;
     double step_;
     std::uint64_t serial_;              // this volume among all made, for the per-thread locator hint
-    std::vector<std::uint8_t> drawn_;   // per leaf
+    // Per leaf: no span, trilinear between its corners, or the grid's values.
+    static constexpr std::uint8_t kSkipped = 0, kFromCorners = 1, kFromGrid = 2;
+    std::vector<std::uint8_t> how_;
 };
 
 }  // namespace hexray

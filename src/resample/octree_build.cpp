@@ -4,6 +4,9 @@
 #include <chrono>
 #include <limits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace hexray {
 namespace {
 
@@ -131,14 +134,20 @@ Octree insert_octree_samples(std::span<const OctreeSample> samples, const glm::d
 }
 
 void fill_octree_corners(Octree& tree, const CurvilinearSampler& sampler) {
-    LocatorHint hint;  // leaves come in node order, near one another, so the walk starts close
-    for (OctreeLeaf& leaf : tree.leaves) {
-        const OctreeNode& node = tree.nodes[leaf.node];
-        for (int c = 0; c < 8; ++c) {
-            const auto v = sampler.value(corner_point(node, c), hint);
-            leaf.corners[c] = v ? *v : std::numeric_limits<double>::quiet_NaN();
-        }
-    }
+    // Siblings come together in node order, so each chunk's walk starts near
+    // its next corner; the chunks run in parallel, one hint each.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tree.leaves.size(), 256),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          LocatorHint hint;
+                          for (std::size_t l = range.begin(); l != range.end(); ++l) {
+                              OctreeLeaf& leaf = tree.leaves[l];
+                              const OctreeNode& node = tree.nodes[leaf.node];
+                              for (int c = 0; c < 8; ++c) {
+                                  const auto v = sampler.value(corner_point(node, c), hint);
+                                  leaf.corners[c] = v ? *v : std::numeric_limits<double>::quiet_NaN();
+                              }
+                          }
+                      });
 }
 
 Octree build_octree(std::span<const CurvilinearGrid* const> blocks, const CurvilinearSampler& sampler,

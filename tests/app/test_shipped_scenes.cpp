@@ -37,7 +37,7 @@ TEST_P(ShippedScene, RendersSomething) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScene,
-                         ::testing::Values("demo.toml", "rectilinear.toml", "shells.toml", "ogrid.toml"));
+                         ::testing::Values("demo.toml", "rectilinear.toml", "shells.toml", "ogrid.toml", "octree.toml"));
 
 TEST(ShippedScenes, EveryFileInScenesIsCovered) {
     int count = 0;
