@@ -43,7 +43,7 @@ TEST(ShippedScenes, EveryFileInScenesIsCovered) {
     int count = 0;
     for (const auto& entry : fs::directory_iterator(fs::path(HEXRAY_SOURCE_DIR) / "scenes"))
         count += entry.path().extension() == ".toml";
-    EXPECT_EQ(count, 6);  // the four above, bluntfin.toml and bluntfin_wall.toml
+    EXPECT_EQ(count, 7);  // the five above, bluntfin.toml and bluntfin_wall.toml
 }
 
 TEST(ShippedScenes, BluntFinWithTheSharedData) {

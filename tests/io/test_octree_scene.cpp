@@ -36,13 +36,13 @@ TEST(OctreeScene, BadKeysGiveLocatedErrors) {
         std::string line, message;
     };
     const Case cases[] = {
-        {"max_samples = 0", ":7:15: key 'max_samples' in [[object]] #1: is 0 (expected an integer from 1 to 1048576)"},
-        {"max_samples = 2.5", ":7:15: key 'max_samples'"},
-        {"sampling = \"nodes\"", ":7:12: key 'sampling' in [[object]] #1: is 'nodes' (expected \"leaf\" or \"original\")"},
-        {"step = -1.0", ":7:8: key 'step' in [[object]] #1: is not positive"},
-        {"interpolation = \"cubic\"", ":7:17: key 'interpolation'"},
-        {"strategy = \"walk\"", ":7:1: key 'strategy' in [[object]] #1: unknown"},
-        {"solution = \"q.q\"", ":7:1: key 'solution' in [[object]] #1: does not apply to a generated grid"},
+        {"max_samples = 0", ":8:1: key 'max_samples' in [[object]] #1: is 0 (expected an integer from 1 to 1048576)"},
+        {"max_samples = 2.5", ":8:15: key 'max_samples' in [[object]] #1: is a float (expected an integer)"},
+        {"sampling = \"nodes\"", ":8:1: key 'sampling' in [[object]] #1: is 'nodes' (expected \"leaf\" or \"original\")"},
+        {"step = -1.0", ":8:1: key 'step' in [[object]] #1: is not positive"},
+        {"interpolation = \"cubic\"", ":8:1: key 'interpolation' in [[object]] #1: is 'cubic'"},
+        {"strategy = \"walk\"", ":8:1: unknown key 'strategy' in [[object]] #1 (expected one of: type, field, interpolation, max_samples"},
+        {"solution = \"q.q\"", ":8:1: key 'solution' in [[object]] #1: does not apply to a generated grid"},
     };
     for (const Case& c : cases) {
         const fs::path scene = octree_scene(c.line + "\n");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "grid/curvilinear_generators.h"
 #include "primitives/octree_volume.h"
 #include "resample/octree_build.h"
 #include "support/curvilinear_scenes.h"
@@ -85,8 +86,11 @@ Image render_octree(const Built& b, OctreeVolumeSettings settings, Integration i
 TEST(OctreeVolume, LinearFieldAtTheSameStepRendersAsTheCurvilinearVolume) {
     // Isoparametric interpolation reproduces a linear field, and so does a
     // leaf's trilinear interpolant: at one shared step both sample the same
-    // field at the same depths, so the images differ by rounding only
-    // (float pixels: 1e-5 of full scale).
+    // field at the same depths. Pre-integrated, the images differ by
+    // rounding only (float pixels: under 1e-5 of full scale); sampled, each
+    // sample's length is cut where its span ends, leaves' faces against
+    // cells' faces, which moves weight between neighbouring samples
+    // (measured: 4.0e-5; bound 1e-4).
     const auto grid = warped_box(6, 0.3, linear);
     const Built b = octree_of(grid, 8);
     ASSERT_GT(b.tree->leaves.size(), 8u);
@@ -95,7 +99,7 @@ TEST(OctreeVolume, LinearFieldAtTheSameStepRendersAsTheCurvilinearVolume) {
         const Image direct = render_curvilinear(grid, step, integration);
         const Image octree = render_octree(b, {OctreeSampling::leaf, step}, integration);
         const ImageDifference d = difference(direct, octree);
-        EXPECT_LT(d.max, 1e-5) << static_cast<int>(integration);
+        EXPECT_LT(d.max, integration == Integration::sampled ? 1e-4 : 1e-5) << static_cast<int>(integration);
         double alpha = 0.0;
         for (int y = 0; y < 40; ++y) alpha = std::max(alpha, double(octree.at(20, y).w));
         EXPECT_GT(alpha, 0.3);  // something was drawn
@@ -103,9 +107,11 @@ TEST(OctreeVolume, LinearFieldAtTheSameStepRendersAsTheCurvilinearVolume) {
 }
 
 TEST(OctreeVolume, LinearFieldAtTheLeavesOwnStepsStaysCloseToTheCurvilinearVolume) {
-    // Each leaf at half its shortest edge, against the curvilinear volume at
-    // each cell's own step: only the sample positions differ. Measured: RMSE
-    // 0.0009, max 0.004 of full scale (sampled); the bounds leave 3x room.
+    // Each leaf at half its shortest edge (here 0.1 to 0.2), against the
+    // curvilinear volume at each cell's own step (half its mean edge, about
+    // 0.1): the field is the same, only the sample positions and steps
+    // differ. Measured (sampled, 40², RGBA of full scale): RMSE 0.0024, max
+    // 0.022; the bounds leave room for other compilers' rounding only.
     const auto grid = warped_box(6, 0.3, linear);
     const Built b = octree_of(grid, 8);
     const Image direct = render_curvilinear(grid, 0.0, Integration::sampled);
@@ -113,20 +119,54 @@ TEST(OctreeVolume, LinearFieldAtTheLeavesOwnStepsStaysCloseToTheCurvilinearVolum
     const ImageDifference d = difference(direct, octree);
     RecordProperty("rmse", std::to_string(d.rmse));
     EXPECT_LT(d.rmse, 3e-3) << d.max;
-    EXPECT_LT(d.max, 1.2e-2);
+    EXPECT_LT(d.max, 3e-2);
 }
 
+double curved(const glm::dvec3& p) { return 0.25 + 0.45 * p.x * p.x * p.y + 0.2 * p.z * p.z; }
+
 TEST(OctreeVolume, OriginalSamplingTakesTheCurvilinearValues) {
-    // A field trilinear interpolation does not reproduce: leaf sampling
-    // differs from the curvilinear volume, original sampling does not.
-    const auto grid = warped_box(6, 0.3, [](const glm::dvec3& p) { return 0.25 + 0.45 * p.x * p.x * p.y + 0.2 * p.z * p.z; });
+    // A field trilinear interpolation does not reproduce: at points along a
+    // ray, original sampling gives the curvilinear sampler's values (to
+    // Newton's tolerance: the inversion starts from another hint), leaf
+    // sampling does not.
+    const auto grid = warped_box(6, 0.3, curved);
     const Built b = octree_of(grid, 64);  // coarse leaves
+    const OctreeVolume original(b.tree, b.sampler, {OctreeSampling::original, 0.0}, ramp_style());
+    const OctreeVolume leaf(b.tree, b.sampler, {OctreeSampling::leaf, 0.0}, ramp_style());
+    Ray ray;
+    ray.origin = {-0.3, 0.2, -0.4};
+    ray.direction = glm::normalize(glm::dvec3(1.0, 0.55, 1.1));
+    IntersectionList list;
+    original.intersect(ray, {}, 0, list);
+    ASSERT_FALSE(list.entries().empty());
+    double leaf_error = 0.0;
+    int points = 0;
+    for (const Intersection& e : list.entries()) {
+        if (e.kind != IntersectionKind::volume_entry) continue;
+        const glm::dvec3 p = ray.at(e.t + 1e-3);
+        VolumeRayState state;
+        LocatorHint fresh;
+        const auto expected = b.sampler->value(p, fresh);
+        ASSERT_TRUE(expected.has_value());
+        const auto got = original.value_at(p, e.element, FieldRole::opacity, &state);
+        ASSERT_TRUE(got.has_value());
+        EXPECT_NEAR(*got, *expected, 1e-9);
+        leaf_error = std::max(leaf_error, std::abs(*leaf.value_at(p, e.element, FieldRole::opacity, nullptr) - *expected));
+        ++points;
+    }
+    EXPECT_GT(points, 1);
+    EXPECT_GT(leaf_error, 1e-3);
+
+    // Rendered at one step, original sampling matches the curvilinear
+    // volume up to where the sampled integration cuts its spans (leaves'
+    // faces against cells'): measured max 1.2e-4 of full scale.
     const double step = 0.005;
     const Image direct = render_curvilinear(grid, step, Integration::sampled);
-    const Image original = render_octree(b, {OctreeSampling::original, step}, Integration::sampled);
-    const Image leaf = render_octree(b, {OctreeSampling::leaf, step}, Integration::sampled);
-    EXPECT_LT(difference(direct, original).max, 1e-5);
-    EXPECT_GT(difference(direct, leaf).max, 1e-3);
+    const Image image = render_octree(b, {OctreeSampling::original, step}, Integration::sampled);
+    const Image leaf_image = render_octree(b, {OctreeSampling::leaf, step}, Integration::sampled);
+    const double original_max = difference(direct, image).max;
+    EXPECT_LT(original_max, 5e-4);
+    EXPECT_GT(difference(direct, leaf_image).max, 4.0 * original_max);
 }
 
 Octree two_leaves_one_empty() {
@@ -196,6 +236,41 @@ TEST(OctreeVolume, SpansOfNeighbouringLeavesMeetAtTheSameDepth) {
         EXPECT_EQ(e[i + 1].kind, IntersectionKind::volume_entry);
         EXPECT_EQ(e[i].t, e[i + 1].t) << i;
     }
+}
+
+
+TEST(OctreeVolume, LeavesAcrossTheGridsBoundaryTakeTheGridsValues) {
+    // The O-grid's wall is a circle: leaves straddling it have corners inside
+    // the cylinder (empty). R's rule left them empty, a gap up to a leaf
+    // wide along the wall (scenes/octree.toml showed dark bands there); with
+    // the sampler they take the grid's values, and where it has none (inside
+    // the cylinder) they stay transparent.
+    auto grid = std::make_shared<CurvilinearGrid>(make_curvilinear({"o_grid_cylinder", GridDims{32, 12, 4}}).grid);
+    const Built b = octree_of(grid, 8);
+    const OctreeVolume with(b.tree, b.sampler, {}, ramp_style());
+    const OctreeVolume without(b.tree, nullptr, {}, ramp_style());
+    std::size_t straddling = 0;
+    for (std::uint32_t l = 0; l < b.tree->leaves.size(); ++l) {
+        const OctreeLeaf& leaf = b.tree->leaves[l];
+        if (leaf.is_complete() || leaf.is_empty()) continue;
+        ++straddling;
+        EXPECT_TRUE(with.leaf_from_grid(l));
+        EXPECT_FALSE(without.leaf_drawn(l));
+        const OctreeNode& node = b.tree->nodes[leaf.node];
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 p((c & 1) ? node.hi.x : node.lo.x, (c & 2) ? node.hi.y : node.lo.y,
+                               (c & 4) ? node.hi.z : node.lo.z);
+            const glm::dvec3 q = 0.999 * p + 0.001 * 0.5 * (node.lo + node.hi);  // just inside the leaf
+            LocatorHint fresh;
+            const auto expected = b.sampler->value(q, fresh);
+            const auto got = with.value_at(q, l, FieldRole::opacity, nullptr);
+            ASSERT_EQ(got.has_value(), expected.has_value());
+            if (got) {
+                EXPECT_NEAR(*got, *expected, 1e-9);
+            }
+        }
+    }
+    EXPECT_GT(straddling, 10u);
 }
 
 }  // namespace

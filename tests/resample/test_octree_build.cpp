@@ -98,29 +98,37 @@ TEST(OctreeBuild, NodeCountStaysUnderItsBound) {
         const Octree tree = insert_octree_samples(samples, glm::dvec3(0.0), glm::dvec3(1.0), m);
         EXPECT_LE(tree.nodes.size(), max_octree_nodes(samples.size(), m)) << m;
         for (const OctreeLeaf& leaf : tree.leaves)
-            if (tree.nodes[leaf.node].depth < kMaxOctreeDepth) EXPECT_LE(leaf.samples, m);
+            if (tree.nodes[leaf.node].depth < kMaxOctreeDepth) {
+                EXPECT_LE(leaf.samples, m);
+            }
     }
 }
 
 double smooth(const glm::dvec3& p) { return std::sin(3.0 * p.x) * std::cos(2.0 * p.y) + p.z * p.z; }
 
 TEST(OctreeBuild, CornerValuesAreTheCurvilinearSamplersAndEmptyOutsideTheGrid) {
+    // R's physical trilinear fit needs no iteration: the same number bit for
+    // bit. Isoparametric values depend on where Newton's method started (the
+    // walk's hint): equal to its tolerance.
     const auto grid = test::warped_box(7, 0.3, smooth);
     const CurvilinearGrid* blocks[] = {grid.get()};
-    const CurvilinearSampler sampler({{grid.get(), std::nullopt}}, "value", Interpolation::isoparametric);
-    const Octree tree = build_octree(blocks, sampler, 4);
-    ASSERT_GT(tree.leaves.size(), 8u);
-    EXPECT_EQ(tree.sample_count, 343u);
-    for (const OctreeLeaf& leaf : tree.leaves)
-        for (int c = 0; c < 8; ++c) {
-            const OctreeNode& node = tree.nodes[leaf.node];
-            const glm::dvec3 p((c & 1) ? node.hi.x : node.lo.x, (c & 2) ? node.hi.y : node.lo.y,
-                               (c & 4) ? node.hi.z : node.lo.z);
-            LocatorHint fresh;
-            const auto expected = sampler.value(p, fresh);
-            ASSERT_TRUE(expected.has_value());  // the box's faces are planar: every corner is inside
-            EXPECT_EQ(leaf.corners[c], *expected);
-        }
+    for (Interpolation method : {Interpolation::trilinear, Interpolation::isoparametric}) {
+        const CurvilinearSampler sampler({{grid.get(), std::nullopt}}, "value", method);
+        const Octree tree = build_octree(blocks, sampler, 4);
+        ASSERT_GT(tree.leaves.size(), 8u);
+        EXPECT_EQ(tree.sample_count, 343u);
+        for (const OctreeLeaf& leaf : tree.leaves)
+            for (int c = 0; c < 8; ++c) {
+                const OctreeNode& node = tree.nodes[leaf.node];
+                const glm::dvec3 p((c & 1) ? node.hi.x : node.lo.x, (c & 2) ? node.hi.y : node.lo.y,
+                                   (c & 4) ? node.hi.z : node.lo.z);
+                LocatorHint fresh;
+                const auto expected = sampler.value(p, fresh);
+                ASSERT_TRUE(expected.has_value());  // the box's faces are planar: every corner is inside
+                const double tolerance = method == Interpolation::trilinear ? 0.0 : 1e-9;
+                EXPECT_NEAR(leaf.corners[c], *expected, tolerance);
+            }
+    }
 
     // The O-grid's cylinder has no cells: corners inside it are empty.
     const CurvilinearGrid ogrid = make_curvilinear(CurvilinearRequest{"o_grid_cylinder", GridDims{24, 12, 4}}).grid;
