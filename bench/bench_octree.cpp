@@ -42,14 +42,17 @@ void BM_OctreeBuild(benchmark::State& state) {
     state.counters["leaves"] = static_cast<double>(tree.leaves.size());
     state.counters["depth"] = tree.depth;
 }
-BENCHMARK(BM_OctreeBuild)->Arg(2)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+// Real time: the corners are filled on every core.
+BENCHMARK(BM_OctreeBuild)->Arg(2)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// `which`: 0 the curvilinear volume, 1 the octree sampled at its leaves, 2 the octree with the grid's values.
+// `which`: 0 the curvilinear volume; the octree sampled 1 at its leaves, 2 at its leaves with those across
+// the grid's boundary left empty (R's as written), 3 with the grid's values (original).
 void BM_OctreeFrame(benchmark::State& state) {
     const int which = static_cast<int>(state.range(0));
     std::vector<hexray::SceneOverride> set{{"image.legend", "false"}, {"image.width", "128"},
                                            {"image.height", "128"}, {"render.adaptive_tolerance", "0"}};
-    if (which == 2) set.push_back({"object.0.sampling", "original"});
+    if (which == 2) set.push_back({"object.0.boundary", "empty"});
+    if (which == 3) set.push_back({"object.0.sampling", "original"});
     hexray::Scene scene = hexray::read_scene(kScenes / (which == 0 ? "ogrid.toml" : "octree.toml"), set);
     scene.objects.resize(1);  // the volume alone, not the wall
     hexray::FrameStats stats;
@@ -63,9 +66,10 @@ void BM_OctreeFrame(benchmark::State& state) {
     state.counters["ns_per_ray"] = per_frame_ns / static_cast<double>(stats.rays);
     state.counters["ns_per_span"] = per_frame_ns / static_cast<double>(std::max<std::uint64_t>(stats.volume_spans, 1));
     state.counters["spans_per_ray"] = static_cast<double>(stats.volume_spans) / static_cast<double>(stats.rays);
-    state.SetLabel(which == 0 ? "curvilinear" : which == 1 ? "octree leaf" : "octree original");
+    const char* labels[] = {"curvilinear", "octree leaf", "octree leaf, boundary empty", "octree original"};
+    state.SetLabel(labels[which]);
 }
-BENCHMARK(BM_OctreeFrame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OctreeFrame)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

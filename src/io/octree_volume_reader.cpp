@@ -3,7 +3,7 @@
 // as a hierarchical rectilinear volume. Every block drawn goes into one
 // octree. Keys of its own: field, interpolation (how the corners, or with
 // sampling = "original" every value, come from the grid), max_samples,
-// sampling, step, and the volume style's.
+// sampling, boundary, step, and the volume style's.
 
 #include <algorithm>
 #include <limits>
@@ -21,7 +21,7 @@ constexpr std::int64_t kDefaultMaxSamples = 8;
 constexpr std::int64_t kMaxMaxSamples = 1 << 20;
 
 std::vector<std::string_view> kind_keys() {
-    std::vector<std::string_view> keys{"type", "field", "interpolation", "max_samples", "sampling", "step"};
+    std::vector<std::string_view> keys{"type", "field", "interpolation", "max_samples", "sampling", "boundary", "step"};
     const auto style = volume_style_keys();
     keys.insert(keys.end(), style.begin(), style.end());
     return keys;
@@ -49,6 +49,9 @@ OctreeKeys read_keys(const TomlTable& object) {
     if (sampling != "leaf" && sampling != "original")
         object.fail("sampling", "is '" + sampling + "'", "\"leaf\" or \"original\"");
     k.volume.sampling = sampling == "leaf" ? OctreeSampling::leaf : OctreeSampling::original;
+    const std::string boundary = object.string("boundary", "grid");
+    if (boundary != "grid" && boundary != "empty") object.fail("boundary", "is '" + boundary + "'", "\"grid\" or \"empty\"");
+    k.volume.boundary = boundary == "grid" ? OctreeBoundary::grid : OctreeBoundary::empty;
     k.volume.step = object.number("step", 0.0);
     if (object.has("step") && !(k.volume.step > 0.0)) object.fail("step", "is not positive", "a positive length");
     return k;
@@ -89,6 +92,7 @@ public:
         out.insert("interpolation", std::string(to_string(settings_.interpolation)));
         out.insert("max_samples", settings_.max_samples);
         out.insert("sampling", settings_.volume.sampling == OctreeSampling::leaf ? "leaf" : "original");
+        out.insert("boundary", settings_.volume.boundary == OctreeBoundary::grid ? "grid" : "empty");
         if (settings_.volume.step > 0.0) out.insert("step", settings_.volume.step);
         style_.print(out);
         return out;
@@ -145,8 +149,11 @@ void OctreeVolumeDescription::build(std::vector<std::unique_ptr<Renderable>>& ob
         build_octree(grids, *owned->sampler, static_cast<std::size_t>(settings_.max_samples)));
     const auto [lo, hi] = valid_range(owned->grids, field);
     const VolumeStyle style = style_.build(StyleFields{field, lo, hi, "", 0.0, 1.0});
-    // Leaf sampling asks the grid too, in the leaves across its boundary (primitives/octree_volume.h).
-    std::shared_ptr<const CurvilinearSampler> sampler(owned, &*owned->sampler);
+    // Leaf sampling asks the grid too, in the leaves across its boundary
+    // (primitives/octree_volume.h), unless those are left empty: then the grids go once the tree is built.
+    std::shared_ptr<const CurvilinearSampler> sampler;
+    if (settings_.volume.sampling == OctreeSampling::original || settings_.volume.boundary == OctreeBoundary::grid)
+        sampler = {owned, &*owned->sampler};
     objects.push_back(std::make_unique<OctreeVolume>(std::move(tree), std::move(sampler), settings_.volume, style));
 }
 

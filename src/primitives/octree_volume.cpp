@@ -54,6 +54,7 @@ OctreeVolume::OctreeVolume(std::shared_ptr<const Octree> tree, std::shared_ptr<c
       tree_(std::move(tree)),
       sampler_(std::move(sampler)),
       sampling_(settings.sampling),
+      boundary_(settings.boundary),
       step_(settings.step),
       serial_(next_serial.fetch_add(1)) {
     if (sampling_ == OctreeSampling::original && !sampler_)
@@ -72,7 +73,7 @@ std::vector<std::uint8_t> OctreeVolume::classify_leaves() const {
             continue;
         }
         if (!leaf.is_complete()) {
-            how[l] = sampler_ && may_hold_grid ? kFromGrid : kSkipped;
+            how[l] = sampler_ && boundary_ == OctreeBoundary::grid && may_hold_grid ? kFromGrid : kSkipped;
             continue;
         }
         const auto [lo, hi] = std::minmax_element(leaf.corners.begin(), leaf.corners.end());

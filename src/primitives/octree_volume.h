@@ -13,7 +13,9 @@
 //    leaves it empty, which leaves a gap up to a leaf wide along every
 //    curved boundary; given the sampler, such a leaf takes the grid's values
 //    instead (as `original` does), so the boundary stays where the grid has
-//    it. Without a sampler it gets no span;
+//    it — at a price: where big leaves straddle a boundary (the O-grid's
+//    outer circle), much of the volume is sampled through the point locator.
+//    With OctreeBoundary::empty, or without a sampler, it gets no span;
 //  - original: the octree only starts each ray's point location (the cell of
 //    the first sample in the leaf the ray first samples); values come from
 //    the curvilinear sampler, as a curvilinear volume's do.
@@ -27,10 +29,15 @@
 namespace hexray {
 
 enum class OctreeSampling { leaf, original };
+/// What `leaf` sampling does in a leaf with an empty corner: take the grid's
+/// values there, or leave it empty (R's octree as written: faster, with a
+/// gap up to a leaf wide along every curved boundary).
+enum class OctreeBoundary { grid, empty };
 
 struct OctreeVolumeSettings {
     OctreeSampling sampling = OctreeSampling::leaf;
     double step = 0.0;  // world units: the most a leaf's step may be; 0: the leaves' own
+    OctreeBoundary boundary = OctreeBoundary::grid;
 };
 
 class OctreeVolume final : public BatchedVolume<OctreeVolume> {
@@ -71,6 +78,7 @@ private:
     std::shared_ptr<const Octree> tree_;
     std::shared_ptr<const CurvilinearSampler> sampler_;
     OctreeSampling sampling_;
+    OctreeBoundary boundary_;
     double step_;
     std::uint64_t serial_;              // this volume among all made, for the per-thread locator hint
     // Per leaf: no span, trilinear between its corners, or the grid's values.

@@ -39,6 +39,7 @@ TEST(OctreeScene, BadKeysGiveLocatedErrors) {
         {"max_samples = 0", ":8:1: key 'max_samples' in [[object]] #1: is 0 (expected an integer from 1 to 1048576)"},
         {"max_samples = 2.5", ":8:15: key 'max_samples' in [[object]] #1: is a float (expected an integer)"},
         {"sampling = \"nodes\"", ":8:1: key 'sampling' in [[object]] #1: is 'nodes' (expected \"leaf\" or \"original\")"},
+        {"boundary = \"none\"", ":8:1: key 'boundary' in [[object]] #1: is 'none' (expected \"grid\" or \"empty\")"},
         {"step = -1.0", ":8:1: key 'step' in [[object]] #1: is not positive"},
         {"interpolation = \"cubic\"", ":8:1: key 'interpolation' in [[object]] #1: is 'cubic'"},
         {"strategy = \"walk\"", ":8:1: unknown key 'strategy' in [[object]] #1 (expected one of: type, field, interpolation, max_samples"},
@@ -53,7 +54,7 @@ TEST(OctreeScene, BadKeysGiveLocatedErrors) {
 TEST(OctreeScene, PrintsItsDefaultsAndReadsBack) {
     const fs::path scene = octree_scene("");
     const std::string printed = print_scene(parse_scene(scene));
-    for (const char* expected : {"type = 'octree_volume'", "max_samples = 8", "sampling = 'leaf'",
+    for (const char* expected : {"type = 'octree_volume'", "max_samples = 8", "sampling = 'leaf'", "boundary = 'grid'",
                                  "interpolation = 'isoparametric'", "source = 'generate:warped_box'"})
         EXPECT_THAT(printed, HasSubstr(expected)) << printed;
     const fs::path again = test::write_file(scene.parent_path() / "again.toml", printed);

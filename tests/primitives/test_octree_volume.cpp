@@ -249,6 +249,7 @@ TEST(OctreeVolume, LeavesAcrossTheGridsBoundaryTakeTheGridsValues) {
     const Built b = octree_of(grid, 8);
     const OctreeVolume with(b.tree, b.sampler, {}, ramp_style());
     const OctreeVolume without(b.tree, nullptr, {}, ramp_style());
+    const OctreeVolume empty(b.tree, b.sampler, {OctreeSampling::leaf, 0.0, OctreeBoundary::empty}, ramp_style());
     std::size_t straddling = 0;
     for (std::uint32_t l = 0; l < b.tree->leaves.size(); ++l) {
         const OctreeLeaf& leaf = b.tree->leaves[l];
@@ -256,6 +257,7 @@ TEST(OctreeVolume, LeavesAcrossTheGridsBoundaryTakeTheGridsValues) {
         ++straddling;
         EXPECT_TRUE(with.leaf_from_grid(l));
         EXPECT_FALSE(without.leaf_drawn(l));
+        EXPECT_FALSE(empty.leaf_drawn(l));
         const OctreeNode& node = b.tree->nodes[leaf.node];
         for (int c = 0; c < 8; ++c) {
             const glm::dvec3 p((c & 1) ? node.hi.x : node.lo.x, (c & 2) ? node.hi.y : node.lo.y,
