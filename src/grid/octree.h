@@ -19,9 +19,8 @@ namespace hexray {
 /// The deepest a node may lie below the root (the root is depth 0). Nodes
 /// there never split, however many samples they hold: coincident samples
 /// (a collapsed cell's nodes, a seam repeated bit for bit) would otherwise
-/// split forever. 2^-16 of the box is finer than any cell of the blunt fin
-/// (its smallest edges are about 1/30000 of its extent only along the wall
-/// normal, where the neighbouring nodes still differ in the other axes).
+/// split forever. A leaf there is 2^-16 of the box; the blunt fin's finest
+/// leaves stop at depth 13 (max_samples 2) by the threshold alone.
 inline constexpr int kMaxOctreeDepth = 16;
 
 inline constexpr std::uint32_t kNoOctreeChild = ~0u;

@@ -24,37 +24,6 @@ public:
         split_while_full(tree, n);
     }
 
-private:
-    static std::uint32_t octant(const OctreeNode& node, const glm::dvec3& p) {
-        const glm::dvec3 mid = 0.5 * (node.lo + node.hi);
-        return (p.x >= mid.x ? 1u : 0u) | (p.y >= mid.y ? 2u : 0u) | (p.z >= mid.z ? 4u : 0u);
-    }
-    std::vector<std::uint32_t>& held(std::uint32_t node) {
-        if (held_.size() <= node) held_.resize(node + 1);
-        return held_[node];
-    }
-    // Splits `n` while it holds too many; its samples may all fall in one
-    // child, which then splits in turn.
-    void split_while_full(Octree& tree, std::uint32_t n) {
-        if (held(n).size() <= max_samples_ || tree.nodes[n].depth >= kMaxOctreeDepth) return;
-        const OctreeNode parent = tree.nodes[n];
-        const auto first = static_cast<std::uint32_t>(tree.nodes.size());
-        const glm::dvec3 mid = 0.5 * (parent.lo + parent.hi);
-        for (std::uint32_t c = 0; c < 8; ++c) {
-            OctreeNode child;
-            child.lo = {(c & 1) ? mid.x : parent.lo.x, (c & 2) ? mid.y : parent.lo.y, (c & 4) ? mid.z : parent.lo.z};
-            child.hi = {(c & 1) ? parent.hi.x : mid.x, (c & 2) ? parent.hi.y : mid.y, (c & 4) ? parent.hi.z : mid.z};
-            child.depth = static_cast<std::uint8_t>(parent.depth + 1);
-            tree.nodes.push_back(child);
-        }
-        tree.nodes[n].first_child = first;
-        std::vector<std::uint32_t> moving = std::move(held(n));
-        held(n).clear();
-        for (std::uint32_t s : moving) held(first + octant(parent, samples_[s].p)).push_back(s);
-        for (std::uint32_t c = 0; c < 8; ++c) split_while_full(tree, first + c);
-    }
-
-public:
     // Leaves in node order, each with its count and hint: the cell of its
     // first sample (in input order), else its nearest ancestor's first one.
     void finish(Octree& tree) {
@@ -89,6 +58,35 @@ public:
     }
 
 private:
+    static std::uint32_t octant(const OctreeNode& node, const glm::dvec3& p) {
+        const glm::dvec3 mid = 0.5 * (node.lo + node.hi);
+        return (p.x >= mid.x ? 1u : 0u) | (p.y >= mid.y ? 2u : 0u) | (p.z >= mid.z ? 4u : 0u);
+    }
+    std::vector<std::uint32_t>& held(std::uint32_t node) {
+        if (held_.size() <= node) held_.resize(node + 1);
+        return held_[node];
+    }
+    // Splits `n` while it holds too many; its samples may all fall in one
+    // child, which then splits in turn.
+    void split_while_full(Octree& tree, std::uint32_t n) {
+        if (held(n).size() <= max_samples_ || tree.nodes[n].depth >= kMaxOctreeDepth) return;
+        const OctreeNode parent = tree.nodes[n];
+        const auto first = static_cast<std::uint32_t>(tree.nodes.size());
+        const glm::dvec3 mid = 0.5 * (parent.lo + parent.hi);
+        for (std::uint32_t c = 0; c < 8; ++c) {
+            OctreeNode child;
+            child.lo = {(c & 1) ? mid.x : parent.lo.x, (c & 2) ? mid.y : parent.lo.y, (c & 4) ? mid.z : parent.lo.z};
+            child.hi = {(c & 1) ? parent.hi.x : mid.x, (c & 2) ? parent.hi.y : mid.y, (c & 4) ? parent.hi.z : mid.z};
+            child.depth = static_cast<std::uint8_t>(parent.depth + 1);
+            tree.nodes.push_back(child);
+        }
+        tree.nodes[n].first_child = first;
+        std::vector<std::uint32_t> moving = std::move(held(n));
+        held(n).clear();
+        for (std::uint32_t s : moving) held(first + octant(parent, samples_[s].p)).push_back(s);
+        for (std::uint32_t c = 0; c < 8; ++c) split_while_full(tree, first + c);
+    }
+
     std::span<const OctreeSample> samples_;
     std::size_t max_samples_;
     std::vector<std::vector<std::uint32_t>> held_;
@@ -133,19 +131,35 @@ Octree insert_octree_samples(std::span<const OctreeSample> samples, const glm::d
     return tree;
 }
 
+// Neighbouring leaves share corners, bit for bit (every coordinate is a copy
+// of one split's midpoint), so each distinct point is interpolated once: the
+// corners sorted by position, the distinct ones shared out in chunks over the
+// threads, each chunk's walk starting near its next point.
 void fill_octree_corners(Octree& tree, const CurvilinearSampler& sampler) {
-    // Siblings come together in node order, so each chunk's walk starts near
-    // its next corner; the chunks run in parallel, one hint each.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tree.leaves.size(), 256),
+    struct Corner {
+        glm::dvec3 p;
+        std::uint32_t slot;  // leaf · 8 + corner
+    };
+    std::vector<Corner> corners;
+    corners.reserve(tree.leaves.size() * 8);
+    for (std::uint32_t l = 0; l < tree.leaves.size(); ++l)
+        for (int c = 0; c < 8; ++c) corners.push_back({corner_point(tree.nodes[tree.leaves[l].node], c), l * 8u + c});
+    const auto before = [](const Corner& a, const Corner& b) {
+        return a.p.z != b.p.z ? a.p.z < b.p.z : a.p.y != b.p.y ? a.p.y < b.p.y : a.p.x < b.p.x;
+    };
+    std::sort(corners.begin(), corners.end(), before);
+    std::vector<std::size_t> distinct;  // the first of each run of equal points
+    for (std::size_t i = 0; i < corners.size(); ++i)
+        if (i == 0 || corners[i].p != corners[i - 1].p) distinct.push_back(i);
+    distinct.push_back(corners.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, distinct.size() - 1, 256),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           LocatorHint hint;
-                          for (std::size_t l = range.begin(); l != range.end(); ++l) {
-                              OctreeLeaf& leaf = tree.leaves[l];
-                              const OctreeNode& node = tree.nodes[leaf.node];
-                              for (int c = 0; c < 8; ++c) {
-                                  const auto v = sampler.value(corner_point(node, c), hint);
-                                  leaf.corners[c] = v ? *v : std::numeric_limits<double>::quiet_NaN();
-                              }
+                          for (std::size_t d = range.begin(); d != range.end(); ++d) {
+                              const auto v = sampler.value(corners[distinct[d]].p, hint);
+                              const double value = v ? *v : std::numeric_limits<double>::quiet_NaN();
+                              for (std::size_t i = distinct[d]; i < distinct[d + 1]; ++i)
+                                  tree.leaves[corners[i].slot / 8].corners[corners[i].slot % 8] = value;
                           }
                       });
 }
