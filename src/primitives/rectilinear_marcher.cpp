@@ -494,6 +494,49 @@ void RectilinearMarcher::add_exact(const Ray& ray, const SampledStretch& stretch
     add_part(v, vb, tb - t);
 }
 
+// The value at the stretch's front, joined to the group's last one: a level
+// between them is crossed at the front (as the generic path has it).
+double RectilinearMarcher::joined_front_value(const Ray& ray, const SampledStretch& stretch,
+                                              std::span<const Light> lights, const PreviousSample& previous,
+                                              Accumulator& acc, std::vector<double>* crossings) const {
+    double va = value(index_at(ray, stretch.a));
+    if (previous.valid && std::abs(previous.t - stretch.a) <= stretch.crossing_tolerance &&
+        std::abs(va - previous.value) <= 1e-9 * (std::max(std::abs(va), std::abs(previous.value)) +
+                                                 style_->transfer.value_resolution()))
+        va = previous.value;
+    if (previous.valid)
+        for (const Isosurface& iso : style_->isosurfaces)
+            if (crosses_level(previous.value, va, iso.value)) add_surface(ray, lights, stretch.a, iso, acc, crossings);
+    return va;
+}
+
+// A step cut short at the stretch's front or back: the table's step between
+// the same values, its opacity corrected for the length (exact: at fixed end
+// values the optical depth scales with the length; the colour's weighting
+// along it is the full step's), lit at its middle.
+void RectilinearMarcher::add_cut_step_of(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                                         const RayLighting& light, const PreintegrationTable& table, double ta,
+                                         double v0, double tb, double v1, Accumulator& acc,
+                                         std::vector<double>* crossings) const {
+    if (!(tb > ta)) return;
+    if (!style_->isosurfaces.empty() && crosses_any(v0, v1)) {
+        add_exact(ray, stretch, lights, light, ta, v0, tb, v1, acc, crossings);
+        return;
+    }
+    const PreintegrationTable::Entry e = table.at(static_cast<float>(v0), static_cast<float>(v1));
+    if (!(e.alpha > 0.0f)) return;
+    const float alpha =
+        e.alpha >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (tb - ta) / stretch.dt));
+    glm::vec3 color = glm::vec3(e.r, e.g, e.b) * (alpha / e.alpha);
+    if (light.lit && !gradients_.empty()) {
+        glm::vec3 scale, offset;
+        const glm::vec3 g = index_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb)))));
+        light.factors(gradient_to_world_ * g, scale, offset);
+        color = color * scale + alpha * offset;
+    }
+    acc.add(color, alpha);
+}
+
 std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, const SampledStretch& stretch,
                                                                 std::span<const Light> lights,
                                                                 PreviousSample& previous, Pixel& pixel,
@@ -517,16 +560,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     Accumulator acc(pixel.alpha(), pixel.threshold());
     std::uint64_t interpolated = 0, skipped = 0;
 
-    // The value at the stretch's front, joined to the group's last one: a
-    // level between them is crossed at the front (as the generic path has it).
-    double va = value(index_at(ray, stretch.a));
-    if (previous.valid && std::abs(previous.t - stretch.a) <= stretch.crossing_tolerance &&
-        std::abs(va - previous.value) <= 1e-9 * (std::max(std::abs(va), std::abs(previous.value)) +
-                                                 style_->transfer.value_resolution()))
-        va = previous.value;
-    if (surfaces && previous.valid)
-        for (const Isosurface& iso : style_->isosurfaces)
-            if (crosses_level(previous.value, va, iso.value)) add_surface(ray, lights, stretch.a, iso, acc, crossings);
+    const double va = joined_front_value(ray, stretch, lights, previous, acc, crossings);
     const double vb = value(index_at(ray, stretch.b));
     const auto sample = [&](const Cell& c, int j) {
         ++interpolated;
@@ -535,30 +569,9 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
         return v;
     };
 
-    // A step cut short at the stretch's front or back: the table's step
-    // between the same values, its opacity corrected for the length (exact:
-    // at fixed end values the optical depth scales with the length; the
-    // colour's weighting along it is the full step's), lit at its middle.
     const auto add_cut_step = [&](double ta, double v0, double tb, double v1) {
-        if (!(tb > ta)) return;
-        if (surfaces && crosses_any(v0, v1)) {
-            add_exact(ray, stretch, lights, *light, ta, v0, tb, v1, acc, crossings);
-            return;
-        }
-        const PreintegrationTable::Entry e = table.at(static_cast<float>(v0), static_cast<float>(v1));
-        if (!(e.alpha > 0.0f)) return;
-        const float alpha =
-            e.alpha >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (tb - ta) / stretch.dt));
-        glm::vec3 color = glm::vec3(e.r, e.g, e.b) * (alpha / e.alpha);
-        if (lit) {
-            glm::vec3 scale, offset;
-            const glm::vec3 g = index_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb)))));
-            light->factors(gradient_to_world_ * g, scale, offset);
-            color = color * scale + alpha * offset;
-        }
-        acc.add(color, alpha);
+        add_cut_step_of(ray, stretch, lights, *light, table, ta, v0, tb, v1, acc, crossings);
     };
-
     if (n == 0) {
         add_cut_step(stretch.a, va, stretch.b, vb);
     } else {

@@ -132,6 +132,11 @@ private:
                        std::vector<double>* crossings) const;
     void add_surface(const Ray& ray, std::span<const Light> lights, double t, const Isosurface& iso, Accumulator& acc,
                      std::vector<double>* crossings) const;
+    double joined_front_value(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                              const PreviousSample& previous, Accumulator& acc, std::vector<double>* crossings) const;
+    void add_cut_step_of(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
+                         const RayLighting& light, const PreintegrationTable& table, double ta, double v0, double tb,
+                         double v1, Accumulator& acc, std::vector<double>* crossings) const;
     void add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                    const RayLighting& light, double ta, double va, double tb, double vb, Accumulator& acc,
                    std::vector<double>* crossings) const;
