@@ -163,7 +163,9 @@ TEST(SegmentIntegral, TheThinnestGentlePiecesMatchTheReference) {
                 const double length = 0.999 * depth / -std::log(1.0 - 0.5 * (alpha0 + alpha1));
                 const LinearPiece piece{length, alpha0, alpha1, c0, c1};
                 const SegmentColor got = integrate_piece(piece, 1.0), want = piece_reference(piece, 1.0);
-                EXPECT_NEAR(got.alpha, want.alpha, 1e-12 * want.alpha) << alpha0 << " " << change << " " << depth;
+                // The opacity is the closed form's, which the rule does not touch: equal
+                // to the rounding of the reference's own difference of u ln u − u.
+                EXPECT_NEAR(got.alpha, want.alpha, 1e-12 + 1e-9 * want.alpha) << alpha0 << " " << change << " " << depth;
                 const double allowed =
                     1e-6 * std::max({want.premultiplied.x, want.premultiplied.y, want.premultiplied.z});
                 for (int c = 0; c < 3; ++c)
