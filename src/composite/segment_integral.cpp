@@ -87,8 +87,8 @@ SegmentColor integrate_piece(const LinearPiece& piece, double opacity_unit) {
     if (!(length > 0.0)) return {};
     const double a0 = std::clamp(piece.alpha0, 0.0, 1.0), a1 = std::clamp(piece.alpha1, 0.0, 1.0);
     if (a0 <= 0.0 && a1 <= 0.0) return {};
-    if (a0 >= 1.0 && a1 >= 1.0) return {piece.color0, 1.0};  // opaque from its front
-    const OpticalDepth depth(1.0 - a0, 1.0 - a1, length, opacity_unit);
+    const OpticalDepth depth(std::max(1.0 - a0, kMinUnitTransmittance), std::max(1.0 - a1, kMinUnitTransmittance),
+                             length, opacity_unit);
     const double total = depth(length);
     const double t_end = std::exp(-total);
     SegmentColor out;

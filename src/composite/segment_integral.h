@@ -21,6 +21,15 @@
 
 namespace hexray {
 
+/// What a slab one `opacity_unit` thick of table opacity 1 lets through: the
+/// extinction of opacity 1 is −ln of it per unit, large but finite. With an
+/// infinite one a piece of any length above the top control value was
+/// opaque and one just below it was not, so the rounding of values on a
+/// boundary at the field's maximum speckled the image; with a finite one the
+/// integral is continuous in the values, and 1e-12 is far below what any
+/// image format shows.
+inline constexpr double kMinUnitTransmittance = 1e-12;
+
 /// Premultiplied colour and opacity of a stretch of ray.
 struct SegmentColor {
     glm::dvec3 premultiplied{0.0};

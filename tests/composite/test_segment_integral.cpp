@@ -105,11 +105,34 @@ TEST(SegmentIntegral, AUniformSlabIsTheSameCutIntoAnyPieces) {
     }
 }
 
-TEST(SegmentIntegral, AnOpaquePieceShowsItsFrontColour) {
+TEST(SegmentIntegral, AnOpaquePieceHasTheLargestExtinction) {
+    // Opacity 1 is extinction −ln(kMinUnitTransmittance) per unit, not an
+    // infinite one: a piece one unit thick passes exactly that fraction, and
+    // its colour is the average over its front 1/τ, from the closed form
+    // C = c0 − c1·T + (c1 − c0)(1 − T)/(τL).
+    const double tau = -std::log(kMinUnitTransmittance);
     const SegmentColor s = integrate_piece({1.0, 1.0, 1.0, {0.1, 0.2, 0.3}, {0.9, 0.9, 0.9}}, 1.0);
-    EXPECT_EQ(s.alpha, 1.0);
-    EXPECT_EQ(s.premultiplied, glm::dvec3(0.1, 0.2, 0.3));
+    EXPECT_NEAR(s.alpha, 1.0 - kMinUnitTransmittance, 1e-15);
+    for (int c = 0; c < 3; ++c) {
+        const double c0 = 0.1 * (c + 1), c1 = 0.9;
+        EXPECT_NEAR(s.premultiplied[c], c0 - c1 * kMinUnitTransmittance + (c1 - c0) * (1.0 - kMinUnitTransmittance) / tau,
+                    1e-12);
+    }
     EXPECT_EQ(integrate_piece({0.0, 0.5, 0.5, glm::dvec3(1.0), glm::dvec3(1.0)}, 1.0).alpha, 0.0);
+}
+
+TEST(SegmentIntegral, OpacityOneIsContinuousInTheValue) {
+    // Where the field's largest value carries opacity 1 (α from 0 at lo to 1
+    // at hi, as the default transfer function does), a ray entering a cell
+    // at hi rounded up by one ulp or down by one ulp composites the same.
+    // It did not: a piece wholly above hi, however short, was opaque, one
+    // just below it let light through, and the boundary's rounding speckled
+    // the image (M's spherical shells, whose outer shell is at hi).
+    const TransferFunction tf({{0.0, {0.0, 1.0, 0.0}}, {1.0, {1.0, 0.0, 0.0}}}, {{0.0, 0.0}, {1.0, 1.0}}, 1.0);
+    const SegmentColor above = integrate_segment(tf, std::nextafter(1.0, 2.0), 0.5, 0.05);
+    const SegmentColor below = integrate_segment(tf, std::nextafter(1.0, 0.0), 0.5, 0.05);
+    expect_near(above, below, 1e-9, "one ulp either side of the top control point");
+    EXPECT_LT(above.alpha, 0.9) << "a twentieth of a unit from opacity 1 down is not opaque";
 }
 
 // integrate_piece's formula C = c0 − c1·T(L) + (c1 − c0)·∫T/L with ∫T by
