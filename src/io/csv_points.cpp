@@ -4,11 +4,10 @@
 #include <array>
 #include <cctype>
 #include <charconv>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 #include "io/point_cloud_file.h"
+#include "io/volume/text_header.h"  // read_file_bytes
 
 namespace hexray {
 namespace {
@@ -97,11 +96,9 @@ void parse_row(const std::filesystem::path& path, std::uint32_t line, std::strin
 }  // namespace
 
 SplatPoints read_csv_points(const std::filesystem::path& path, const std::string& field) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(SourceLocation(path), "cannot open the file", "a readable CSV file");
-    std::stringstream whole;
-    whole << in.rdbuf();
-    const std::string text = whole.str();
+    // One read into a buffer of the file's size: a stringstream's doubling
+    // and str()'s copy cost two more passes over a 16 MB cloud, in fresh pages.
+    const std::string text = read_file_bytes(path);
     SplatPoints points;
     std::optional<Columns> columns;
     std::uint32_t line = 0;

@@ -5,11 +5,11 @@
 #include <array>
 #include <bit>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "io/point_cloud_file.h"
+#include "io/volume/text_header.h"  // read_file_bytes
 
 namespace hexray {
 namespace {
@@ -231,11 +231,9 @@ SplatPoints read_ascii_vertices(const std::filesystem::path& path, const std::st
 }  // namespace
 
 SplatPoints read_ply_points(const std::filesystem::path& path, const std::string& field) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(SourceLocation(path), "cannot open the file", "a readable PLY file");
-    std::stringstream whole;
-    whole << in.rdbuf();
-    const std::string bytes = whole.str();
+    // One read into a buffer of the file's size: a stringstream's doubling
+    // and str()'s copy cost two more passes over a 16 MB cloud, in fresh pages.
+    const std::string bytes = read_file_bytes(path);
     const PlyHeader h = parse_header(path, bytes);
     std::size_t offset = h.data_offset, skip_lines = 0;
     for (const PlyElement& e : h.elements) {

@@ -108,29 +108,52 @@ Span z_footprint(const SplatPoints& points, const SplatSettings& s, const Axes& 
     return {*ck, std::min(*ck + 2, axes.z.size())};
 }
 
-// Points filed under each z-plane they touch, in input order: plane k's are
-// members[first[k] .. first[k + 1]).
-struct PlaneMembers {
+// A point as the planes' loops read it. The points are stored in the order
+// of the first plane they touch, so the points of one plane lie together in
+// memory and its loop streams through them; in input order (a random cloud:
+// one cache miss a point) the misses took most of the splat loop's time.
+struct PackedPoint {
+    glm::dvec3 q;
+    double radius = 0.0;
+    float value = 0.0F;
+};
+
+// Plane k's points are packed[members[first[k] .. first[k + 1])], listed in
+// input order (the order of the sums and of the Z-buffer's ties).
+struct FiledPoints {
+    std::vector<PackedPoint> packed;
     std::vector<std::size_t> first;
     std::vector<std::uint32_t> members;
 };
 
-PlaneMembers file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
-    const std::size_t n = points.size();
+FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
+    const std::size_t n = points.size(), nz = axes.z.size();
     std::vector<Span> spans(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
         for (std::size_t p = range.begin(); p < range.end(); ++p) spans[p] = z_footprint(points, s, axes, p);
     });
-    PlaneMembers filed;
-    filed.first.assign(axes.z.size() + 1, 0);
-    for (const Span& span : spans)
+    std::vector<std::size_t> slot(nz + 1, 0);  // where the points whose first plane is k start in packed
+    FiledPoints filed;
+    filed.first.assign(nz + 1, 0);
+    for (const Span& span : spans) {
+        if (span.begin == span.end) continue;
+        ++slot[span.begin + 1];
         for (std::size_t k = span.begin; k < span.end; ++k) ++filed.first[k + 1];
-    for (std::size_t k = 0; k < axes.z.size(); ++k) filed.first[k + 1] += filed.first[k];
+    }
+    for (std::size_t k = 0; k < nz; ++k) {
+        slot[k + 1] += slot[k];
+        filed.first[k + 1] += filed.first[k];
+    }
+    filed.packed.resize(slot.back());
     filed.members.resize(filed.first.back());
     std::vector<std::size_t> next(filed.first.begin(), filed.first.end() - 1);
-    for (std::size_t p = 0; p < n; ++p)
-        for (std::size_t k = spans[p].begin; k < spans[p].end; ++k)
-            filed.members[next[k]++] = static_cast<std::uint32_t>(p);
+    for (std::size_t p = 0; p < n; ++p) {
+        const Span span = spans[p];
+        if (span.begin == span.end) continue;
+        const std::size_t at = slot[span.begin]++;
+        filed.packed[at] = PackedPoint{points.positions[p], point_radius(points, s, p), points.values[p]};
+        for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
+    }
     return filed;
 }
 
@@ -174,21 +197,22 @@ void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     }
 }
 
-void splat_plane_abuffer(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
-                         std::span<const std::uint32_t> members, Accumulator& acc) {
+void splat_plane_abuffer(const std::vector<PackedPoint>& points, const SplatSettings& s, const Axes& axes,
+                         std::size_t k, std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const FilterShape shape{s.filter, point_radius(points, s, p), s.sigmas};
-        const double v = points.values[p];
+        const PackedPoint& point = points[p];
+        const FilterShape shape{s.filter, point.radius, s.sigmas};
+        const double v = point.value;
         if (s.filter == SplatFilter::gaussian) {
             const double sigma = shape.radius / shape.sigmas;
             const double two_sigma2 = 2.0 * sigma * sigma;  // FilterShape::weight's arithmetic, node by node
-            for_nodes_within(axes, k, points.positions[p], shape.radius, [&](std::size_t node, double d2) {
+            for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
                 const double w = std::exp(-d2 / two_sigma2);
                 acc.sum[node] += w * v;
                 acc.weight[node] += w;
             });
         } else {
-            for_nodes_within(axes, k, points.positions[p], shape.radius, [&](std::size_t node, double d2) {
+            for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
                 const double t = (shape.radius - std::sqrt(d2)) / shape.radius;
                 const double w = t * t;
                 acc.sum[node] += w * v;
@@ -198,11 +222,11 @@ void splat_plane_abuffer(const SplatPoints& points, const SplatSettings& s, cons
     }
 }
 
-void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+void splat_plane_zbuffer(const std::vector<PackedPoint>& points, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const glm::dvec3& q = points.positions[p];
-        const double r2 = point_radius(points, s, p) * point_radius(points, s, p);
+        const glm::dvec3& q = points[p].q;
+        const double r2 = points[p].radius * points[p].radius;
         const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
         const double dz = axes.z[k] - q.z;
         for (std::size_t j = cj; j < std::min(cj + 2, axes.y.size()); ++j)
@@ -212,7 +236,7 @@ void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, cons
                 const std::size_t node = i + axes.x.size() * j;
                 if (d2 <= r2 && d2 < acc.weight[node]) {
                     acc.weight[node] = d2;
-                    acc.sum[node] = points.values[p];
+                    acc.sum[node] = points[p].value;
                 }
             }
     }
@@ -248,7 +272,7 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
     std::vector<float> values(nodes, std::numeric_limits<float>::quiet_NaN());
     std::vector<std::uint8_t> valid(nodes, 0);
     std::vector<double> weights(settings.keep_weights ? nodes : 0);
-    const PlaneMembers filed = file_by_plane(points, settings, axes);
+    const FiledPoints filed = file_by_plane(points, settings, axes);
     tbb::enumerable_thread_specific<Accumulator> accumulators;
     std::atomic<std::size_t> planes_done{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
@@ -259,9 +283,9 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                                                                            filed.first[k + 1] - filed.first[k]);
                               acc.reset(plane_nodes, zbuffer);
                               if (zbuffer)
-                                  splat_plane_zbuffer(points, settings, axes, k, members, acc);
+                                  splat_plane_zbuffer(filed.packed, axes, k, members, acc);
                               else
-                                  splat_plane_abuffer(points, settings, axes, k, members, acc);
+                                  splat_plane_abuffer(filed.packed, settings, axes, k, members, acc);
                               finish_plane(acc, settings.filter, k * plane_nodes, values, valid,
                                            settings.keep_weights ? &weights : nullptr);
                               if (progress) progress(++planes_done, axes.z.size());

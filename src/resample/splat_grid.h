@@ -6,7 +6,8 @@
 //
 // Parallel without locks: the output's z-planes are the tasks (oneTBB), and
 // the points are first filed, in input order, under every plane their
-// footprint crosses. A task alone writes its plane's nodes and visits its
+// footprint crosses (and copied, packed, in the order of their first plane,
+// so that a plane's points lie together in memory). A task alone writes its plane's nodes and visits its
 // points in input order, so each node's sum is added up, and each Z-buffer
 // tie decided, in the same order for any number of threads: the output is
 // bit for bit the same. Sums are kept in double, one plane at a time per
