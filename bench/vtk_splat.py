@@ -33,6 +33,16 @@ RMS (and max) over the filled nodes against the truth (fin: none known,
 so none given). Prints one JSON line per (data set, dims, method).
 
     /usr/bin/python3 bench/vtk_splat.py [--rounds 3] [--hexray build/hexray] [--sets fin,cloud,shells]
+
+With --speed it measures issue 14's speed target only: per data set and
+dims, round by round interleaved (hexray gaussian, vtkGaussianSplatter,
+vtkPointInterpolator Gaussian, hexray, ...) so all three see the same
+machine; one JSON line each with the three medians, hexray's ratio to the
+faster VTK (the target: at most 1/3), the splat phase's points per second
+per core and the load average before and after; wall clock and CPU time
+(all threads) each:
+
+    /usr/bin/python3 bench/vtk_splat.py --speed --sets fin,cloud --rounds 3
 """
 
 import argparse
@@ -250,12 +260,51 @@ def bench_set(name, xyz, values, truth, dims, args, tmp):
     return rows
 
 
+def speed_set(name, xyz, values, dims, args, tmp):
+    """Issue 14's speed target, interleaved round by round: hexray gaussian's
+    whole process against the faster VTK Update(), same points, grid, radius."""
+    lo, hi, spacing, r = grid_of(xyz, dims)
+    poly = vtk_points(xyz, values)
+    dims_text = "x".join(str(n) for n in dims)
+    if name == "fin":
+        source = [os.path.join(DATA, "bluntfinxyz.bin"), os.path.join(DATA, "bluntfinq.bin"), "--field", "density"]
+    else:
+        source = [os.path.join(tmp, name + ".ply"), "--field", "v"]
+    load_before = os.getloadavg()[0]
+    ours, splatter, interpolator, stats = [], [], [], []  # (wall ms, CPU ms) per round
+    for _ in range(args.rounds):
+        ms, st = run_hexray(args.hexray, source + ["--filter", "gaussian", "--dims", dims_text],
+                            os.path.join(tmp, "out.vti"))
+        ours.append(ms)
+        stats.append(st)
+        splatter.append(vtk_gaussian_splatter(poly, lo, hi, dims, r)[0])
+        interpolator.append(vtk_point_interpolator(poly, lo, spacing, dims, r, "gaussian")[0])
+    if abs(stats[0]["radius"] - r) > 0.0005 + 1e-12:  # --stats prints 3 decimals
+        raise SystemExit("hexray's radius %r is not VTK's %r: not like for like" % (stats[0]["radius"], r))
+    row = {"set": name, "points": len(values), "dims": dims_text, "radius": r}
+    for what, pick in (("wall", 0), ("cpu", 1)):
+        med = {label: statistics.median(t[pick] for t in times)
+               for label, times in (("hexray", ours), ("splatter", splatter), ("interpolator", interpolator))}
+        fastest = min(med["splatter"], med["interpolator"])
+        row[what] = {"hexray_process_ms": [round(t[pick], 1) for t in ours],
+                     "vtkGaussianSplatter_ms": [round(t[pick], 1) for t in splatter],
+                     "vtkPointInterpolator_gaussian_ms": [round(t[pick], 1) for t in interpolator],
+                     "hexray_median": round(med["hexray"], 1), "vtk_fastest_median": round(fastest, 1),
+                     "ratio": round(med["hexray"] / fastest, 3)}
+    row.update({"target_ratio": round(1 / 3, 3),
+                "hexray_splat_ms_median": round(statistics.median(s["splat_ms"] for s in stats), 1),
+                "points_per_second_per_core": round(statistics.median(s["points_per_second_per_core"] for s in stats)),
+                "threads": stats[0]["threads"], "load_before": load_before, "load_after": os.getloadavg()[0]})
+    print(json.dumps(row), flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--hexray", default=os.path.join(HERE, "..", "build", "hexray"))
     ap.add_argument("--sets", default="fin,cloud,shells")
     ap.add_argument("--dims", default="80x64x64,160x128x128")
+    ap.add_argument("--speed", action="store_true", help="issue 14's speed target only (interleaved rounds)")
     args = ap.parse_args()
     makers = {"fin": fin_points, "cloud": cloud_points, "shells": shells_points}
     with tempfile.TemporaryDirectory() as tmp:
@@ -264,7 +313,11 @@ def main():
             if name != "fin":
                 write_ply(os.path.join(tmp, name + ".ply"), xyz, values)
             for dims in args.dims.split(","):
-                bench_set(name, xyz, values, truth, [int(n) for n in dims.split("x")], args, tmp)
+                grid = [int(n) for n in dims.split("x")]
+                if args.speed:
+                    speed_set(name, xyz, values, grid, args, tmp)
+                else:
+                    bench_set(name, xyz, values, truth, grid, args, tmp)
 
 
 if __name__ == "__main__":

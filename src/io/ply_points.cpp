@@ -189,6 +189,21 @@ SplatPoints read_binary_vertices(const std::filesystem::path& path, const std::s
     SplatPoints points;
     points.positions.resize(vertex.count);
     points.values.resize(vertex.count);
+    // The common cloud (float x, y, z and value, in this machine's order):
+    // straight loads, not binary_value's per-property dispatch.
+    const bool all_native_floats = !swap && std::all_of(wanted.begin(), wanted.end(), [&](std::size_t w) {
+        return vertex.properties[w].is_float && vertex.properties[w].size == 4;
+    });
+    if (all_native_floats) {
+        for (std::size_t v = 0; v < vertex.count; ++v) {
+            const char* at = bytes.data() + offset + v * record;
+            float got[4];
+            for (std::size_t w = 0; w < 4; ++w) std::memcpy(&got[w], at + starts[wanted[w]], 4);
+            points.positions[v] = {got[0], got[1], got[2]};
+            points.values[v] = got[3];
+        }
+        return points;
+    }
     for (std::size_t v = 0; v < vertex.count; ++v) {
         const char* at = bytes.data() + offset + v * record;
         double got[4];

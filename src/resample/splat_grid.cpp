@@ -20,6 +20,11 @@ struct Span {
     std::size_t begin = 0, end = 0;
 };
 
+/// A Span of z-planes kept per input point, in half the memory.
+struct Footprint {
+    std::uint32_t begin = 0, end = 0;
+};
+
 // One axis of the output: which planes lie in [lo, hi]. Evenly spaced axes
 // (the constant spacing) guess by arithmetic and correct the guess against
 // the planes themselves, so the answer is exactly a binary search's.
@@ -114,28 +119,37 @@ Span z_footprint(const SplatPoints& points, const SplatSettings& s, const Axes& 
 // one cache miss a point) the misses took most of the splat loop's time.
 struct PackedPoint {
     glm::dvec3 q;
-    double radius = 0.0;
     float value = 0.0F;
 };
 
 // Plane k's points are packed[members[first[k] .. first[k + 1])], listed in
-// input order (the order of the sums and of the Z-buffer's ties).
+// input order (the order of the sums and of the Z-buffer's ties). With
+// --adaptive-radius each packed point's radius is in radii, in the same
+// order; otherwise every point's is `radius`.
 struct FiledPoints {
     std::vector<PackedPoint> packed;
+    std::vector<double> radii;
+    double radius = 0.0;
     std::vector<std::size_t> first;
     std::vector<std::uint32_t> members;
+
+    double radius_of(std::uint32_t at) const { return radii.empty() ? radius : radii[at]; }
 };
 
 FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
     const std::size_t n = points.size(), nz = axes.z.size();
-    std::vector<Span> spans(n);
+    std::vector<Footprint> spans(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t p = range.begin(); p < range.end(); ++p) spans[p] = z_footprint(points, s, axes, p);
+        for (std::size_t p = range.begin(); p < range.end(); ++p) {
+            const Span span = z_footprint(points, s, axes, p);
+            spans[p] = {static_cast<std::uint32_t>(span.begin), static_cast<std::uint32_t>(span.end)};
+        }
     });
     std::vector<std::size_t> slot(nz + 1, 0);  // where the points whose first plane is k start in packed
     FiledPoints filed;
+    filed.radius = s.radius;
     filed.first.assign(nz + 1, 0);
-    for (const Span& span : spans) {
+    for (const Footprint& span : spans) {
         if (span.begin == span.end) continue;
         ++slot[span.begin + 1];
         for (std::size_t k = span.begin; k < span.end; ++k) ++filed.first[k + 1];
@@ -145,13 +159,15 @@ FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, con
         filed.first[k + 1] += filed.first[k];
     }
     filed.packed.resize(slot.back());
+    if (!points.radii.empty()) filed.radii.resize(slot.back());
     filed.members.resize(filed.first.back());
     std::vector<std::size_t> next(filed.first.begin(), filed.first.end() - 1);
     for (std::size_t p = 0; p < n; ++p) {
-        const Span span = spans[p];
+        const Footprint span = spans[p];
         if (span.begin == span.end) continue;
         const std::size_t at = slot[span.begin]++;
-        filed.packed[at] = PackedPoint{points.positions[p], point_radius(points, s, p), points.values[p]};
+        filed.packed[at] = PackedPoint{points.positions[p], points.values[p]};
+        if (!points.radii.empty()) filed.radii[at] = points.radii[p];
         for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
     }
     return filed;
@@ -197,11 +213,11 @@ void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     }
 }
 
-void splat_plane_abuffer(const std::vector<PackedPoint>& points, const SplatSettings& s, const Axes& axes,
-                         std::size_t k, std::span<const std::uint32_t> members, Accumulator& acc) {
+void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+                         std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const PackedPoint& point = points[p];
-        const FilterShape shape{s.filter, point.radius, s.sigmas};
+        const PackedPoint& point = points.packed[p];
+        const FilterShape shape{s.filter, points.radius_of(p), s.sigmas};
         const double v = point.value;
         if (s.filter == SplatFilter::gaussian) {
             const double sigma = shape.radius / shape.sigmas;
@@ -222,11 +238,11 @@ void splat_plane_abuffer(const std::vector<PackedPoint>& points, const SplatSett
     }
 }
 
-void splat_plane_zbuffer(const std::vector<PackedPoint>& points, const Axes& axes, std::size_t k,
+void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const glm::dvec3& q = points[p].q;
-        const double r2 = points[p].radius * points[p].radius;
+        const glm::dvec3& q = points.packed[p].q;
+        const double r2 = points.radius_of(p) * points.radius_of(p);
         const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
         const double dz = axes.z[k] - q.z;
         for (std::size_t j = cj; j < std::min(cj + 2, axes.y.size()); ++j)
@@ -236,7 +252,7 @@ void splat_plane_zbuffer(const std::vector<PackedPoint>& points, const Axes& axe
                 const std::size_t node = i + axes.x.size() * j;
                 if (d2 <= r2 && d2 < acc.weight[node]) {
                     acc.weight[node] = d2;
-                    acc.sum[node] = points[p].value;
+                    acc.sum[node] = points.packed[p].value;
                 }
             }
     }
@@ -263,8 +279,9 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                          const SplatSettings& settings, const std::string& field_name, const SplatProgress& progress) {
     if (points.values.size() != points.size() || (!points.radii.empty() && points.radii.size() != points.size()))
         throw std::invalid_argument("splat_points: positions, values and radii differ in number");
-    if (points.size() >= std::numeric_limits<std::uint32_t>::max())
-        throw std::invalid_argument("splat_points: more than 2^32 points");
+    if (points.size() >= std::numeric_limits<std::uint32_t>::max() ||
+        planes[2].size() >= std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("splat_points: more than 2^32 points or z-planes");
     const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
     const std::size_t plane_nodes = planes[0].size() * planes[1].size();
     const std::size_t nodes = plane_nodes * planes[2].size();
@@ -283,9 +300,9 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                                                                            filed.first[k + 1] - filed.first[k]);
                               acc.reset(plane_nodes, zbuffer);
                               if (zbuffer)
-                                  splat_plane_zbuffer(filed.packed, axes, k, members, acc);
+                                  splat_plane_zbuffer(filed, axes, k, members, acc);
                               else
-                                  splat_plane_abuffer(filed.packed, settings, axes, k, members, acc);
+                                  splat_plane_abuffer(filed, settings, axes, k, members, acc);
                               finish_plane(acc, settings.filter, k * plane_nodes, values, valid,
                                            settings.keep_weights ? &weights : nullptr);
                               if (progress) progress(++planes_done, axes.z.size());
