@@ -197,13 +197,15 @@ void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     if (dz2 > r2) return;
     const double ry = std::sqrt(r2 - dz2) * kWiden;
     const Span js = axes.y.within(q.y - ry, q.y + ry);
+    // One x-range for every row, the whole radius's: a footprint is a few
+    // nodes wide, so testing d² at each costs less than a square root and a
+    // search per row. The nodes visited, and their order, are the same.
+    const Span is = axes.x.within(q.x - r * kWiden, q.x + r * kWiden);
     const std::size_t nx = axes.x.size();
     for (std::size_t j = js.begin; j < js.end; ++j) {
         const double dy = axes.y[j] - q.y;
         const double dyz2 = dy * dy + dz2;
         if (dyz2 > r2) continue;
-        const double rx = std::sqrt(r2 - dyz2) * kWiden;
-        const Span is = axes.x.within(q.x - rx, q.x + rx);
         const std::size_t row = j * nx;
         for (std::size_t i = is.begin; i < is.end; ++i) {
             const double dx = axes.x[i] - q.x;
