@@ -176,25 +176,35 @@ FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, con
 // Per node of one output plane (x fastest): the A-buffer's Σ w·v and Σ w,
 // or the Z-buffer's value and distance² of the point that assigned it. One
 // plane's worth per thread, reused from plane to plane, so the sums never
-// take a whole grid of doubles.
+// take a whole grid of doubles. Between planes every node holds its empty
+// value; a plane's points touch only rows [rows.begin, rows.end), and only
+// those are read and emptied again (a sparse splat: a few rows of a plane).
 struct Accumulator {
     std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
     std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+    Span rows{std::numeric_limits<std::size_t>::max(), 0};
 
-    void reset(std::size_t nodes, bool zbuffer) {
+    static double empty_weight(bool zbuffer) { return zbuffer ? std::numeric_limits<double>::infinity() : 0.0; }
+    void prepare(std::size_t nodes, bool zbuffer) {
+        if (sum.size() == nodes) return;
         sum.assign(nodes, 0.0);
-        weight.assign(nodes, zbuffer ? std::numeric_limits<double>::infinity() : 0.0);
+        weight.assign(nodes, empty_weight(zbuffer));
+    }
+    void touch(Span r) {
+        if (r.begin >= r.end) return;
+        rows.begin = std::min(rows.begin, r.begin);
+        rows.end = std::max(rows.end, r.end);
     }
 };
 
 // Calls visit(node, d2) for every node of plane k within r of point p
-// (`node` counted within the plane).
+// (`node` counted within the plane); returns the rows it looked at.
 template <class Visit>
-void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, double r, Visit&& visit) {
+Span for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, double r, Visit&& visit) {
     const double r2 = r * r;
     const double dz = axes.z[k] - q.z;
     const double dz2 = dz * dz;
-    if (dz2 > r2) return;
+    if (dz2 > r2) return {};
     const double ry = std::sqrt(r2 - dz2) * kWiden;
     const Span js = axes.y.within(q.y - ry, q.y + ry);
     // One x-range for every row, the whole radius's: a footprint is a few
@@ -213,6 +223,7 @@ void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
             if (d2 <= r2) visit(row + i, d2);
         }
     }
+    return js;
 }
 
 void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
@@ -224,18 +235,18 @@ void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, cons
         if (s.filter == SplatFilter::gaussian) {
             const double sigma = shape.radius / shape.sigmas;
             const double two_sigma2 = 2.0 * sigma * sigma;  // FilterShape::weight's arithmetic, node by node
-            for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
+            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
                 const double w = std::exp(-d2 / two_sigma2);
                 acc.sum[node] += w * v;
                 acc.weight[node] += w;
-            });
+            }));
         } else {
-            for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
+            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
                 const double t = (shape.radius - std::sqrt(d2)) / shape.radius;
                 const double w = t * t;
                 acc.sum[node] += w * v;
                 acc.weight[node] += w;
-            });
+            }));
         }
     }
 }
@@ -247,6 +258,7 @@ void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_
         const double r2 = points.radius_of(p) * points.radius_of(p);
         const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
         const double dz = axes.z[k] - q.z;
+        acc.touch({cj, std::min(cj + 2, axes.y.size())});
         for (std::size_t j = cj; j < std::min(cj + 2, axes.y.size()); ++j)
             for (std::size_t i = ci; i < std::min(ci + 2, axes.x.size()); ++i) {
                 const double dx = axes.x[i] - q.x, dy = axes.y[j] - q.y;
@@ -261,18 +273,25 @@ void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_
 }
 
 // The plane's nodes from its sums: Σ w·v / Σ w rounded to float once, the
-// Z-buffer's value, or NaN and validity 0 where nothing reached the node.
-void finish_plane(const Accumulator& acc, SplatFilter filter, std::size_t first, std::vector<float>& values,
+// Z-buffer's value, or (as `values` and `valid` start) NaN and validity 0
+// where nothing reached the node; the touched rows emptied for the next
+// plane. With `weights`, every node's weight is written.
+void finish_plane(Accumulator& acc, SplatFilter filter, std::size_t first, std::size_t nx, std::vector<float>& values,
                   std::vector<std::uint8_t>& valid, std::vector<double>* weights) {
     const bool zbuffer = filter == SplatFilter::zbuffer;
-    for (std::size_t n = 0; n < acc.sum.size(); ++n) {
-        const double w = acc.weight[n];
+    const double empty = Accumulator::empty_weight(zbuffer);
+    if (weights) acc.touch({0, acc.sum.size() / nx});
+    for (std::size_t n = acc.rows.begin * nx; n < acc.rows.end * nx; ++n) {
+        const double w = acc.weight[n], sum = acc.sum[n];
+        acc.sum[n] = 0.0;
+        acc.weight[n] = empty;
         if (weights) (*weights)[first + n] = zbuffer ? std::sqrt(w) : w;
         const bool reached = zbuffer ? w != std::numeric_limits<double>::infinity() : w > 0.0;
         if (!reached) continue;
-        values[first + n] = static_cast<float>(zbuffer ? acc.sum[n] : acc.sum[n] / w);
+        values[first + n] = static_cast<float>(zbuffer ? sum : sum / w);
         valid[first + n] = 1;
     }
+    acc.rows = Span{std::numeric_limits<std::size_t>::max(), 0};
 }
 
 }  // namespace
@@ -300,12 +319,12 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                           for (std::size_t k = range.begin(); k < range.end(); ++k) {
                               const std::span<const std::uint32_t> members(filed.members.data() + filed.first[k],
                                                                            filed.first[k + 1] - filed.first[k]);
-                              acc.reset(plane_nodes, zbuffer);
+                              acc.prepare(plane_nodes, zbuffer);
                               if (zbuffer)
                                   splat_plane_zbuffer(filed, axes, k, members, acc);
                               else
                                   splat_plane_abuffer(filed, settings, axes, k, members, acc);
-                              finish_plane(acc, settings.filter, k * plane_nodes, values, valid,
+                              finish_plane(acc, settings.filter, k * plane_nodes, planes[0].size(), values, valid,
                                            settings.keep_weights ? &weights : nullptr);
                               if (progress) progress(++planes_done, axes.z.size());
                           }
