@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hexray {
 namespace {
@@ -58,10 +59,18 @@ CellBins::CellBins(const BlockCells& cells) {
     lo_ = cells.bounds_min() - margin;
     hi_ = cells.bounds_max() + margin;
     const auto cell_count = static_cast<std::uint32_t>(cells.cell_count());
-    const auto bin_range = [&](std::uint32_t cell) {
-        const Box box = widened_box(cells, cell);
-        return std::array{bin_of(box.lo), bin_of(box.hi)};
-    };
+    // Each usable cell's widened box once (eight corners and a size each),
+    // and its bin range once per choice of bins: the passes below reuse them.
+    std::vector<std::uint32_t> usable;
+    std::vector<Box> boxes;
+    usable.reserve(cells.usable_cell_count());
+    boxes.reserve(cells.usable_cell_count());
+    for (std::uint32_t c = 0; c < cell_count; ++c)
+        if (cells.usable(c)) {
+            usable.push_back(c);
+            boxes.push_back(widened_box(cells, c));
+        }
+    std::vector<std::array<std::array<std::size_t, 3>, 2>> ranges(usable.size());
     // Cells as large as the block (a tangled grid, a hostile file) would be
     // filed in every bin: fewer, larger bins keep the entries linear in the
     // cells.
@@ -69,30 +78,28 @@ CellBins::CellBins(const BlockCells& cells) {
     for (std::size_t target = cells.usable_cell_count();; target = std::max<std::size_t>(1, target / 8)) {
         choose_bins(target);
         std::size_t entries = 0;
-        for (std::uint32_t c = 0; c < cell_count; ++c)
-            if (cells.usable(c)) {
-                const auto [lo, hi] = bin_range(c);
-                entries += (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
-            }
+        for (std::size_t u = 0; u < usable.size(); ++u) {
+            ranges[u] = {bin_of(boxes[u].lo), bin_of(boxes[u].hi)};
+            const auto& [lo, hi] = ranges[u];
+            entries += (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+        }
         if (entries <= most_entries || target == 1) break;
     }
     const std::size_t bins = n_[0] * n_[1] * n_[2];
     // Two passes over the cells: count each bin's cells, then file them, in
     // ascending cell order within every bin.
     std::vector<std::size_t> count(bins + 1, 0);
-    const auto for_each_bin = [&](std::uint32_t cell, auto&& visit) {
-        const auto [lo, hi] = bin_range(cell);
+    const auto for_each_bin = [&](std::size_t u, auto&& visit) {
+        const auto& [lo, hi] = ranges[u];
         for (std::size_t k = lo[2]; k <= hi[2]; ++k)
             for (std::size_t j = lo[1]; j <= hi[1]; ++j)
                 for (std::size_t i = lo[0]; i <= hi[0]; ++i) visit(i + n_[0] * (j + n_[1] * k));
     };
-    for (std::uint32_t c = 0; c < cell_count; ++c)
-        if (cells.usable(c)) for_each_bin(c, [&](std::size_t b) { ++count[b + 1]; });
+    for (std::size_t u = 0; u < usable.size(); ++u) for_each_bin(u, [&](std::size_t b) { ++count[b + 1]; });
     for (std::size_t b = 0; b < bins; ++b) count[b + 1] += count[b];
     start_ = count;
     cells_.resize(start_.back());
-    for (std::uint32_t c = 0; c < cell_count; ++c)
-        if (cells.usable(c)) for_each_bin(c, [&](std::size_t b) { cells_[count[b]++] = c; });
+    for (std::size_t u = 0; u < usable.size(); ++u) for_each_bin(u, [&](std::size_t b) { cells_[count[b]++] = usable[u]; });
 }
 
 std::span<const std::uint32_t> CellBins::candidates(const glm::dvec3& p) const {
