@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <fstream>
 
 #include "core/error.h"
 #include "io/point_cloud_file.h"
@@ -96,6 +97,8 @@ void parse_row(const std::filesystem::path& path, std::uint32_t line, std::strin
 }  // namespace
 
 SplatPoints read_csv_points(const std::filesystem::path& path, const std::string& field) {
+    if (!std::ifstream(path, std::ios::binary))
+        throw InputError(SourceLocation(path), "cannot open the file", "a readable CSV file");
     // One read into a buffer of the file's size: a stringstream's doubling
     // and str()'s copy cost two more passes over a 16 MB cloud, in fresh pages.
     const std::string text = read_file_bytes(path);

@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
@@ -246,6 +247,8 @@ SplatPoints read_ascii_vertices(const std::filesystem::path& path, const std::st
 }  // namespace
 
 SplatPoints read_ply_points(const std::filesystem::path& path, const std::string& field) {
+    if (!std::ifstream(path, std::ios::binary))
+        throw InputError(SourceLocation(path), "cannot open the file", "a readable PLY file");
     // One read into a buffer of the file's size: a stringstream's doubling
     // and str()'s copy cost two more passes over a 16 MB cloud, in fresh pages.
     const std::string bytes = read_file_bytes(path);

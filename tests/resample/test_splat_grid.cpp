@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -228,6 +229,45 @@ TEST(SplatGrid, PointsWithoutAFiniteValueOrPositionAreLeftOut) {
         s.filter = f;
         const SplatResult r = splat_points(p, cube_planes(2), s, "v");
         for (std::size_t n = 0; n < 8; ++n) EXPECT_EQ(r.grid.field("v").values[n], 1.0f);
+    }
+}
+
+// Without keep_weights a plane's sums are read, and emptied for the next
+// plane, only on the rows its points touched; with it, on every row. One
+// thread reuses one plane of sums for every plane, so a row left unemptied
+// (or a touched row missed) shows as a node that differs. The points lie in
+// two thin slabs in y and a few z-bands, so most rows of most planes are
+// untouched, and neighbouring planes touch different rows.
+TEST(SplatGrid, TouchedRowsAloneGiveWhatEveryRowGives) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    SplatPoints points;
+    for (std::size_t n = 0; n < 4000; ++n) {
+        const double y = n % 2 == 0 ? 0.1 + 0.05 * u(rng) : 0.7 + 0.05 * u(rng);
+        const double z = std::floor(6.0 * u(rng)) / 6.0 + 0.04 * u(rng);
+        points.positions.emplace_back(u(rng), y + 0.2 * z, z);
+        points.values.push_back(static_cast<float>(n % 7) - 2.5f);
+    }
+    for (SplatFilter f : kFilters) {
+        SCOPED_TRACE(std::string(splat_filter_name(f)));
+        SplatSettings s;
+        s.filter = f;
+        s.radius = 0.07;
+        std::optional<SplatResult> rows, whole;
+        tbb::task_arena(1).execute([&] {
+            rows = splat_points(points, cube_planes(41), s, "v");
+            s.keep_weights = true;
+            whole = splat_points(points, cube_planes(41), s, "v");
+        });
+        const auto& a = rows->grid.field("v").values;
+        const auto& b = whole->grid.field("v").values;
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+        EXPECT_EQ(rows->grid.validity(), whole->grid.validity());
+        std::size_t filled = 0;
+        for (std::uint8_t v : rows->grid.validity()) filled += v;
+        EXPECT_GT(filled, 1000u);
+        EXPECT_LT(filled, a.size() / 2);  // sparse: most rows untouched
     }
 }
 
