@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/bench_command.h"
 #include "app/generate_command.h"
 #include "app/info_command.h"
 #include "app/render_command.h"
@@ -91,6 +92,8 @@ int main(int argc, char** argv) {
     hexray::add_resample_command(app, resample_options);
     hexray::SplatOptions splat_options;
     hexray::add_splat_command(app, splat_options);
+    hexray::BenchOptions bench_options;
+    hexray::add_bench_command(app, bench_options);
 
     try {
         app.parse(argc, argv);
@@ -111,6 +114,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("info")) return hexray::run_info(info_options);
         if (app.got_subcommand("resample")) return hexray::run_resample(resample_options);
         if (app.got_subcommand("splat")) return hexray::run_splat(splat_options);
+        if (app.got_subcommand("bench")) return hexray::run_bench(bench_options);
     } catch (const hexray::InputError& e) {
         std::fprintf(stderr, "hexray: %s\n", e.what());
         return kExitInputError;
