@@ -136,7 +136,7 @@ void measure_dataset(const BenchOptions& o, const BenchDataset& d, BenchReport& 
     BenchDatasetInfo info{d.name, d.description, reference.frame_ms, "frames/" + d.name + "-reference.png"};
     frames.files.emplace_back(info.reference_frame, reference.frame);
     report.datasets.push_back(info);
-    const std::vector<BenchRow> rows = bench_rows_for(d.name, bench_has_octree());
+    const std::vector<BenchRow> rows = bench_rows_for(d.name);
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const BenchMeasurement m = measure_row(d, rows[i], settings, probes, reference.frame);
         BenchResult r = result_of(rows[i], m);
@@ -223,7 +223,6 @@ int run_bench(const BenchOptions& o) {
     if (o.peer && !vtk_peer_available(report.notes)) progress(o, "bench: %s%s\n", report.notes.back());
     const std::vector<BenchDataset> datasets =
         load_bench_datasets({o.data.value_or(default_bench_data()), o.quick}, report.notes);
-    if (!bench_has_octree()) report.notes.push_back("octree: this build has no OctreeVolume; its rows are left out");
     Frames frames;
     for (const BenchDataset& d : datasets) measure_dataset(o, d, report, frames);
     write_outputs(o, report, frames);

@@ -11,9 +11,12 @@
 #include "grid/curvilinear_generators.h"
 #include "grid/curvilinear_sampler.h"
 #include "grid/rectilinear_sampler.h"
+#include "grid/octree.h"
 #include "primitives/curvilinear_volume.h"
+#include "primitives/octree_volume.h"
 #include "primitives/rectilinear_volume.h"
 #include "resample/block_choice.h"
+#include "resample/octree_build.h"
 #include "resample/output_box.h"
 #include "resample/resample_grid.h"
 #include "resample/splat_grid.h"
@@ -86,6 +89,8 @@ struct Prepared {
     std::shared_ptr<const RectilinearGrid> rectilinear;  // resampled and splatted rows
     std::unique_ptr<RectilinearSampler> rectilinear_sampler;
     std::unique_ptr<CurvilinearSampler> curvilinear_sampler;
+    std::shared_ptr<const Octree> octree;  // octree rows
+    std::shared_ptr<const CurvilinearSampler> octree_sampler;
     double value_min = 0.0, value_max = 0.0;
     std::string dims;
     std::uint64_t nodes = 0;
@@ -122,22 +127,27 @@ RectilinearGrid resampled(const BenchDataset& d, const BenchRow& row) {
 }
 
 // M's Gaussian A-buffer (σ = r/2, r the mean of the smallest and largest
-// output cell: M §4.5's multiplier 1) onto Interpolate-2's planes.
-RectilinearGrid splatted(const BenchDataset& d) {
+// output cell: M §4.5's multiplier 1) onto Interpolate-2's planes; with
+// `adaptive_radius` each point's r is its own grid spacing (M §6, `hexray
+// splat --adaptive-radius`).
+RectilinearGrid splatted(const BenchDataset& d, bool adaptive_radius) {
     SplatPoints points;
-    for (const auto& g : d.blocks) append_structured_points(*g, d.field, all_cells(g->dims()), points, nullptr);
+    std::vector<double> spacing;
+    for (const auto& g : d.blocks)
+        append_structured_points(*g, d.field, all_cells(g->dims()), points, adaptive_radius ? &spacing : nullptr);
     const CurvilinearSampler bounds(all_blocks(d), d.field, Interpolation::nearest);
     const OutputBox box = interpolate_box(d, bounds, 2.0);
     std::array<std::vector<double>, 3> planes{box.planes(0), box.planes(1), box.planes(2)};
     SplatSettings settings;
     settings.filter = SplatFilter::gaussian;
     settings.radius = grid_filter_radius(planes, 1.0, d.name);
+    if (adaptive_radius) points.radii = adaptive_radii(spacing, 1.0, settings.radius);
     return splat_points(points, std::move(planes), settings, d.field).grid;
 }
 
 void prepare_rectilinear(const BenchDataset& d, const BenchRow& row, Prepared& p) {
     p.rectilinear = std::make_shared<const RectilinearGrid>(
-        row.representation == BenchRepresentation::splatted ? splatted(d) : resampled(d, row));
+        row.representation == BenchRepresentation::splatted ? splatted(d, row.adaptive_radius) : resampled(d, row));
     RectilinearVolumeSettings settings;
     settings.field = d.field;
     settings.interpolation = row.method;
@@ -154,6 +164,44 @@ void prepare_rectilinear(const BenchDataset& d, const BenchRow& row, Prepared& p
     p.nodes = g.node_count();
 }
 
+// R §6: the grid's nodes inserted one by one, a node split past
+// kBenchOctreeMaxSamples (scenes/octree.toml's 8), each leaf's corners from
+// the isoparametric sampler. Its isoparametric row is `sampling =
+// "original"`: the tree only finds the cell, the grid gives the value.
+constexpr std::size_t kBenchOctreeMaxSamples = 8;
+
+void prepare_octree(const BenchDataset& d, const BenchRow& row, Prepared& p) {
+    p.octree_sampler = std::make_shared<const CurvilinearSampler>(all_blocks(d), d.field, Interpolation::isoparametric);
+    std::vector<const CurvilinearGrid*> grids;
+    for (const auto& g : d.blocks) grids.push_back(g.get());
+    p.octree = std::make_shared<const Octree>(build_octree(grids, *p.octree_sampler, kBenchOctreeMaxSamples));
+    OctreeVolumeSettings settings;
+    settings.sampling = row.method == Interpolation::isoparametric ? OctreeSampling::original : OctreeSampling::leaf;
+    p.objects.push_back(std::make_unique<OctreeVolume>(p.octree, p.octree_sampler, settings, bench_style(d)));
+    p.value_min = std::numeric_limits<double>::infinity(), p.value_max = -p.value_min;
+    for (const OctreeLeaf& leaf : p.octree->leaves)
+        for (double v : leaf.corners)
+            if (std::isfinite(v)) p.value_min = std::min(p.value_min, v), p.value_max = std::max(p.value_max, v);
+    p.dims = std::to_string(p.octree->leaves.size()) + " leaves, depth " + std::to_string(p.octree->depth);
+    p.nodes = p.octree->nodes.size();
+}
+
+// The leaf holding p (the upper child on a splitting plane, as the build
+// files samples), trilinear in its corners; none outside the root or in a
+// leaf with a corner outside the grid.
+std::optional<double> octree_leaf_value(const Octree& tree, const glm::dvec3& q) {
+    const OctreeNode* node = &tree.root();
+    if (glm::any(glm::lessThan(q, node->lo)) || glm::any(glm::greaterThan(q, node->hi))) return std::nullopt;
+    while (!node->is_leaf()) {
+        const glm::dvec3 mid = 0.5 * (node->lo + node->hi);
+        const std::uint32_t octant = (q.x >= mid.x ? 1u : 0u) | (q.y >= mid.y ? 2u : 0u) | (q.z >= mid.z ? 4u : 0u);
+        node = &tree.nodes[node->first_child + octant];
+    }
+    const OctreeLeaf& leaf = tree.leaves[node->leaf];
+    if (!leaf.is_complete()) return std::nullopt;
+    return octree_trilinear(leaf.corners, (q - node->lo) / (node->hi - node->lo));
+}
+
 Prepared prepare(const BenchDataset& d, const BenchRow& row) {
     Prepared p;
     switch (row.representation) {
@@ -161,7 +209,7 @@ Prepared prepare(const BenchDataset& d, const BenchRow& row) {
         case BenchRepresentation::interpolate1:
         case BenchRepresentation::interpolate2:
         case BenchRepresentation::splatted: prepare_rectilinear(d, row, p); break;
-        case BenchRepresentation::octree: throw std::invalid_argument("bench: this build has no octree volume");
+        case BenchRepresentation::octree: prepare_octree(d, row, p); break;
     }
     return p;
 }
@@ -174,6 +222,11 @@ void attach_value_query(const BenchDataset& d, const BenchRow& row, Prepared& p)
         const RectilinearSampler* s = p.rectilinear_sampler.get();
         const Interpolation method = row.method;
         p.value = [s, field, method](const glm::dvec3& q, LocatorHint&) { return s->value(*field, q, method); };
+        return;
+    }
+    if (p.octree && row.method != Interpolation::isoparametric) {
+        const Octree* tree = p.octree.get();
+        p.value = [tree](const glm::dvec3& q, LocatorHint&) { return octree_leaf_value(*tree, q); };
         return;
     }
     p.curvilinear_sampler = std::make_unique<CurvilinearSampler>(all_blocks(d), d.field, row.method);
@@ -216,8 +269,6 @@ Image timed_frames(Scene& scene, int frames, double& median_ms) {
 }
 
 }  // namespace
-
-bool bench_has_octree() { return false; }
 
 ImageError image_error(const Image& a, const Image& b) {
     if (a.width() != b.width() || a.height() != b.height())

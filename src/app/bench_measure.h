@@ -62,11 +62,7 @@ struct BenchMeasurement {
     Image frame;  // with a black background, as written
 };
 
-/// Whether this build renders octree rows (R §6's OctreeVolume).
-bool bench_has_octree();
-
-/// Prepares, renders and measures `row` on `dataset`. Throws
-/// std::invalid_argument for an octree row (rendered by bench_octree where built).
+/// Prepares, renders and measures `row` on `dataset`.
 BenchMeasurement measure_row(const BenchDataset& dataset, const BenchRow& row, const BenchFrameSettings& settings,
                              const ValueProbes& probes, const Image& reference);
 

@@ -16,6 +16,7 @@ std::string_view representation_name(BenchRepresentation representation) {
 std::string BenchRow::representation_name() const {
     std::string name(hexray::representation_name(representation));
     if (representation == BenchRepresentation::direct) name += strategy == CellStrategy::walk ? "-walk" : "-scanline";
+    if (representation == BenchRepresentation::splatted && adaptive_radius) name += "-adaptive-radius";
     return name;
 }
 
@@ -45,7 +46,7 @@ BenchRow row(const std::string& dataset, BenchRepresentation representation, Int
 
 }  // namespace
 
-std::vector<BenchRow> bench_rows_for(const std::string& dataset, bool octree) {
+std::vector<BenchRow> bench_rows_for(const std::string& dataset) {
     using R = BenchRepresentation;
     using I = Interpolation;
     std::vector<BenchRow> rows;
@@ -70,11 +71,11 @@ std::vector<BenchRow> bench_rows_for(const std::string& dataset, bool octree) {
     fast.adaptive = true;
     rows.push_back(fast);
     rows.push_back(row(dataset, R::splatted, I::trilinear));
-    if (octree) {
-        rows.push_back(row(dataset, R::octree, I::trilinear));
-        BenchRow original = row(dataset, R::octree, I::isoparametric);  // sampling = "original"
-        rows.push_back(original);
-    }
+    BenchRow adaptive_radius = row(dataset, R::splatted, I::trilinear);
+    adaptive_radius.adaptive_radius = true;
+    rows.push_back(adaptive_radius);
+    rows.push_back(row(dataset, R::octree, I::trilinear));      // leaf sampling
+    rows.push_back(row(dataset, R::octree, I::isoparametric));  // sampling = "original"
     return rows;
 }
 

@@ -20,7 +20,8 @@ enum class BenchRepresentation {
     interpolate1,  // resampled to R's Interpolate-1 (its own node counts), rendered rectilinear (R §4)
     interpolate2,  // Interpolate-2: twice the node counts a side, 8× the nodes
     splatted,      // M's Gaussian A-buffer onto Interpolate-2's planes, rendered rectilinear
-    octree,        // R §6's octree (OctreeVolume)
+    octree,        // R §6's octree (OctreeVolume): trilinear in its leaves; "isoparametric" is its
+                   // sampling = "original" (the tree finds the cell, the grid gives the value)
 };
 
 struct BenchRow {
@@ -30,6 +31,7 @@ struct BenchRow {
     Interpolation method = Interpolation::isoparametric;
     Integration integration = kDefaultIntegration;
     bool adaptive = false;  // image-space adaptive refinement at [render]'s default tolerance
+    bool adaptive_radius = false;  // splatted only: each point's radius from its own spacing (M §6)
 
     /// "direct-walk", "interpolate-1", ...
     std::string representation_name() const;
@@ -41,8 +43,7 @@ struct BenchRow {
 
 std::string_view representation_name(BenchRepresentation representation);
 
-/// The rows for one dataset, in report order. `octree`: whether the build
-/// has an OctreeVolume to add its rows.
-std::vector<BenchRow> bench_rows_for(const std::string& dataset, bool octree);
+/// The rows for one dataset, in report order.
+std::vector<BenchRow> bench_rows_for(const std::string& dataset);
 
 }  // namespace hexray

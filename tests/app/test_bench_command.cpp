@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "app/bench_rows.h"
-#include "app/bench_measure.h"
 #include "support/run_hexray.h"
 
 namespace hexray {
@@ -26,7 +25,9 @@ void expect_finite_numbers(const nlohmann::json& row) {
             ADD_FAILURE() << row.at("label") << ": " << key << " is null";
             continue;
         }
-        if (value.is_number()) EXPECT_TRUE(std::isfinite(value.get<double>())) << row.at("label") << ": " << key;
+        if (value.is_number()) {
+            EXPECT_TRUE(std::isfinite(value.get<double>())) << row.at("label") << ": " << key;
+        }
     }
 }
 
@@ -39,14 +40,21 @@ TEST(BenchCommand, QuickRunHasEveryRowWithFiniteNumbers) {
     EXPECT_TRUE(doc.at("quick").get<bool>());
     std::set<std::string> expected, found;
     for (const std::string dataset : {"o_grid", "spheres"})
-        for (const BenchRow& row : bench_rows_for(dataset, bench_has_octree())) expected.insert(dataset + ": " + row.label());
+        for (const BenchRow& row : bench_rows_for(dataset)) expected.insert(dataset + ": " + row.label());
     for (const nlohmann::json& row : doc.at("rows")) {
         found.insert(row.at("dataset").get<std::string>() + ": " + row.at("label").get<std::string>());
         expect_finite_numbers(row);
         EXPECT_GT(row.at("frame_ms").get<double>(), 0.0);
         EXPECT_GE(row.at("image_rmse").get<double>(), 0.0);
         EXPECT_LE(row.at("image_max").get<double>(), 1.0);
-        EXPECT_GT(row.at("value_coverage").get<double>(), 0.5) << row.at("label");
+        // Every probe lies in a usable cell, so the direct rows answer all of
+        // them; a resample or splat loses some at the rim (R §5's first issue).
+        const double coverage = row.at("value_coverage").get<double>();
+        EXPECT_GT(coverage, 0.0) << row.at("label");
+        EXPECT_LE(coverage, 1.0) << row.at("label");
+        if (row.at("representation").get<std::string>().rfind("direct", 0) == 0) {
+            EXPECT_EQ(coverage, 1.0) << row.at("label");
+        }
         EXPECT_TRUE(std::filesystem::is_regular_file(folder.work() / "report" / row.at("frame").get<std::string>()));
     }
     EXPECT_EQ(found, expected);

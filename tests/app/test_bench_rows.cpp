@@ -13,7 +13,7 @@ namespace hexray {
 namespace {
 
 TEST(BenchRows, EveryRepresentationWithItsMethods) {
-    const std::vector<BenchRow> rows = bench_rows_for("o_grid", false);
+    const std::vector<BenchRow> rows = bench_rows_for("o_grid");
     std::map<std::string, std::set<std::string>> methods;
     for (const BenchRow& r : rows) methods[r.representation_name()].insert(std::string(to_string(r.method)));
     const std::set<std::string> all{"nearest", "inverse_distance", "trilinear", "isoparametric"};
@@ -22,16 +22,15 @@ TEST(BenchRows, EveryRepresentationWithItsMethods) {
     EXPECT_EQ(methods["interpolate-2"], all);
     EXPECT_EQ(methods["direct-scanline"], std::set<std::string>{"isoparametric"});
     EXPECT_EQ(methods["splatted"], std::set<std::string>{"trilinear"});
-    EXPECT_EQ(methods.count("octree"), 0u);
-    EXPECT_EQ(rows.size(), 17u);
-    const std::vector<BenchRow> with_octree = bench_rows_for("o_grid", true);
-    EXPECT_EQ(with_octree.size(), 19u);
-    EXPECT_EQ(with_octree.back().representation, BenchRepresentation::octree);
+    EXPECT_EQ(methods["splatted-adaptive-radius"], std::set<std::string>{"trilinear"});
+    EXPECT_EQ(methods["octree"], (std::set<std::string>{"trilinear", "isoparametric"}));
+    EXPECT_EQ(rows.size(), 20u);
+    EXPECT_EQ(rows.back().representation, BenchRepresentation::octree);
 }
 
 TEST(BenchRows, SampledAndAdaptiveRowsExist) {
     int sampled = 0, adaptive = 0;
-    for (const BenchRow& r : bench_rows_for("x", false)) {
+    for (const BenchRow& r : bench_rows_for("x")) {
         sampled += r.integration == Integration::sampled;
         adaptive += r.adaptive;
     }
@@ -41,7 +40,7 @@ TEST(BenchRows, SampledAndAdaptiveRowsExist) {
 
 TEST(BenchRows, LabelsAndFileStemsAreUnique) {
     std::set<std::string> labels, stems;
-    const std::vector<BenchRow> rows = bench_rows_for("spheres", true);
+    const std::vector<BenchRow> rows = bench_rows_for("spheres");
     for (const BenchRow& r : rows) {
         labels.insert(r.label());
         stems.insert(r.file_stem());
