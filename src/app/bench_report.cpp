@@ -43,8 +43,9 @@ nlohmann::ordered_json optional_json(const std::optional<double>& v) {
 const BenchResult* find_row(const BenchReport& r, const std::string& dataset, const std::string& representation,
                             const std::string& method) {
     for (const BenchResult& row : r.rows)
+        // The first such row: each representation's own integration (bench_rows.h).
         if (row.dataset == dataset && row.representation == representation && row.method == method &&
-            row.integration == "preintegrated" && !row.adaptive && row.renderer == "hexray")
+            !row.adaptive && row.renderer == "hexray")
             return &row;
     return nullptr;
 }

@@ -36,11 +36,18 @@ std::string BenchRow::file_stem() const {
 
 namespace {
 
+// Curvilinear cells are pre-integrated by default (hexray's default); a
+// rectilinear grid is sampled, as R's and VTK's rectilinear ray casters do,
+// which is also the rectilinear marcher's fast path.
 BenchRow row(const std::string& dataset, BenchRepresentation representation, Interpolation method) {
     BenchRow r;
     r.dataset = dataset;
     r.representation = representation;
     r.method = method;
+    const bool rectilinear = representation == BenchRepresentation::interpolate1 ||
+                             representation == BenchRepresentation::interpolate2 ||
+                             representation == BenchRepresentation::splatted;
+    r.integration = rectilinear ? Integration::sampled : Integration::preintegrated;
     return r;
 }
 
@@ -66,10 +73,12 @@ std::vector<BenchRow> bench_rows_for(const std::string& dataset) {
     // (isoparametric resampling rendered trilinearly: on a rectilinear cell the two coincide).
     for (R r : {R::interpolate1, R::interpolate2})
         for (I m : {I::nearest, I::inverse_distance, I::trilinear, I::isoparametric}) rows.push_back(row(dataset, r, m));
-    BenchRow fast = row(dataset, R::interpolate2, I::isoparametric);
-    fast.integration = Integration::sampled;  // the rectilinear marcher's path
-    fast.adaptive = true;
-    rows.push_back(fast);
+    BenchRow preintegrated = row(dataset, R::interpolate2, I::isoparametric);
+    preintegrated.integration = Integration::preintegrated;
+    rows.push_back(preintegrated);
+    BenchRow refined = row(dataset, R::interpolate2, I::isoparametric);
+    refined.adaptive = true;
+    rows.push_back(refined);
     rows.push_back(row(dataset, R::splatted, I::trilinear));
     BenchRow adaptive_radius = row(dataset, R::splatted, I::trilinear);
     adaptive_radius.adaptive_radius = true;

@@ -4,7 +4,8 @@
 // full cross product: each representation with the methods that mean
 // something for it (R §5 rendered each resampled volume with the method it
 // was resampled by), and integration and adaptive refinement varied on one
-// representative row each rather than on every row.
+// representative row of the direct and of the resampled kind rather than on
+// every row.
 
 #include <string>
 #include <vector>

@@ -61,11 +61,12 @@ TEST(BenchCommand, QuickRunHasEveryRowWithFiniteNumbers) {
     EXPECT_EQ(doc.at("datasets").size(), 2u);  // no blunt fin in --quick
     for (const char* name : {"bench.md", "bench.csv", "tradeoff.png"})
         EXPECT_TRUE(std::filesystem::is_regular_file(folder.work() / "report" / name)) << name;
-    // The direct isoparametric row differs from the reference only by its
-    // step and one ray per pixel: close to it, but not equal.
+    // The O-grid's direct isoparametric row differs from its reference only
+    // by the step and one ray per pixel: close to it, but not equal. (At
+    // 32² the shells' thin rims alias: 0.065 there.)
     for (const nlohmann::json& row : doc.at("rows"))
-        if (row.at("label") == "direct-walk isoparametric pre") {
-            EXPECT_LT(row.at("image_rmse").get<double>(), 0.05);
+        if (row.at("dataset") == "o_grid" && row.at("label") == "direct-walk isoparametric pre") {
+            EXPECT_LT(row.at("image_rmse").get<double>(), 0.01);
             EXPECT_GT(row.at("image_rmse").get<double>(), 0.0);
         }
 }

@@ -36,6 +36,7 @@ BenchReport sample_report() {
     report.command = "hexray bench";
     report.threads = 2;
     report.datasets.push_back({"bluntfin", "the blunt fin", 1234.0, "frames/bluntfin-reference.png"});
+    report.datasets.push_back({"o_grid", "the O-grid", 12.0, "frames/o_grid-reference.png"});
     report.rows.push_back(fin_row("direct-walk", "trilinear", 0.19, 4.98, 10.0, 800.0));
     report.rows.push_back(fin_row("interpolate-1", "nearest", 0.38, 3.48, 1500.0, 90.0));
     BenchResult o = fin_row("direct-walk", "isoparametric", 0.0, 0.6, 1.0, 2.0);
@@ -54,7 +55,7 @@ TEST(BenchReport, CsvHasAHeaderAndOneLinePerRow) {
     std::vector<std::string> lines;
     while (std::getline(in, line)) lines.push_back(line);
     ASSERT_EQ(lines.size(), 4u);
-    EXPECT_EQ(lines[0].substr(0, 40), "dataset,renderer,representation,method,");
+    EXPECT_EQ(lines[0].rfind("dataset,renderer,representation,method,", 0), 0u) << lines[0];
     // No analytic field: the value error's three fields are empty.
     EXPECT_NE(lines[1].find("800.000,0,0.19,4.98,,,,0.0123,0.25,"), std::string::npos) << lines[1];
     EXPECT_NE(lines[3].find("\"with, comma\""), std::string::npos);  // quoted

@@ -24,7 +24,7 @@ TEST(BenchRows, EveryRepresentationWithItsMethods) {
     EXPECT_EQ(methods["splatted"], std::set<std::string>{"trilinear"});
     EXPECT_EQ(methods["splatted-adaptive-radius"], std::set<std::string>{"trilinear"});
     EXPECT_EQ(methods["octree"], (std::set<std::string>{"trilinear", "isoparametric"}));
-    EXPECT_EQ(rows.size(), 20u);
+    EXPECT_EQ(rows.size(), 21u);
     EXPECT_EQ(rows.back().representation, BenchRepresentation::octree);
 }
 
@@ -34,7 +34,7 @@ TEST(BenchRows, SampledAndAdaptiveRowsExist) {
         sampled += r.integration == Integration::sampled;
         adaptive += r.adaptive;
     }
-    EXPECT_EQ(sampled, 2);
+    EXPECT_EQ(sampled, 1 + 8 + 1 + 2);  // direct's one; Interpolate-1/-2 and the splats but one
     EXPECT_EQ(adaptive, 2);
 }
 

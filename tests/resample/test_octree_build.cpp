@@ -98,7 +98,9 @@ TEST(OctreeBuild, NodeCountStaysUnderItsBound) {
         const Octree tree = insert_octree_samples(samples, glm::dvec3(0.0), glm::dvec3(1.0), m);
         EXPECT_LE(tree.nodes.size(), max_octree_nodes(samples.size(), m)) << m;
         for (const OctreeLeaf& leaf : tree.leaves)
-            if (tree.nodes[leaf.node].depth < kMaxOctreeDepth) EXPECT_LE(leaf.samples, m);
+            if (tree.nodes[leaf.node].depth < kMaxOctreeDepth) {
+                EXPECT_LE(leaf.samples, m);
+            }
     }
 }
 
