@@ -119,7 +119,8 @@ void write_row_table(std::ostringstream& out, const BenchReport& r, const std::s
     for (const BenchResult& row : r.rows) {
         if (row.dataset != dataset) continue;
         out << "| " << (row.renderer == "hexray" ? "" : row.renderer + ": ") << row.label << " | " << row.dims << " | "
-            << fixed(row.prepare_ms, 1) << " | " << fixed(row.frame_ms, 1) << " | " << mib(row.peak_bytes) << " | "
+            << fixed(row.prepare_ms, 1) << " | " << fixed(row.frame_ms, 1) << " | "
+            << (row.renderer == "hexray" ? mib(row.peak_bytes) : std::string("–")) << " | "
             << fixed(row.value_min, 3) << "/" << fixed(row.value_max, 3) << " | ";
         if (row.value_rmse)
             out << sig3(*row.value_rmse) << " / " << sig3(*row.value_max_error) << " ("

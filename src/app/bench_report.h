@@ -23,7 +23,7 @@ struct BenchResult {
     std::uint64_t nodes = 0;
     double prepare_ms = 0.0;
     double frame_ms = 0.0;
-    std::int64_t peak_bytes = 0;
+    std::int64_t peak_bytes = 0;  // hexray rows only (bench_measure.h says what it is); 0 for a peer
     double value_min = 0.0, value_max = 0.0;
     std::optional<double> value_rmse, value_max_error, value_coverage;  // none: no analytic field
     double image_rmse = 0.0, image_max = 0.0;
