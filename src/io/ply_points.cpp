@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/point_cloud_file.h"
+#include "io/volume/text_header.h"  // read_file_bytes
 
 namespace hexray {
 namespace {
@@ -189,6 +190,21 @@ SplatPoints read_binary_vertices(const std::filesystem::path& path, const std::s
     SplatPoints points;
     points.positions.resize(vertex.count);
     points.values.resize(vertex.count);
+    // The common cloud (float x, y, z and value, in this machine's order):
+    // straight loads, not binary_value's per-property dispatch.
+    const bool all_native_floats = !swap && std::all_of(wanted.begin(), wanted.end(), [&](std::size_t w) {
+        return vertex.properties[w].is_float && vertex.properties[w].size == 4;
+    });
+    if (all_native_floats) {
+        for (std::size_t v = 0; v < vertex.count; ++v) {
+            const char* at = bytes.data() + offset + v * record;
+            float got[4];
+            for (std::size_t w = 0; w < 4; ++w) std::memcpy(&got[w], at + starts[wanted[w]], 4);
+            points.positions[v] = {got[0], got[1], got[2]};
+            points.values[v] = got[3];
+        }
+        return points;
+    }
     for (std::size_t v = 0; v < vertex.count; ++v) {
         const char* at = bytes.data() + offset + v * record;
         double got[4];
@@ -231,11 +247,11 @@ SplatPoints read_ascii_vertices(const std::filesystem::path& path, const std::st
 }  // namespace
 
 SplatPoints read_ply_points(const std::filesystem::path& path, const std::string& field) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(SourceLocation(path), "cannot open the file", "a readable PLY file");
-    std::stringstream whole;
-    whole << in.rdbuf();
-    const std::string bytes = whole.str();
+    if (!std::ifstream(path, std::ios::binary))
+        throw InputError(SourceLocation(path), "cannot open the file", "a readable PLY file");
+    // One read into a buffer of the file's size: a stringstream's doubling
+    // and str()'s copy cost two more passes over a 16 MB cloud, in fresh pages.
+    const std::string bytes = read_file_bytes(path);
     const PlyHeader h = parse_header(path, bytes);
     std::size_t offset = h.data_offset, skip_lines = 0;
     for (const PlyElement& e : h.elements) {

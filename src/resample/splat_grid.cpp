@@ -20,6 +20,11 @@ struct Span {
     std::size_t begin = 0, end = 0;
 };
 
+/// A Span of z-planes kept per input point, in half the memory.
+struct Footprint {
+    std::uint32_t begin = 0, end = 0;
+};
+
 // One axis of the output: which planes lie in [lo, hi]. Evenly spaced axes
 // (the constant spacing) guess by arithmetic and correct the guess against
 // the planes themselves, so the answer is exactly a binary search's.
@@ -108,63 +113,109 @@ Span z_footprint(const SplatPoints& points, const SplatSettings& s, const Axes& 
     return {*ck, std::min(*ck + 2, axes.z.size())};
 }
 
-// Points filed under each z-plane they touch, in input order: plane k's are
-// members[first[k] .. first[k + 1]).
-struct PlaneMembers {
-    std::vector<std::size_t> first;
-    std::vector<std::uint32_t> members;
+// A point as the planes' loops read it. The points are stored in the order
+// of the first plane they touch, so the points of one plane lie together in
+// memory and its loop streams through them; in input order (a random cloud:
+// one cache miss a point) the misses took most of the splat loop's time.
+struct PackedPoint {
+    glm::dvec3 q;
+    float value = 0.0F;
 };
 
-PlaneMembers file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
-    const std::size_t n = points.size();
-    std::vector<Span> spans(n);
+// Plane k's points are packed[members[first[k] .. first[k + 1])], listed in
+// input order (the order of the sums and of the Z-buffer's ties). With
+// --adaptive-radius each packed point's radius is in radii, in the same
+// order; otherwise every point's is `radius`.
+struct FiledPoints {
+    std::vector<PackedPoint> packed;
+    std::vector<double> radii;
+    double radius = 0.0;
+    std::vector<std::size_t> first;
+    std::vector<std::uint32_t> members;
+
+    double radius_of(std::uint32_t at) const { return radii.empty() ? radius : radii[at]; }
+};
+
+FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
+    const std::size_t n = points.size(), nz = axes.z.size();
+    std::vector<Footprint> spans(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t p = range.begin(); p < range.end(); ++p) spans[p] = z_footprint(points, s, axes, p);
+        for (std::size_t p = range.begin(); p < range.end(); ++p) {
+            const Span span = z_footprint(points, s, axes, p);
+            spans[p] = {static_cast<std::uint32_t>(span.begin), static_cast<std::uint32_t>(span.end)};
+        }
     });
-    PlaneMembers filed;
-    filed.first.assign(axes.z.size() + 1, 0);
-    for (const Span& span : spans)
+    std::vector<std::size_t> slot(nz + 1, 0);  // where the points whose first plane is k start in packed
+    FiledPoints filed;
+    filed.radius = s.radius;
+    filed.first.assign(nz + 1, 0);
+    for (const Footprint& span : spans) {
+        if (span.begin == span.end) continue;
+        ++slot[span.begin + 1];
         for (std::size_t k = span.begin; k < span.end; ++k) ++filed.first[k + 1];
-    for (std::size_t k = 0; k < axes.z.size(); ++k) filed.first[k + 1] += filed.first[k];
+    }
+    for (std::size_t k = 0; k < nz; ++k) {
+        slot[k + 1] += slot[k];
+        filed.first[k + 1] += filed.first[k];
+    }
+    filed.packed.resize(slot.back());
+    if (!points.radii.empty()) filed.radii.resize(slot.back());
     filed.members.resize(filed.first.back());
     std::vector<std::size_t> next(filed.first.begin(), filed.first.end() - 1);
-    for (std::size_t p = 0; p < n; ++p)
-        for (std::size_t k = spans[p].begin; k < spans[p].end; ++k)
-            filed.members[next[k]++] = static_cast<std::uint32_t>(p);
+    for (std::size_t p = 0; p < n; ++p) {
+        const Footprint span = spans[p];
+        if (span.begin == span.end) continue;
+        const std::size_t at = slot[span.begin]++;
+        filed.packed[at] = PackedPoint{points.positions[p], points.values[p]};
+        if (!points.radii.empty()) filed.radii[at] = points.radii[p];
+        for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
+    }
     return filed;
 }
 
 // Per node of one output plane (x fastest): the A-buffer's Σ w·v and Σ w,
 // or the Z-buffer's value and distance² of the point that assigned it. One
 // plane's worth per thread, reused from plane to plane, so the sums never
-// take a whole grid of doubles.
+// take a whole grid of doubles. Between planes every node holds its empty
+// value; a plane's points touch only rows [rows.begin, rows.end), and only
+// those are read and emptied again (a sparse splat: a few rows of a plane).
 struct Accumulator {
     std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
     std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+    Span rows{std::numeric_limits<std::size_t>::max(), 0};
 
-    void reset(std::size_t nodes, bool zbuffer) {
+    static double empty_weight(bool zbuffer) { return zbuffer ? std::numeric_limits<double>::infinity() : 0.0; }
+    void prepare(std::size_t nodes, bool zbuffer) {
+        if (sum.size() == nodes) return;
         sum.assign(nodes, 0.0);
-        weight.assign(nodes, zbuffer ? std::numeric_limits<double>::infinity() : 0.0);
+        weight.assign(nodes, empty_weight(zbuffer));
+    }
+    void touch(Span r) {
+        if (r.begin >= r.end) return;
+        rows.begin = std::min(rows.begin, r.begin);
+        rows.end = std::max(rows.end, r.end);
     }
 };
 
 // Calls visit(node, d2) for every node of plane k within r of point p
-// (`node` counted within the plane).
+// (`node` counted within the plane); returns the rows it looked at.
 template <class Visit>
-void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, double r, Visit&& visit) {
+Span for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, double r, Visit&& visit) {
     const double r2 = r * r;
     const double dz = axes.z[k] - q.z;
     const double dz2 = dz * dz;
-    if (dz2 > r2) return;
+    if (dz2 > r2) return {};
     const double ry = std::sqrt(r2 - dz2) * kWiden;
     const Span js = axes.y.within(q.y - ry, q.y + ry);
+    // One x-range for every row, the whole radius's: a footprint is a few
+    // nodes wide, so testing d² at each costs less than a square root and a
+    // search per row. The nodes visited, and their order, are the same.
+    const Span is = axes.x.within(q.x - r * kWiden, q.x + r * kWiden);
     const std::size_t nx = axes.x.size();
     for (std::size_t j = js.begin; j < js.end; ++j) {
         const double dy = axes.y[j] - q.y;
         const double dyz2 = dy * dy + dz2;
         if (dyz2 > r2) continue;
-        const double rx = std::sqrt(r2 - dyz2) * kWiden;
-        const Span is = axes.x.within(q.x - rx, q.x + rx);
         const std::size_t row = j * nx;
         for (std::size_t i = is.begin; i < is.end; ++i) {
             const double dx = axes.x[i] - q.x;
@@ -172,39 +223,42 @@ void for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
             if (d2 <= r2) visit(row + i, d2);
         }
     }
+    return js;
 }
 
-void splat_plane_abuffer(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const FilterShape shape{s.filter, point_radius(points, s, p), s.sigmas};
-        const double v = points.values[p];
+        const PackedPoint& point = points.packed[p];
+        const FilterShape shape{s.filter, points.radius_of(p), s.sigmas};
+        const double v = point.value;
         if (s.filter == SplatFilter::gaussian) {
             const double sigma = shape.radius / shape.sigmas;
             const double two_sigma2 = 2.0 * sigma * sigma;  // FilterShape::weight's arithmetic, node by node
-            for_nodes_within(axes, k, points.positions[p], shape.radius, [&](std::size_t node, double d2) {
+            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
                 const double w = std::exp(-d2 / two_sigma2);
                 acc.sum[node] += w * v;
                 acc.weight[node] += w;
-            });
+            }));
         } else {
-            for_nodes_within(axes, k, points.positions[p], shape.radius, [&](std::size_t node, double d2) {
+            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
                 const double t = (shape.radius - std::sqrt(d2)) / shape.radius;
                 const double w = t * t;
                 acc.sum[node] += w * v;
                 acc.weight[node] += w;
-            });
+            }));
         }
     }
 }
 
-void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const glm::dvec3& q = points.positions[p];
-        const double r2 = point_radius(points, s, p) * point_radius(points, s, p);
+        const glm::dvec3& q = points.packed[p].q;
+        const double r2 = points.radius_of(p) * points.radius_of(p);
         const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
         const double dz = axes.z[k] - q.z;
+        acc.touch({cj, std::min(cj + 2, axes.y.size())});
         for (std::size_t j = cj; j < std::min(cj + 2, axes.y.size()); ++j)
             for (std::size_t i = ci; i < std::min(ci + 2, axes.x.size()); ++i) {
                 const double dx = axes.x[i] - q.x, dy = axes.y[j] - q.y;
@@ -212,25 +266,32 @@ void splat_plane_zbuffer(const SplatPoints& points, const SplatSettings& s, cons
                 const std::size_t node = i + axes.x.size() * j;
                 if (d2 <= r2 && d2 < acc.weight[node]) {
                     acc.weight[node] = d2;
-                    acc.sum[node] = points.values[p];
+                    acc.sum[node] = points.packed[p].value;
                 }
             }
     }
 }
 
 // The plane's nodes from its sums: Σ w·v / Σ w rounded to float once, the
-// Z-buffer's value, or NaN and validity 0 where nothing reached the node.
-void finish_plane(const Accumulator& acc, SplatFilter filter, std::size_t first, std::vector<float>& values,
+// Z-buffer's value, or (as `values` and `valid` start) NaN and validity 0
+// where nothing reached the node; the touched rows emptied for the next
+// plane. With `weights`, every node's weight is written.
+void finish_plane(Accumulator& acc, SplatFilter filter, std::size_t first, std::size_t nx, std::vector<float>& values,
                   std::vector<std::uint8_t>& valid, std::vector<double>* weights) {
     const bool zbuffer = filter == SplatFilter::zbuffer;
-    for (std::size_t n = 0; n < acc.sum.size(); ++n) {
-        const double w = acc.weight[n];
+    const double empty = Accumulator::empty_weight(zbuffer);
+    if (weights) acc.touch({0, acc.sum.size() / nx});
+    for (std::size_t n = acc.rows.begin * nx; n < acc.rows.end * nx; ++n) {
+        const double w = acc.weight[n], sum = acc.sum[n];
+        acc.sum[n] = 0.0;
+        acc.weight[n] = empty;
         if (weights) (*weights)[first + n] = zbuffer ? std::sqrt(w) : w;
         const bool reached = zbuffer ? w != std::numeric_limits<double>::infinity() : w > 0.0;
         if (!reached) continue;
-        values[first + n] = static_cast<float>(zbuffer ? acc.sum[n] : acc.sum[n] / w);
+        values[first + n] = static_cast<float>(zbuffer ? sum : sum / w);
         valid[first + n] = 1;
     }
+    acc.rows = Span{std::numeric_limits<std::size_t>::max(), 0};
 }
 
 }  // namespace
@@ -239,8 +300,9 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                          const SplatSettings& settings, const std::string& field_name, const SplatProgress& progress) {
     if (points.values.size() != points.size() || (!points.radii.empty() && points.radii.size() != points.size()))
         throw std::invalid_argument("splat_points: positions, values and radii differ in number");
-    if (points.size() >= std::numeric_limits<std::uint32_t>::max())
-        throw std::invalid_argument("splat_points: more than 2^32 points");
+    if (points.size() >= std::numeric_limits<std::uint32_t>::max() ||
+        planes[2].size() >= std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("splat_points: more than 2^32 points or z-planes");
     const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
     const std::size_t plane_nodes = planes[0].size() * planes[1].size();
     const std::size_t nodes = plane_nodes * planes[2].size();
@@ -248,7 +310,7 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
     std::vector<float> values(nodes, std::numeric_limits<float>::quiet_NaN());
     std::vector<std::uint8_t> valid(nodes, 0);
     std::vector<double> weights(settings.keep_weights ? nodes : 0);
-    const PlaneMembers filed = file_by_plane(points, settings, axes);
+    const FiledPoints filed = file_by_plane(points, settings, axes);
     tbb::enumerable_thread_specific<Accumulator> accumulators;
     std::atomic<std::size_t> planes_done{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
@@ -257,12 +319,12 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                           for (std::size_t k = range.begin(); k < range.end(); ++k) {
                               const std::span<const std::uint32_t> members(filed.members.data() + filed.first[k],
                                                                            filed.first[k + 1] - filed.first[k]);
-                              acc.reset(plane_nodes, zbuffer);
+                              acc.prepare(plane_nodes, zbuffer);
                               if (zbuffer)
-                                  splat_plane_zbuffer(points, settings, axes, k, members, acc);
+                                  splat_plane_zbuffer(filed, axes, k, members, acc);
                               else
-                                  splat_plane_abuffer(points, settings, axes, k, members, acc);
-                              finish_plane(acc, settings.filter, k * plane_nodes, values, valid,
+                                  splat_plane_abuffer(filed, settings, axes, k, members, acc);
+                              finish_plane(acc, settings.filter, k * plane_nodes, planes[0].size(), values, valid,
                                            settings.keep_weights ? &weights : nullptr);
                               if (progress) progress(++planes_done, axes.z.size());
                           }
