@@ -158,7 +158,11 @@ std::string bench_plot_label(const BenchResult& r) {
                         : r.method == "trilinear"        ? "tri"
                         : r.method == "isoparametric"    ? "iso"
                                                          : r.method;
-    if (r.integration == "sampled") label += " smp";
+    // Only where it is not the representation's own (bench_rows.h): curvilinear
+    // cells pre-integrate, rectilinear grids and peers sample.
+    const bool rectilinear = r.representation.rfind("interpolate", 0) == 0 || r.representation.rfind("splatted", 0) == 0;
+    const std::string usual = rectilinear || r.renderer != "hexray" ? "sampled" : "preintegrated";
+    if (r.integration != usual) label += r.integration == "sampled" ? " smp" : " pre";
     if (r.adaptive) label += " adpt";
     return label;
 }

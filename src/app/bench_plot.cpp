@@ -11,7 +11,7 @@ namespace hexray {
 namespace {
 
 constexpr int kPanelWidth = 640, kPanelHeight = 520;
-constexpr int kMarginLeft = 78, kMarginRight = 16, kMarginTop = 36, kMarginBottom = 56;
+constexpr int kMarginLeft = 78, kMarginRight = 30, kMarginTop = 36, kMarginBottom = 56;
 constexpr int kLegendHeight = 40;
 const glm::vec4 kInk{0.0f, 0.0f, 0.0f, 1.0f};
 const glm::vec4 kGrid{0.82f, 0.82f, 0.82f, 1.0f};

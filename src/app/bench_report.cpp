@@ -138,9 +138,9 @@ std::string bench_csv(const BenchReport& report) {
     out << "dataset,renderer,representation,method,integration,adaptive,label,dims,nodes,prepare_ms,frame_ms,"
            "peak_bytes,value_min,value_max,value_rmse,value_max_error,value_coverage,image_rmse,image_max,frame\n";
     for (const BenchResult& r : report.rows)
-        out << csv_field(r.dataset) << ',' << csv_field(r.renderer) << ',' << r.representation << ',' << r.method << ','
-            << r.integration << ',' << (r.adaptive ? 1 : 0) << ',' << csv_field(r.label) << ',' << r.dims << ','
-            << r.nodes << ',' << fixed(r.prepare_ms, 3) << ',' << fixed(r.frame_ms, 3) << ',' << r.peak_bytes << ','
+        out << csv_field(r.dataset) << ',' << csv_field(r.renderer) << ',' << csv_field(r.representation) << ','
+            << csv_field(r.method) << ',' << csv_field(r.integration) << ',' << (r.adaptive ? 1 : 0) << ','
+            << csv_field(r.label) << ',' << csv_field(r.dims) << ',' << r.nodes << ',' << fixed(r.prepare_ms, 3) << ',' << fixed(r.frame_ms, 3) << ',' << r.peak_bytes << ','
             << sig3(r.value_min) << ',' << sig3(r.value_max) << ',' << optional_number(r.value_rmse) << ','
             << optional_number(r.value_max_error) << ',' << optional_number(r.value_coverage, 4) << ','
             << sig3(r.image_rmse) << ',' << sig3(r.image_max) << ',' << csv_field(r.frame) << '\n';

@@ -46,8 +46,8 @@ TEST(BenchPlot, MarksLandWhereTheAxesSay) {
     PlotPanel panel{"p", {{1.0, 1e-3, "a", 0}, {100.0, 1e-1, "b", 1}}};
     const Image image = tradeoff_plot({panel}, {"first", "second"}, "x", "y");
     ASSERT_EQ(image.width(), 640);
-    // The panel's plot area: x from 78 to 624, y from 464 (bottom) up to 36.
-    const glm::vec4 low = image.at(78, 464), high = image.at(624, 36);
+    // The panel's plot area: x from 78 to 610, y from 464 (bottom) up to 36.
+    const glm::vec4 low = image.at(78, 464), high = image.at(610, 36);
     EXPECT_GT(low.x, 0.7f);  // series 0: red
     EXPECT_LT(low.z, 0.1f);
     EXPECT_GT(high.x, 0.9f);  // series 1: orange

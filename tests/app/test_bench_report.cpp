@@ -42,6 +42,7 @@ BenchReport sample_report() {
     BenchResult o = fin_row("direct-walk", "isoparametric", 0.0, 0.6, 1.0, 2.0);
     o.dataset = "o_grid";
     o.label = "with, comma";
+    o.dims = "29100 leaves, depth 11";
     o.value_rmse = 0.001, o.value_max_error = 0.01, o.value_coverage = 0.95;
     report.rows.push_back(o);
     report.notes.push_back("octree: left out");
@@ -59,6 +60,7 @@ TEST(BenchReport, CsvHasAHeaderAndOneLinePerRow) {
     // No analytic field: the value error's three fields are empty.
     EXPECT_NE(lines[1].find("800.000,0,0.19,4.98,,,,0.0123,0.25,"), std::string::npos) << lines[1];
     EXPECT_NE(lines[3].find("\"with, comma\""), std::string::npos);  // quoted
+    EXPECT_NE(lines[3].find(",\"29100 leaves, depth 11\","), std::string::npos) << lines[3];
     EXPECT_NE(lines[3].find(",0.001,0.01,0.9500,"), std::string::npos) << lines[3];
 }
 
