@@ -16,11 +16,12 @@ constexpr int kLegendHeight = 40;
 const glm::vec4 kInk{0.0f, 0.0f, 0.0f, 1.0f};
 const glm::vec4 kGrid{0.82f, 0.82f, 0.82f, 1.0f};
 
-// Distinct colours (linear), one per series; they repeat past eight.
+// Distinct colours (linear), one per series; they repeat past twelve.
 glm::vec4 series_color(int series) {
     static const glm::vec4 colors[] = {{0.80f, 0.05f, 0.05f, 1}, {0.95f, 0.45f, 0.0f, 1}, {0.05f, 0.25f, 0.80f, 1},
                                        {0.0f, 0.55f, 0.15f, 1},  {0.55f, 0.0f, 0.60f, 1}, {0.0f, 0.55f, 0.60f, 1},
-                                       {0.35f, 0.35f, 0.35f, 1}, {0.70f, 0.55f, 0.0f, 1}};
+                                       {0.35f, 0.35f, 0.35f, 1}, {0.70f, 0.55f, 0.0f, 1}, {0.05f, 0.05f, 0.05f, 1},
+                                       {1.0f, 0.35f, 0.65f, 1},  {0.40f, 0.20f, 0.05f, 1}, {0.45f, 0.75f, 1.0f, 1}};
     return colors[static_cast<std::size_t>(series) % std::size(colors)];
 }
 
