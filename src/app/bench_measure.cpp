@@ -177,6 +177,7 @@ void prepare_octree(const BenchDataset& d, const BenchRow& row, Prepared& p) {
     p.octree = std::make_shared<const Octree>(build_octree(grids, *p.octree_sampler, kBenchOctreeMaxSamples));
     OctreeVolumeSettings settings;
     settings.sampling = row.method == Interpolation::isoparametric ? OctreeSampling::original : OctreeSampling::leaf;
+    settings.boundary = row.empty_boundary ? OctreeBoundary::empty : OctreeBoundary::grid;
     p.objects.push_back(std::make_unique<OctreeVolume>(p.octree, p.octree_sampler, settings, bench_style(d)));
     p.value_min = std::numeric_limits<double>::infinity(), p.value_max = -p.value_min;
     for (const OctreeLeaf& leaf : p.octree->leaves)
@@ -187,9 +188,11 @@ void prepare_octree(const BenchDataset& d, const BenchRow& row, Prepared& p) {
 }
 
 // The leaf holding p (the upper child on a splitting plane, as the build
-// files samples), trilinear in its corners; none outside the root or in a
-// leaf with a corner outside the grid.
-std::optional<double> octree_leaf_value(const Octree& tree, const glm::dvec3& q) {
+// files samples), trilinear in its corners; none outside the root; in a
+// leaf with a corner outside the grid, the grid's value (`grid`, null for
+// boundary = "empty": none).
+std::optional<double> octree_leaf_value(const Octree& tree, const CurvilinearSampler* grid, const glm::dvec3& q,
+                                        LocatorHint& hint) {
     const OctreeNode* node = &tree.root();
     if (glm::any(glm::lessThan(q, node->lo)) || glm::any(glm::greaterThan(q, node->hi))) return std::nullopt;
     while (!node->is_leaf()) {
@@ -198,7 +201,7 @@ std::optional<double> octree_leaf_value(const Octree& tree, const glm::dvec3& q)
         node = &tree.nodes[node->first_child + octant];
     }
     const OctreeLeaf& leaf = tree.leaves[node->leaf];
-    if (!leaf.is_complete()) return std::nullopt;
+    if (!leaf.is_complete()) return grid ? grid->value(q, hint) : std::nullopt;
     return octree_trilinear(leaf.corners, (q - node->lo) / (node->hi - node->lo));
 }
 
@@ -226,7 +229,8 @@ void attach_value_query(const BenchDataset& d, const BenchRow& row, Prepared& p)
     }
     if (p.octree && row.method != Interpolation::isoparametric) {
         const Octree* tree = p.octree.get();
-        p.value = [tree](const glm::dvec3& q, LocatorHint&) { return octree_leaf_value(*tree, q); };
+        const CurvilinearSampler* grid = row.empty_boundary ? nullptr : p.octree_sampler.get();
+        p.value = [tree, grid](const glm::dvec3& q, LocatorHint& h) { return octree_leaf_value(*tree, grid, q, h); };
         return;
     }
     p.curvilinear_sampler = std::make_unique<CurvilinearSampler>(all_blocks(d), d.field, row.method);

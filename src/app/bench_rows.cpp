@@ -17,6 +17,7 @@ std::string BenchRow::representation_name() const {
     std::string name(hexray::representation_name(representation));
     if (representation == BenchRepresentation::direct) name += strategy == CellStrategy::walk ? "-walk" : "-scanline";
     if (representation == BenchRepresentation::splatted && adaptive_radius) name += "-adaptive-radius";
+    if (representation == BenchRepresentation::octree && empty_boundary) name += "-empty-boundary";
     return name;
 }
 
@@ -85,6 +86,9 @@ std::vector<BenchRow> bench_rows_for(const std::string& dataset) {
     rows.push_back(adaptive_radius);
     rows.push_back(row(dataset, R::octree, I::trilinear));      // leaf sampling
     rows.push_back(row(dataset, R::octree, I::isoparametric));  // sampling = "original"
+    BenchRow as_written = row(dataset, R::octree, I::trilinear);
+    as_written.empty_boundary = true;
+    rows.push_back(as_written);
     return rows;
 }
 

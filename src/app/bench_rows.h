@@ -33,6 +33,7 @@ struct BenchRow {
     Integration integration = kDefaultIntegration;
     bool adaptive = false;  // image-space adaptive refinement at [render]'s default tolerance
     bool adaptive_radius = false;  // splatted only: each point's radius from its own spacing (M §6)
+    bool empty_boundary = false;   // octree only: leaves across the boundary left empty (R's as written)
 
     /// "direct-walk", "interpolate-1", ...
     std::string representation_name() const;

@@ -24,7 +24,8 @@ TEST(BenchRows, EveryRepresentationWithItsMethods) {
     EXPECT_EQ(methods["splatted"], std::set<std::string>{"trilinear"});
     EXPECT_EQ(methods["splatted-adaptive-radius"], std::set<std::string>{"trilinear"});
     EXPECT_EQ(methods["octree"], (std::set<std::string>{"trilinear", "isoparametric"}));
-    EXPECT_EQ(rows.size(), 21u);
+    EXPECT_EQ(methods["octree-empty-boundary"], std::set<std::string>{"trilinear"});
+    EXPECT_EQ(rows.size(), 22u);
     EXPECT_EQ(rows.back().representation, BenchRepresentation::octree);
 }
 

@@ -280,7 +280,9 @@ TEST(CurvilinearVolume, CubicsAlongACellEqualTheInterpolantWhereTheyAreGiven) {
                     EXPECT_NEAR(opacity(x), want, allowed) << to_string(method) << " " << amplitude << " " << c;
                     // The ends are Newton's (to 1e-10 of the cell's size), even
                     // where the chord between them is only near the ray: exact.
-                    if (x == 0.0 || x == 1.0) EXPECT_NEAR(opacity(x), want, 1e-6) << to_string(method) << " " << c;
+                    if (x == 0.0 || x == 1.0) {
+                        EXPECT_NEAR(opacity(x), want, 1e-6) << to_string(method) << " " << c;
+                    }
                     EXPECT_EQ(color(x), opacity(x));  // no colour field: the same cubic
                 }
                 // The ray's hint is left at the stretch's back.
