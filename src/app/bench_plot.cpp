@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kPanelWidth = 640, kPanelHeight = 520;
 constexpr int kMarginLeft = 78, kMarginRight = 30, kMarginTop = 36, kMarginBottom = 56;
-constexpr int kLegendHeight = 40;
+constexpr int kLegendRow = 24, kLegendHeight = 2 * kLegendRow + 8;
 const glm::vec4 kInk{0.0f, 0.0f, 0.0f, 1.0f};
 const glm::vec4 kGrid{0.82f, 0.82f, 0.82f, 1.0f};
 
@@ -20,7 +20,7 @@ const glm::vec4 kGrid{0.82f, 0.82f, 0.82f, 1.0f};
 glm::vec4 series_color(int series) {
     static const glm::vec4 colors[] = {{0.80f, 0.05f, 0.05f, 1}, {0.95f, 0.45f, 0.0f, 1}, {0.05f, 0.25f, 0.80f, 1},
                                        {0.0f, 0.55f, 0.15f, 1},  {0.55f, 0.0f, 0.60f, 1}, {0.0f, 0.55f, 0.60f, 1},
-                                       {0.35f, 0.35f, 0.35f, 1}, {0.70f, 0.55f, 0.0f, 1}, {0.05f, 0.05f, 0.05f, 1},
+                                       {0.35f, 0.35f, 0.35f, 1}, {0.55f, 0.80f, 0.05f, 1}, {0.05f, 0.05f, 0.05f, 1},
                                        {1.0f, 0.35f, 0.65f, 1},  {0.40f, 0.20f, 0.05f, 1}, {0.45f, 0.75f, 1.0f, 1}};
     return colors[static_cast<std::size_t>(series) % std::size(colors)];
 }
@@ -179,13 +179,15 @@ Image tradeoff_plot(const std::vector<PlotPanel>& panels, const std::vector<std:
                   TextAlignX::center, TextAlignY::top);
         text.draw(left + 6, kMarginTop - 14, y_title, 14, TextAlignX::left, TextAlignY::center);
     }
-    int lx = 20;
+    // The legend in rows below the panels, a new row where the next name would not fit.
+    int lx = 20, ly = kPanelHeight + kLegendRow / 2 + 4;
     for (int s = 0; s < static_cast<int>(series.size()); ++s) {
-        const int ly = kPanelHeight + kLegendHeight / 2;
+        const int width = 30 + static_cast<int>(series[static_cast<std::size_t>(s)].size()) * 8;
+        if (lx > 20 && lx + width > image.width()) lx = 20, ly += kLegendRow;
         fill(image, lx - 1, ly - 5, 11, 11, kInk);
         fill(image, lx, ly - 4, 9, 9, series_color(s));
         text.draw(lx + 16, ly, series[static_cast<std::size_t>(s)], 14, TextAlignX::left, TextAlignY::center);
-        lx += 30 + static_cast<int>(series[static_cast<std::size_t>(s)].size()) * 8;
+        lx += width;
     }
     return image;
 }
