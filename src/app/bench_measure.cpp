@@ -1,5 +1,7 @@
 #include "app/bench_measure.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -325,6 +327,9 @@ BenchReference render_reference(const BenchDataset& d, const BenchFrameSettings&
 
 BenchMeasurement measure_row(const BenchDataset& d, const BenchRow& row, const BenchFrameSettings& settings,
                              const ValueProbes& probes, const Image& reference) {
+    // What earlier rows freed goes back to the system first, so this row's
+    // allocations raise the resident set again instead of reusing it unseen.
+    malloc_trim(0);
     const bool peak_known = reset_peak_rss();
     const std::int64_t rss_before = status_bytes("VmRSS:");
     const auto start = Clock::now();
