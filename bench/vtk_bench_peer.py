@@ -24,6 +24,7 @@ frames after an untimed first. Not a dependency of hexray.
 """
 
 import json
+import os
 import statistics
 import sys
 import time
@@ -31,6 +32,9 @@ import time
 import numpy as np
 import vtk
 from vtk.util import numpy_support
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import vtk_reference  # noqa: E402  (the paper preset in VTK)
 
 
 def structured_grid(spec):
@@ -53,22 +57,7 @@ def structured_grid(spec):
 
 
 def volume_property(spec):
-    lo, hi = spec["range"]
-    mid = 0.5 * (lo + hi)
-    color = vtk.vtkColorTransferFunction()
-    color.AddRGBPoint(lo, 0.0, 1.0, 0.0)
-    color.AddRGBPoint(mid, 0.0, 0.0, 1.0)
-    color.AddRGBPoint(hi, 1.0, 0.0, 0.0)
-    opacity = vtk.vtkPiecewiseFunction()
-    opacity.AddPoint(lo, 0.0)
-    opacity.AddPoint(hi, 1.0)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(spec["opacity_unit"])
-    prop.SetInterpolationTypeToLinear()
-    prop.ShadeOff()
-    return prop
+    return vtk_reference.paper_volume_property(*spec["range"], spec["opacity_unit"])
 
 
 def render(spec, mapper, name):

@@ -41,6 +41,26 @@ FOV = 38.0
 OPACITY_UNIT = 2.0
 
 
+def paper_volume_property(lo, hi, opacity_unit):
+    """hexray's "paper" preset in VTK: green - blue - red over [lo, hi],
+    opacity linear from 0 to 1, unshaded (also used by vtk_bench_peer.py)."""
+    mid = 0.5 * (lo + hi)
+    color = vtk.vtkColorTransferFunction()
+    color.AddRGBPoint(lo, 0.0, 1.0, 0.0)
+    color.AddRGBPoint(mid, 0.0, 0.0, 1.0)
+    color.AddRGBPoint(hi, 1.0, 0.0, 0.0)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(lo, 0.0)
+    opacity.AddPoint(hi, 1.0)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(opacity_unit)
+    prop.SetInterpolationTypeToLinear()
+    prop.ShadeOff()
+    return prop
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--data", default=DATA, help="folder with bluntfinxyz.bin and bluntfinq.bin")
@@ -74,20 +94,7 @@ def main():
     tets.Update()
     ugrid = tets.GetOutput()
 
-    mid = 0.5 * (lo + hi)
-    color = vtk.vtkColorTransferFunction()
-    color.AddRGBPoint(lo, 0.0, 1.0, 0.0)
-    color.AddRGBPoint(mid, 0.0, 0.0, 1.0)
-    color.AddRGBPoint(hi, 1.0, 0.0, 0.0)
-    opacity = vtk.vtkPiecewiseFunction()
-    opacity.AddPoint(lo, 0.0)
-    opacity.AddPoint(hi, 1.0)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(OPACITY_UNIT)
-    prop.SetInterpolationTypeToLinear()
-    prop.ShadeOff()
+    prop = paper_volume_property(lo, hi, OPACITY_UNIT)
 
     mapper = vtk.vtkUnstructuredGridVolumeRayCastMapper()
     mapper.SetInputData(ugrid)
