@@ -219,15 +219,20 @@ def vtk_point_interpolator(poly, lo, spacing, dims, r, kernel_name):
     return ms, (values, valid)
 
 
+def splat_source(name, tmp):
+    """`hexray splat`'s input arguments for a set: the blunt fin's PLOT3D
+    files, or the set's PLY written into `tmp`."""
+    if name == "fin":
+        return [os.path.join(DATA, "bluntfinxyz.bin"), os.path.join(DATA, "bluntfinq.bin"), "--field", "density"]
+    return [os.path.join(tmp, name + ".ply"), "--field", "v"]
+
+
 def bench_set(name, xyz, values, truth, dims, args, tmp):
     lo, hi, spacing, r = grid_of(xyz, dims)
     truth_nodes = truth(node_positions(lo, spacing, dims)) if truth else None
     poly = vtk_points(xyz, values)
     dims_text = "x".join(str(n) for n in dims)
-    if name == "fin":
-        source = [os.path.join(DATA, "bluntfinxyz.bin"), os.path.join(DATA, "bluntfinq.bin"), "--field", "density"]
-    else:
-        source = [os.path.join(tmp, name + ".ply"), "--field", "v"]
+    source = splat_source(name, tmp)
     rows = []
     methods = [("hexray " + f, f) for f in ("gaussian", "density", "zbuffer")]
     methods += [("vtkGaussianSplatter", None), ("vtkPointInterpolator gaussian", "gaussian"),
@@ -266,10 +271,7 @@ def speed_set(name, xyz, values, dims, args, tmp):
     lo, hi, spacing, r = grid_of(xyz, dims)
     poly = vtk_points(xyz, values)
     dims_text = "x".join(str(n) for n in dims)
-    if name == "fin":
-        source = [os.path.join(DATA, "bluntfinxyz.bin"), os.path.join(DATA, "bluntfinq.bin"), "--field", "density"]
-    else:
-        source = [os.path.join(tmp, name + ".ply"), "--field", "v"]
+    source = splat_source(name, tmp)
     load_before = os.getloadavg()[0]
     ours, splatter, interpolator, stats = [], [], [], []  # (wall ms, CPU ms) per round
     for _ in range(args.rounds):
