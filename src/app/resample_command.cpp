@@ -207,7 +207,10 @@ RectilinearGrid sample_with_progress(const OutputBox& box, const std::string& fi
     ProgressBar bar("resampling", !quiet && ProgressBar::stderr_is_terminal());
     std::mutex bar_mutex;  // taken once a plane, never inside a plane's loop
     RectilinearGrid grid = resample_grid(
-        box, field, [&sampler](const glm::dvec3& p, LocatorHint& hint) { return sampler.value(p, hint); },
+        box, field,
+        [&sampler](const SampleRow& row, LocatorHint& hint, std::span<float> values, std::span<std::uint8_t> valid) {
+            sampler.sample_row(row, hint, values, valid);
+        },
         [&](std::size_t done, std::size_t total) {
             const std::lock_guard<std::mutex> lock(bar_mutex);
             bar.update(static_cast<int>(done), static_cast<int>(total));

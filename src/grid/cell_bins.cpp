@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace hexray {
@@ -20,6 +21,19 @@ Box widened_box(const BlockCells& cells, std::uint32_t cell) {
     }
     const double margin = kCellBoxMargin * cells.size(cell);
     return {b.lo - margin, b.hi + margin};
+}
+
+// The float nearest d on the side of `towards` (never across d).
+float rounded_towards(double d, float towards) {
+    const auto f = static_cast<float>(d);
+    if (towards < 0.0f ? static_cast<double>(f) > d : static_cast<double>(f) < d) return std::nextafter(f, towards);
+    return f;
+}
+
+std::array<float, 6> outward_floats(const Box& b) {
+    const float down = -std::numeric_limits<float>::infinity(), up = std::numeric_limits<float>::infinity();
+    return {rounded_towards(b.lo.x, down), rounded_towards(b.lo.y, down), rounded_towards(b.lo.z, down),
+            rounded_towards(b.hi.x, up),   rounded_towards(b.hi.y, up),   rounded_towards(b.hi.z, up)};
 }
 
 }  // namespace
@@ -65,10 +79,12 @@ CellBins::CellBins(const BlockCells& cells) {
     std::vector<Box> boxes;
     usable.reserve(cells.usable_cell_count());
     boxes.reserve(cells.usable_cell_count());
+    boxes_.assign(cell_count, {0.0f, 0.0f, 0.0f, -1.0f, -1.0f, -1.0f});  // unusable: empty
     for (std::uint32_t c = 0; c < cell_count; ++c)
         if (cells.usable(c)) {
             usable.push_back(c);
             boxes.push_back(widened_box(cells, c));
+            boxes_[c] = outward_floats(boxes.back());
         }
     std::vector<std::array<std::array<std::size_t, 3>, 2>> ranges(usable.size());
     // Cells as large as the block (a tangled grid, a hostile file) would be
@@ -107,6 +123,16 @@ std::span<const std::uint32_t> CellBins::candidates(const glm::dvec3& p) const {
     const auto b = bin_of(p);
     const std::size_t bin = b[0] + n_[0] * (b[1] + n_[1] * b[2]);
     return {cells_.data() + start_[bin], cells_.data() + start_[bin + 1]};
+}
+
+bool CellBins::some_box_holds(const glm::dvec3& p) const {
+    for (std::uint32_t cell : candidates(p)) {
+        const std::array<float, 6>& b = boxes_[cell];
+        // Compared as doubles: a float box rounded outwards holds every
+        // double its exact box holds.
+        if (p.x >= b[0] && p.y >= b[1] && p.z >= b[2] && p.x <= b[3] && p.y <= b[4] && p.z <= b[5]) return true;
+    }
+    return false;
 }
 
 }  // namespace hexray

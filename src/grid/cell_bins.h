@@ -25,6 +25,12 @@ public:
     /// outside the block's bounds.
     std::span<const std::uint32_t> candidates(const glm::dvec3& p) const;
 
+    /// Whether some usable cell's widened box (BlockCells::box_holds, no
+    /// reach) holds p: false for most points outside every cell, cheaply,
+    /// from the boxes kept here in floats rounded outwards (so never false
+    /// where box_holds is true).
+    bool some_box_holds(const glm::dvec3& p) const;
+
     std::size_t bin_count() const { return start_.empty() ? 0 : start_.size() - 1; }
     /// Cell entries over all bins (a cell is filed in every bin its box meets).
     std::size_t entry_count() const { return cells_.size(); }
@@ -37,5 +43,7 @@ private:
     std::array<std::size_t, 3> n_{0, 0, 0};
     std::vector<std::size_t> start_;  // CSR: bin b's cells are cells_[start_[b] .. start_[b + 1])
     std::vector<std::uint32_t> cells_;
+    /// By cell id: the widened box, lo then hi, in floats rounded outwards.
+    std::vector<std::array<float, 6>> boxes_;
 };
 }  // namespace hexray

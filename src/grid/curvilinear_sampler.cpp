@@ -159,13 +159,18 @@ bool CurvilinearSampler::earlier_block_may_hold(std::uint32_t block, const glm::
 std::optional<PointLocation> CurvilinearSampler::locate(const glm::dvec3& p, LocatorHint& hint) const {
     CountShard& counts = shared_->counts[this_threads_shard()];
     if (hint.has_previous && !earlier_block_may_hold(hint.previous.block, p))
-        if (const auto found = blocks_[hint.previous.block]->locator.step_within(p, hint.walk)) {
+        if (blocks_[hint.previous.block]->locator.advance_within(p, hint.walk)) {
             counts.walk.fetch_add(1, std::memory_order_relaxed);
-            hint.previous.cell = found->cell;
-            hint.previous.local = *found->at.local;
+            hint.previous.cell = hint.walk.cell;
+            hint.previous.local = hint.walk.hint.local;
             hint.previous.has_local = true;
             return hint.previous;
         }
+    return locate_by_walk_or_bins(p, hint);
+}
+
+std::optional<PointLocation> CurvilinearSampler::locate_by_walk_or_bins(const glm::dvec3& p, LocatorHint& hint) const {
+    CountShard& counts = shared_->counts[this_threads_shard()];
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
         const std::optional<std::uint32_t> previous =
             hint.has_previous && hint.previous.block == b ? std::optional(hint.previous.cell) : std::nullopt;
@@ -310,6 +315,47 @@ std::optional<CurvilinearSampler::ValueAndGradient> CurvilinearSampler::value_an
         g[a] = (cell_value(at->block, at->cell, p + e, 0) - cell_value(at->block, at->cell, p - e, 0)) / (2.0 * h);
     }
     return ValueAndGradient{v, g};
+}
+
+void CurvilinearSampler::sample_row(const SampleRow& row, LocatorHint& hint, std::span<float> values,
+                                    std::span<std::uint8_t> valid, std::size_t field) const {
+    std::uint64_t fast = 0;
+    // The corner values of the last cell the fast path answered in: a row
+    // crosses a cell in a few points, each needing the same eight.
+    std::uint32_t cached_block = ~0u, cached_cell = ~0u;
+    CornerValues corner_values{};
+    for (std::size_t n = 0; n < row.count; ++n) {
+        const std::size_t i = row.forward ? n : row.count - 1 - n;
+        // OutputBox::node's arithmetic, so points and output planes agree bit for bit.
+        const glm::dvec3 p(row.x0 + static_cast<double>(i) * row.dx, row.y, row.z);
+        std::optional<double> v;
+        if (hint.has_previous && !earlier_block_may_hold(hint.previous.block, p)) {
+            const Block& b = *blocks_[hint.previous.block];
+            if (b.locator.advance_within(p, hint.walk)) {
+                ++fast;
+                hint.previous.cell = hint.walk.cell;
+                hint.previous.local = hint.walk.hint.local;
+                hint.previous.has_local = true;
+                if (method_ == Interpolation::isoparametric) {
+                    if (hint.walk.cell != cached_cell || hint.previous.block != cached_block) {
+                        cached_block = hint.previous.block;
+                        cached_cell = hint.walk.cell;
+                        corner_values = b.cells.values(cached_cell, *b.fields[field]);
+                    }
+                    v = weighted_sum(trilinear_weights(hint.previous.local), corner_values);
+                } else {
+                    v = value_at(hint.previous, p, field);
+                }
+            }
+        }
+        if (!v)
+            if (const auto at = locate_by_walk_or_bins(p, hint)) v = value_at(*at, p, field);
+        if (v && std::isfinite(*v)) {
+            values[i] = static_cast<float>(*v);
+            valid[i] = 1;
+        }
+    }
+    shared_->counts[this_threads_shard()].walk.fetch_add(fast, std::memory_order_relaxed);
 }
 
 }  // namespace hexray

@@ -18,6 +18,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -62,6 +63,15 @@ struct LocatorHint {
     CellWalk walk;  // in previous.block, at previous.cell
 };
 
+/// A row of points along x, for CurvilinearSampler::sample_row: point i
+/// (0 ≤ i < count) at (x0 + i·dx, y, z), visited in ascending i, or in
+/// descending i where !forward (a serpentine path's return row).
+struct SampleRow {
+    double x0 = 0.0, dx = 0.0, y = 0.0, z = 0.0;
+    std::size_t count = 0;
+    bool forward = true;
+};
+
 struct CurvilinearBlock {
     const CurvilinearGrid* grid = nullptr;  // must outlive the sampler
     std::optional<CellRange> carve;         // none: every cell
@@ -104,6 +114,16 @@ public:
         glm::dvec3 gradient;
     };
     std::optional<ValueAndGradient> value_and_gradient(const glm::dvec3& p, LocatorHint& hint) const;
+    /// value() at every point of `row`, in its order, one hint carried
+    /// along: where the value exists and is finite, values[i] is it (as a
+    /// float) and valid[i] = 1; elsewhere both are left as they are. The
+    /// same cells and values as value() point by point (to Newton's
+    /// tolerance), without its per-point overheads: the walk's fast path is
+    /// asked directly, the cell's corner values are gathered once for the
+    /// points it holds, the counts are added once a row. `values` and
+    /// `valid` hold at least row.count entries.
+    void sample_row(const SampleRow& row, LocatorHint& hint, std::span<float> values, std::span<std::uint8_t> valid,
+                    std::size_t field = 0) const;
 
     /// The value at p in a cell known to hold it (the renderer's: the ray is
     /// in that cell), from the cell's corners: the field by `field` index.
@@ -150,6 +170,8 @@ private:
     struct Shared;
 
     bool earlier_block_may_hold(std::uint32_t block, const glm::dvec3& p) const;
+    /// locate() after its fast path declined (or was not tried).
+    std::optional<PointLocation> locate_by_walk_or_bins(const glm::dvec3& p, LocatorHint& hint) const;
     SampledCell& sampled_cell(std::uint32_t block, std::uint32_t cell) const;
     const PhysicalTrilinear* trilinear_fit(std::uint32_t block, std::uint32_t cell, std::size_t field) const;
     double value_at(const PointLocation& at, const glm::dvec3& p, std::size_t field) const;

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "grid/row_inversion.h"
+
 namespace hexray {
 namespace {
 
@@ -122,13 +124,18 @@ void PointLocator::move_walk(CellWalk& walk, std::uint32_t cell, const Inversion
 }
 
 std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, CellWalk& walk) const {
-    if (walk.cell >= cells_->cell_count() || !cells_->usable(walk.cell)) return std::nullopt;
+    if (!advance_within(p, walk)) return std::nullopt;
+    return BlockLocation{walk.cell, CellContainment{walk.hint.local}, walk.hint};
+}
+
+bool PointLocator::advance_within(const glm::dvec3& p, CellWalk& walk) const {
+    if (walk.cell >= cells_->cell_count() || !cells_->usable(walk.cell)) return false;
     InversionHint hint = walk.hint;
     std::uint32_t cell = walk.cell;
     CellIndex index = walk.index;
     std::size_t map = walk.current;  // a neighbour's map goes in the other slot, walk's own stays
     for (int step = 0; step < kCellSteps; ++step) {
-        std::optional<glm::dvec3> local;
+        glm::dvec3 local;
         // The usual case: a step along an output row leaves the cell. The
         // guess from the last point says so, and where it says so clearly,
         // Newton there would only confirm it.
@@ -138,25 +145,34 @@ std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, Cell
             hint.world = p;
             local = guess;
         } else {
-            local = walk.maps[map].invert(p, hint);
-            if (!local) return std::nullopt;
-            if (strictly_inside(*local) && !cells_->collapsed(cell)) {
+            // The hint's J⁻¹ must be this cell's: in a neighbour the carried
+            // one is another cell's, which says nothing of this one (it may
+            // be flat), so it is rebuilt there at the shifted coordinates
+            // (Newton's first step) before the chord method corrects with it.
+            if (step > 0) {
+                const auto inverse = inverse_jacobian_at(walk.maps[map], hint.local);
+                hint.inverse_jacobian = inverse ? *inverse : glm::dmat3(0.0);  // zero: Newton decides
+            }
+            const auto inverted = invert_along_row(walk.maps[map], p, hint);
+            if (!inverted) return false;
+            local = *inverted;
+            if (strictly_inside(local) && !cells_->collapsed(cell)) {
                 walk.cell = cell;
                 walk.index = index;
                 walk.current = map;
                 walk.hint = hint;
-                return BlockLocation{cell, CellContainment{*local}, hint};
+                return true;
             }
-            if (within_cell(*local)) return std::nullopt;  // near a face: owner()'s rule decides
+            if (within_cell(local)) return false;  // near a face: owner()'s rule decides
         }
-        const auto next = neighbour_towards(index, *local);
-        if (!next) return std::nullopt;
-        shift_hint(hint, *local);
+        const auto next = neighbour_towards(index, local);
+        if (!next) return false;
+        shift_hint(hint, local);
         cell = *next;
         map = 1 - walk.current;
         walk.maps[map] = cells_->map(cell);
     }
-    return std::nullopt;
+    return false;
 }
 
 std::optional<BlockLocation> PointLocator::from_walk(const glm::dvec3& p, std::uint32_t previous,
@@ -268,9 +284,7 @@ std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::opti
         glm::any(glm::greaterThan(p, cells_->bounds_max() + margin)))
         return std::nullopt;
     // No cell's box holds p (outside the grid, in a hole): no walk either.
-    const auto candidates = bins().candidates(p);
-    if (std::none_of(candidates.begin(), candidates.end(), [&](std::uint32_t c) { return cells_->box_holds(c, p); }))
-        return std::nullopt;
+    if (!bins().some_box_holds(p)) return std::nullopt;
     if (previous && *previous < cells_->cell_count() && cells_->usable(*previous))
         if (auto found = from_walk(p, *previous, hint)) return owner(p, *found);
     return from_bins(p);

@@ -68,13 +68,18 @@ public:
 
     /// The fast path for a point next to the last one (the next node of an
     /// output row): from walk.cell, at most kCellSteps steps from cell to
-    /// cell guided by Newton's local coordinates, as locate() steps. It
+    /// cell guided by Newton's local coordinates, as locate() steps (the
+    /// inversions there by the chord method, grid/row_inversion.h). It
     /// answers only where that ends strictly inside a usable, uncollapsed
     /// cell (more than kContainmentTolerance from each face), where the
     /// rule above gives that cell whichever way it was reached; nullopt
     /// otherwise (near a face, at the usable cells' boundary, far off):
     /// then locate() decides. On an answer `walk` is moved to it.
     std::optional<BlockLocation> step_within(const glm::dvec3& p, CellWalk& walk) const;
+    /// step_within without building its answer: true where it answers,
+    /// then walk.cell is the cell and walk.hint.local p's local coordinates
+    /// there (the inner loop of CurvilinearSampler::sample_row).
+    bool advance_within(const glm::dvec3& p, CellWalk& walk) const;
     /// Points walk at `cell` with Newton's state `hint` (the map built once).
     void move_walk(CellWalk& walk, std::uint32_t cell, const InversionHint& hint) const;
 

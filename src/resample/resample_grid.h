@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -27,6 +28,12 @@ namespace hexray {
 /// several threads at once, each with its own hint.
 using PointSample = std::function<std::optional<double>(const glm::dvec3& p, LocatorHint& hint)>;
 
+/// The samples along one output row, in the row's order, each hint carried
+/// on from the row before: where a node's sample exists and is finite,
+/// values[i] and valid[i] = 1 (CurvilinearSampler::sample_row).
+using RowSample = std::function<void(const SampleRow& row, LocatorHint& hint, std::span<float> values,
+                                     std::span<std::uint8_t> valid)>;
+
 /// Called after each output plane, from the thread that finished it, with
 /// the number of planes done so far; must be thread-safe.
 using PlaneProgress = std::function<void(std::size_t planes_done, std::size_t planes_total)>;
@@ -37,22 +44,35 @@ using PlaneProgress = std::function<void(std::size_t planes_done, std::size_t pl
 RectilinearGrid resample_grid(const OutputBox& box, const std::string& field_name, const PointSample& sample,
                               const PlaneProgress& progress = {});
 
-/// The order resample_grid visits planes [k0, k1) in: calls visit(i, j, k)
-/// for every node once, each a neighbour of the one before (one index
-/// differs by 1). The directions follow from k and the row alone, so
-/// consecutive calls for planes k and k + 1 continue the same path.
+/// The same, a row at a time: the rows in the serpentine order below.
+RectilinearGrid resample_grid(const OutputBox& box, const std::string& field_name, const RowSample& sample,
+                              const PlaneProgress& progress = {});
+
+/// The rows of planes [k0, k1) in resample_grid's order: calls
+/// visit(j, k, forward) for every row once, i ascending along it where
+/// `forward`, descending otherwise, so that each row's first node is a
+/// neighbour of the last row's last. The directions follow from k and the
+/// row alone, so consecutive calls for planes k and k + 1 continue the same
+/// path.
 template <class Visit>
-void for_each_node_serpentine(GridDims dims, std::size_t k0, std::size_t k1, Visit&& visit) {
+void for_each_row_serpentine(GridDims dims, std::size_t k0, std::size_t k1, Visit&& visit) {
     for (std::size_t k = k0; k < k1; ++k) {
         const bool j_forward = k % 2 == 0;
-        for (std::size_t jj = 0; jj < dims.ny; ++jj) {
-            const std::size_t j = j_forward ? jj : dims.ny - 1 - jj;
-            if ((k * dims.ny + jj) % 2 == 0)
-                for (std::size_t i = 0; i < dims.nx; ++i) visit(i, j, k);
-            else
-                for (std::size_t i = dims.nx; i-- > 0;) visit(i, j, k);
-        }
+        for (std::size_t jj = 0; jj < dims.ny; ++jj) visit(j_forward ? jj : dims.ny - 1 - jj, k, (k * dims.ny + jj) % 2 == 0);
     }
+}
+
+/// The order resample_grid visits planes [k0, k1) in, node by node: calls
+/// visit(i, j, k) for every node once, each a neighbour of the one before
+/// (one index differs by 1).
+template <class Visit>
+void for_each_node_serpentine(GridDims dims, std::size_t k0, std::size_t k1, Visit&& visit) {
+    for_each_row_serpentine(dims, k0, k1, [&](std::size_t j, std::size_t k, bool forward) {
+        if (forward)
+            for (std::size_t i = 0; i < dims.nx; ++i) visit(i, j, k);
+        else
+            for (std::size_t i = dims.nx; i-- > 0;) visit(i, j, k);
+    });
 }
 
 }  // namespace hexray

@@ -127,7 +127,10 @@ TEST(CurvilinearSampler, PointValuesEqualTheKnownCellValuesTheRendererTakes) {
             ASSERT_TRUE(at);
             const auto v = sampler.value(p, hint);
             ASSERT_TRUE(v);
-            EXPECT_NEAR(*v, sampler.cell_value(at->block, at->cell, p, 0), 1e-12) << to_string(method);
+            // To Newton's tolerance (1e-10 of the cell's size): the point's
+            // coordinates come from the chord method (grid/row_inversion.h),
+            // the known cell's from Newton from the centre.
+            EXPECT_NEAR(*v, sampler.cell_value(at->block, at->cell, p, 0), 1e-9) << to_string(method);
         }
     }
 }
@@ -224,6 +227,43 @@ TEST(CurvilinearSampler, ARowsFastPathGivesTheValuesOfAFreshStartAtEveryPoint) {
                 EXPECT_NEAR(*warm, *cold, 1e-9 * std::max(1.0, std::abs(*cold)));
             }
     EXPECT_GT(valid, 3000u);
+}
+
+TEST(CurvilinearSampler, SampleRowGivesEachPointsValueInEitherDirection) {
+    // A whole row at once (the resampler's loop) against each point located
+    // afresh (the bins, Newton from the centre): the same validity, values
+    // equal to Newton's tolerance, nodes outside left as they were.
+    for (const char* name : {"warped_box", "o_grid_cylinder"}) {
+        const auto g = make_curvilinear({name, GridDims{17, 9, 6}});
+        const CurvilinearSampler sampler({{&g.grid, std::nullopt}}, "value", Interpolation::isoparametric);
+        const glm::dvec3 lo = g.grid.bounds_min() - 0.05, hi = g.grid.bounds_max() + 0.05;
+        LocatorHint hint;
+        std::size_t valid = 0, points = 0;
+        const std::uint64_t walked_before = sampler.location_counts().walk;
+        for (int k = 0; k < 6; ++k)
+            for (int j = 0; j < 12; ++j) {
+                const SampleRow row{lo.x, (hi.x - lo.x) / 47.0, lo.y + (hi.y - lo.y) * (j + 0.31) / 12.0,
+                                    lo.z + (hi.z - lo.z) * (k + 0.57) / 6.0, 48, (j + k) % 2 == 0};
+                std::vector<float> values(row.count, -7.0f);
+                std::vector<std::uint8_t> valid_flags(row.count, 5);
+                sampler.sample_row(row, hint, values, valid_flags);
+                for (std::size_t i = 0; i < row.count; ++i, ++points) {
+                    LocatorHint fresh;
+                    const auto cold = sampler.value({row.x0 + static_cast<double>(i) * row.dx, row.y, row.z}, fresh);
+                    ASSERT_EQ(valid_flags[i] == 1, cold.has_value()) << name << " row " << j << "," << k << " node " << i;
+                    if (!cold) {
+                        EXPECT_EQ(valid_flags[i], 5) << "left as it was";
+                        EXPECT_EQ(values[i], -7.0f);
+                        continue;
+                    }
+                    ++valid;
+                    EXPECT_NEAR(values[i], *cold, 1e-6 * std::max(1.0, std::abs(*cold))) << name << " node " << i;
+                }
+            }
+        EXPECT_GT(valid, points / 2) << name;
+        // Most of a row's points are the walk's (its fast path), counted once a row.
+        EXPECT_GT(sampler.location_counts().walk - walked_before, 3 * valid / 4) << name;
+    }
 }
 
 TEST(CurvilinearSampler, MissingFieldIsAnInputError) {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <span>
+#include <utility>
 
 #include "grid/curvilinear_generators.h"
 #include "grid/curvilinear_sampler.h"
@@ -32,7 +34,10 @@ Resampled resample(const std::vector<CurvilinearGrid>& grids, const std::string&
     const auto blocks = choose_blocks(grids, only, carve);
     const CurvilinearSampler sampler(blocks, field, method);
     const OutputBox out = box ? *box : sampled_bounds_box(sampler.bounds_min(), sampler.bounds_max(), dims, "test");
-    RectilinearGrid grid = resample_grid(out, field, [&](const glm::dvec3& p, LocatorHint& h) { return sampler.value(p, h); });
+    RectilinearGrid grid = resample_grid(
+        out, field, [&](const SampleRow& row, LocatorHint& h, std::span<float> values, std::span<std::uint8_t> valid) {
+            sampler.sample_row(row, h, values, valid);
+        });
     return {out, std::move(grid), sampler.location_counts()};
 }
 
@@ -203,6 +208,43 @@ TEST(CurvilinearResample, BluntFinInterpolate1) {
 TEST(CurvilinearResample, BluntFinInterpolate2) {
     expect_like_vtk({{80, 64, 64}, {0.2807332744445438, 0.13218333634757995, 0.09086104041337967}, 0.35809215903282166,
                      4.3076605796813965, 0.36, 4.31});
+}
+
+// The resampler's row at a time path (CurvilinearSampler::sample_row: the
+// walk's fast path and the chord method) against every node located afresh
+// (no hint: the bins, Newton from the centre): the same mask, the same
+// values to Newton's tolerance. All of Interpolate-1's nodes, every 5th of
+// Interpolate-2's.
+TEST(CurvilinearResample, BluntFinRowsGiveEachNodesValueFromAFreshStart) {
+    if (!fs::exists(bluntfin() / "bluntfinxyz.bin")) GTEST_SKIP() << "blunt fin data absent (" << bluntfin() << ")";
+    const CurvilinearInput input = read_bluntfin();
+    const auto blocks = choose_blocks(input.blocks, std::nullopt, std::nullopt);
+    const CurvilinearSampler sampler(blocks, "density", Interpolation::isoparametric);
+    for (const auto& [dims, every] : {std::pair{GridDims{40, 32, 32}, std::size_t{1}}, std::pair{GridDims{80, 64, 64}, std::size_t{5}}}) {
+        const OutputBox box = sampled_bounds_box(sampler.bounds_min(), sampler.bounds_max(), dims, "test");
+        const RectilinearGrid grid = resample_grid(
+            box, "density", [&](const SampleRow& row, LocatorHint& hint, std::span<float> values, std::span<std::uint8_t> valid) {
+                sampler.sample_row(row, hint, values, valid);
+            });
+        const auto& v = grid.field("density").values;
+        std::size_t checked = 0, valid = 0;
+        double worst = 0.0;
+        for (std::size_t k = 0; k < dims.nz; ++k)
+            for (std::size_t j = 0; j < dims.ny; ++j)
+                for (std::size_t i = 0; i < dims.nx; ++i) {
+                    const std::size_t n = i + dims.nx * (j + dims.ny * k);
+                    if (n % every != 0) continue;
+                    LocatorHint fresh;
+                    const auto cold = sampler.value(box.node(i, j, k), fresh);
+                    ++checked;
+                    ASSERT_EQ(grid.is_valid(n), cold.has_value()) << dims.nx << ": node " << i << "," << j << "," << k;
+                    if (!cold) continue;
+                    ++valid;
+                    worst = std::max(worst, std::abs(double(v[n]) - *cold) / std::abs(*cold));
+                }
+        EXPECT_GT(valid, checked * 8 / 10) << dims.nx;
+        EXPECT_LT(worst, 1e-6) << dims.nx << ": relative, a float's rounding and Newton's tolerance";
+    }
 }
 
 }  // namespace
