@@ -121,7 +121,24 @@ void PointLocator::move_walk(CellWalk& walk, std::uint32_t cell, const Inversion
     }
     walk.cell = cell;
     walk.hint = hint;
+    walk.has_before = false;
 }
+
+namespace {
+
+// The next point's local coordinates from the last two of a row in one cell,
+// where the step to p is the step before it (to rounding); else from the
+// last one and J⁻¹ (the tangent).
+glm::dvec3 predicted_local(const glm::dvec3& p, const CellWalk& walk) {
+    const InversionHint& h = walk.hint;
+    if (walk.has_before) {
+        const glm::dvec3 step = p - h.world, before = h.world - walk.before_world;
+        if (glm::dot(step - before, step - before) <= 1e-18 * glm::dot(step, step)) return 2.0 * h.local - walk.before_local;
+    }
+    return h.local + h.inverse_jacobian * (p - h.world);
+}
+
+}  // namespace
 
 std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, CellWalk& walk) const {
     if (!advance_within(p, walk)) return std::nullopt;
@@ -139,7 +156,7 @@ bool PointLocator::advance_within(const glm::dvec3& p, CellWalk& walk) const {
         // The usual case: a step along an output row leaves the cell. The
         // guess from the last point says so, and where it says so clearly,
         // Newton there would only confirm it.
-        const glm::dvec3 guess = hint.local + hint.inverse_jacobian * (p - hint.world);
+        const glm::dvec3 guess = step == 0 ? predicted_local(p, walk) : hint.local + hint.inverse_jacobian * (p - hint.world);
         if (step == 0 && clearly_outside(guess) && hint.inverse_jacobian != glm::dmat3(0.0)) {
             hint.local = guess;
             hint.world = p;
@@ -153,10 +170,13 @@ bool PointLocator::advance_within(const glm::dvec3& p, CellWalk& walk) const {
                 const auto inverse = inverse_jacobian_at(walk.maps[map], hint.local);
                 hint.inverse_jacobian = inverse ? *inverse : glm::dmat3(0.0);  // zero: Newton decides
             }
-            const auto inverted = invert_along_row(walk.maps[map], p, hint);
+            const auto inverted = invert_along_row(walk.maps[map], p, hint, step == 0 ? &guess : nullptr);
             if (!inverted) return false;
             local = *inverted;
             if (strictly_inside(local) && !cells_->collapsed(cell)) {
+                walk.has_before = step == 0;  // the last point is in this cell too
+                walk.before_local = walk.hint.local;
+                walk.before_world = walk.hint.world;
                 walk.cell = cell;
                 walk.index = index;
                 walk.current = map;

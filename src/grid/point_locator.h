@@ -45,6 +45,11 @@ struct CellWalk {
     std::array<TrilinearMap, 2> maps;  // cell's, and room for the next cell's
     std::size_t current = 0;           // which of maps is cell's
     InversionHint hint;
+    /// The point before hint's, in the same cell, and its local
+    /// coordinates: with equal steps along a row, 2·local − before's is the
+    /// next point's guess (the secant, blind to a frozen J⁻¹'s age).
+    bool has_before = false;
+    glm::dvec3 before_local{0.0}, before_world{0.0};
     const TrilinearMap& map() const { return maps[current]; }
 };
 

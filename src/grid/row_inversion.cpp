@@ -30,11 +30,12 @@ std::optional<glm::dmat3> inverse_jacobian_at(const TrilinearMap& map, const glm
     return glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) * (1.0 / det);
 }
 
-std::optional<glm::dvec3> invert_along_row(const TrilinearMap& map, const glm::dvec3& p, InversionHint& hint) {
+std::optional<glm::dvec3> invert_along_row(const TrilinearMap& map, const glm::dvec3& p, InversionHint& hint,
+                                           const glm::dvec3* guess) {
     glm::dmat3 inverse = hint.inverse_jacobian;
     if (!(map.size() > 0.0) || inverse == glm::dmat3(0.0)) return map.invert(p, hint);
     const double tolerance = 1e-10 * map.size();  // TrilinearMap::invert's residual criterion
-    glm::dvec3 local = hint.local + inverse * (p - hint.world);
+    glm::dvec3 local = guess ? *guess : hint.local + inverse * (p - hint.world);
     double last_correction = 0.0;
     for (int c = 0; c <= kMostCorrections; ++c) {
         const glm::dvec3 residual = p - map(local);

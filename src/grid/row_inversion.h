@@ -29,7 +29,11 @@ namespace hexray {
 /// TrilinearMap::invert to its tolerance, nullopt where that fails; on
 /// success the hint is moved to p, its J⁻¹ the one last used (at p or at a
 /// point near it). A zero J⁻¹ (no point yet): TrilinearMap::invert itself.
-std::optional<glm::dvec3> invert_along_row(const TrilinearMap& map, const glm::dvec3& p, InversionHint& hint);
+/// `guess`: where the corrections start instead of the hint's tangent
+/// local + J⁻¹ (p − world) (a caller that knows better, e.g. the secant
+/// through the last two points of a row).
+std::optional<glm::dvec3> invert_along_row(const TrilinearMap& map, const glm::dvec3& p, InversionHint& hint,
+                                           const glm::dvec3* guess = nullptr);
 
 /// J⁻¹ of `map` at `local`, or nullopt where |det J| ≤ 1e-12 · size³ (as
 /// TrilinearMap::invert refuses).

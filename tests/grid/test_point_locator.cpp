@@ -220,6 +220,36 @@ TEST(PointLocator, StepWithinDeclinesAtTheBoundaryAndAfterTooManySteps) {
     EXPECT_EQ(near->cell, cells.cell_id({3, 4, 4}));
 }
 
+TEST(PointLocator, StepWithinRemembersTheRowsLastPointInTheSameCell) {
+    const auto g = make_curvilinear({"warped_box", GridDims{5, 5, 5}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator locator(cells);
+    CellWalk walk;
+    const glm::dvec3 a = point_in_cell(g.grid, 1, 1, 1, {0.2, 0.5, 0.5});
+    const auto start = locator.locate(a, std::nullopt, {});
+    ASSERT_TRUE(start);
+    locator.move_walk(walk, start->cell, start->hint);
+    EXPECT_FALSE(walk.has_before) << "a walk moved afresh has no point before";
+    const glm::dvec3 step(0.02, 0.0, 0.0);
+    ASSERT_TRUE(locator.step_within(a + step, walk));
+    EXPECT_TRUE(walk.has_before);
+    EXPECT_EQ(walk.before_world, a);
+    // Equal steps: the secant's guess; unequal ones: the tangent's. Both
+    // end at Newton's coordinates.
+    for (const glm::dvec3& p : {a + 2.0 * step, a + 3.5 * step, a + 4.5 * step}) {
+        const auto found = locator.step_within(p, walk);
+        ASSERT_TRUE(found);
+        const auto cold = locator.locate(p, std::nullopt, {});
+        ASSERT_TRUE(cold && cold->at.local);
+        EXPECT_EQ(found->cell, cold->cell);
+        EXPECT_LT(glm::length(*found->at.local - *cold->at.local), 1e-9);
+    }
+    // Into the next cell: no point before there.
+    ASSERT_TRUE(locator.step_within(point_in_cell(g.grid, 2, 1, 1, {0.3, 0.5, 0.5}), walk));
+    EXPECT_EQ(walk.cell, cells.cell_id({2, 1, 1}));
+    EXPECT_FALSE(walk.has_before);
+}
+
 TEST(PointLocator, PointsOutsideEveryCellAreOutside) {
     auto g = make_curvilinear({"warped_box", GridDims{5, 5, 5}});
     std::vector<std::int32_t> iblank(g.grid.node_count(), 1);
