@@ -18,26 +18,60 @@ constexpr double kCharWidthEm = 0.66;
 
 int round_int(double v) { return static_cast<int>(std::lround(v)); }
 
-/// The fraction of the way along the bar of tick `tick` of `ticks`.
-double tick_fraction(int tick, int ticks) { return ticks == 1 ? 0.5 : static_cast<double>(tick) / (ticks - 1); }
-
 /// The bar's pixel (row or column) at a fraction of its length from the low end.
 int bar_pixel(const LegendLayout& layout, double fraction) {
     if (layout.vertical) return layout.bar.bottom() - 1 - round_int(fraction * (layout.bar.height - 1));
     return layout.bar.x + round_int(fraction * (layout.bar.width - 1));
 }
 
-std::string format_value(double value, double domain_span) {
-    // A tick at zero computed as lo + f * (hi - lo) can come out as 1e-17.
-    if (std::abs(value) <= 1e-9 * std::abs(domain_span)) value = 0.0;
+std::string format_with(double value, int significant_digits) {
     std::array<char, 32> text{};
-    std::snprintf(text.data(), text.size(), "%.4g", value);
+    std::snprintf(text.data(), text.size(), "%.*g", significant_digits, value);
     return text.data();
 }
 
-double tick_value(const TransferFunction& transfer, double fraction) {
+/// 1, 2 or 5 × 10^k nearest a raw step (Heckbert's rounded rule); 0 where
+/// there is no range to step through.
+double round_step(double lo, double hi, int ticks) {
+    if (ticks < 2 || !(hi > lo) || !std::isfinite(hi - lo)) return 0.0;
+    const double raw = (hi - lo) / (ticks - 1);
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    const double f = raw / magnitude;
+    return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * magnitude;
+}
+
+/// A value's fraction of the way from lo to hi.
+double fraction_of(double value, double lo, double hi) { return hi > lo ? (value - lo) / (hi - lo) : 0.5; }
+
+struct Candidate {
+    double value;
+    double fraction;
+    std::string label;
+};
+
+/// Every tick before crowded labels are left out: the ends first (they are
+/// never left out), then the round numbers from low to high.
+std::vector<Candidate> candidate_ticks(const TransferFunction& transfer, int ticks) {
     const double lo = transfer.color_domain_min(), hi = transfer.color_domain_max();
-    return fraction == 1.0 ? hi : lo + fraction * (hi - lo);
+    if (ticks <= 0) return {};
+    if (ticks == 1 || !(hi > lo)) {
+        const double middle = hi > lo ? lo + 0.5 * (hi - lo) : lo;
+        return {{middle, 0.5, format_with(middle, 4)}};
+    }
+    std::vector<Candidate> out{{lo, 0.0, format_with(lo, 4)}, {hi, 1.0, format_with(hi, 4)}};
+    const double step = round_step(lo, hi, ticks);
+    const double largest = std::max(std::abs(lo), std::abs(hi));
+    const int digits = std::clamp(static_cast<int>(std::floor(std::log10(largest)) - std::floor(std::log10(step))) + 1, 1, 15);
+    for (double v : round_values_between(lo, hi, ticks)) out.push_back({v, fraction_of(v, lo, hi), format_with(v, digits)});
+    return out;
+}
+
+/// Whether two labels at these pixels along the bar would touch.
+bool labels_touch(const LegendLayout& layout, int a_pixel, std::size_t a_chars, int b_pixel, std::size_t b_chars) {
+    const int f = layout.font_size;
+    const double apart = std::abs(a_pixel - b_pixel);
+    if (layout.vertical) return apart < 1.15 * f;
+    return apart < 0.5 * kCharWidthEm * f * static_cast<double>(a_chars + b_chars) + 0.5 * f;
 }
 
 void fill(Image& image, const PixelRect& r, const glm::vec4& color) {
@@ -62,11 +96,11 @@ void draw_bar(Image& image, const LegendLayout& layout, const TransferFunction& 
         }
 }
 
-void draw_tick_marks(Image& image, const LegendLayout& layout, int ticks, const glm::vec4& ink) {
-    for (int tick = 0; tick < ticks; ++tick) {
-        const int at = bar_pixel(layout, tick_fraction(tick, ticks));
-        if (layout.vertical) fill(image, {layout.bar.right(), at, layout.tick_length, 1}, ink);
-        else fill(image, {at, layout.bar.bottom(), 1, layout.tick_length}, ink);
+void draw_tick_marks(Image& image, const LegendLayout& layout, const std::vector<LegendTick>& ticks,
+                     const glm::vec4& ink) {
+    for (const LegendTick& tick : ticks) {
+        if (layout.vertical) fill(image, {layout.bar.right(), tick.pixel, layout.tick_length, 1}, ink);
+        else fill(image, {tick.pixel, layout.bar.bottom(), 1, layout.tick_length}, ink);
     }
 }
 
@@ -93,22 +127,18 @@ private:
     TextStyle style_;
 };
 
-void draw_labels(Image& image, const LegendLayout& layout, const TransferFunction& transfer,
+void draw_labels(Image& image, const LegendLayout& layout, const std::vector<LegendTick>& ticks,
                  const LegendOptions& options, const glm::vec4& ink) {
     const std::string font = options.font.empty() ? default_legend_font() : options.font;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(font, ec)) return;
     TextPainter painter(image, font, layout.font_size, ink);
-    const double span = transfer.color_domain_max() - transfer.color_domain_min();
     const int gap = std::max(1, layout.font_size / 4);
-    for (int tick = 0; tick < options.ticks; ++tick) {
-        const double fraction = tick_fraction(tick, options.ticks);
-        const std::string text = format_value(tick_value(transfer, fraction), span);
-        const int at = bar_pixel(layout, fraction);
+    for (const LegendTick& tick : ticks) {
         const bool drawn = layout.vertical
-                               ? painter.draw(layout.bar.right() + layout.tick_length + gap, at, text,
+                               ? painter.draw(layout.bar.right() + layout.tick_length + gap, tick.pixel, tick.label,
                                               TextAlignX::left, TextAlignY::center)
-                               : painter.draw(at, layout.bar.bottom() + layout.tick_length + gap, text,
+                               : painter.draw(tick.pixel, layout.bar.bottom() + layout.tick_length + gap, tick.label,
                                               TextAlignX::center, TextAlignY::top);
         if (!drawn) return;
     }
@@ -123,10 +153,8 @@ void draw_labels(Image& image, const LegendLayout& layout, const TransferFunctio
 }
 
 int longest_label(const TransferFunction& transfer, int ticks) {
-    const double span = transfer.color_domain_max() - transfer.color_domain_min();
     std::size_t longest = 1;
-    for (int tick = 0; tick < ticks; ++tick)
-        longest = std::max(longest, format_value(tick_value(transfer, tick_fraction(tick, ticks)), span).size());
+    for (const Candidate& c : candidate_ticks(transfer, ticks)) longest = std::max(longest, c.label.size());
     return static_cast<int>(longest);
 }
 
@@ -201,6 +229,29 @@ double legend_bar_value(const LegendLayout& layout, const TransferFunction& tran
     return lo + (hi - lo) * static_cast<double>(from_low) / (length - 1);
 }
 
+std::vector<double> round_values_between(double lo, double hi, int ticks) {
+    const double step = round_step(lo, hi, ticks);
+    if (step == 0.0) return {};
+    std::vector<double> values;
+    // Multiples k·step, not a running sum, so 0.3 is 3 × 0.1 and zero is exact.
+    for (double k = std::ceil(lo / step); k * step < hi; ++k)
+        if (k * step > lo) values.push_back(k * step);
+    return values;
+}
+
+std::vector<LegendTick> legend_ticks(const LegendLayout& layout, const TransferFunction& transfer, int ticks) {
+    if (!layout.labels) return {};
+    std::vector<LegendTick> kept;
+    for (Candidate& c : candidate_ticks(transfer, ticks)) {
+        const int pixel = bar_pixel(layout, c.fraction);
+        const bool crowded = std::any_of(kept.begin(), kept.end(), [&](const LegendTick& k) {
+            return labels_touch(layout, pixel, c.label.size(), k.pixel, k.label.size());
+        });
+        if (!crowded) kept.push_back({c.value, std::move(c.label), pixel});
+    }
+    return kept;
+}
+
 LegendColors legend_colors(const glm::dvec3& background) {
     const double luminance = glm::dot(background, glm::dvec3(0.2126, 0.7152, 0.0722));  // linear Rec. 709
     if (luminance > 0.25) return {{0.82f, 0.82f, 0.82f, 1.0f}, {0.0f, 0.0f, 0.0f, 1.0f}};
@@ -216,9 +267,10 @@ void draw_legend(Image& image, const TransferFunction& transfer, const LegendOpt
     draw_panel(image, layout, colors);
     draw_bar(image, layout, transfer);
     if (!layout.labels) return;
-    draw_tick_marks(image, layout, options.ticks, colors.ink);
+    const std::vector<LegendTick> ticks = legend_ticks(layout, transfer, options.ticks);
+    draw_tick_marks(image, layout, ticks, colors.ink);
     try {
-        draw_labels(image, layout, transfer, options, colors.ink);
+        draw_labels(image, layout, ticks, options, colors.ink);
     } catch (const std::exception&) {
         // Labels are a courtesy: a font or text failure leaves the bar alone.
     }

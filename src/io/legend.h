@@ -3,15 +3,17 @@
 // its own — opaque, in a colour chosen against the picture's background, with
 // labels in the contrasting colour — so it reads on any background and over
 // any data. The bar shows a transfer function's colour map from its lowest
-// value to its highest (bottom to top, or left to right), with value labels
-// at evenly spaced ticks (OpenImageIO's text rendering, which needs a
-// TrueType font) and a title naming the field. The panel sits along one edge;
+// value to its highest (bottom to top, or left to right), labelled at both
+// ends with the range and between them at round numbers, as ParaView's
+// scalar bar does (OpenImageIO's text rendering, which needs a TrueType
+// font), with a title naming the field. The panel sits along one edge;
 // legend_free_region is the rest of the image, where a framing camera puts
 // the data (core/camera_framing.h).
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "composite/transfer_function.h"
 #include "core/camera_framing.h"
@@ -27,7 +29,9 @@ inline constexpr std::string_view kLegendPositionChoices = "\"right\", \"left\",
 
 struct LegendOptions {
     std::string title;  // drawn above the bar; empty: none
-    int ticks = 5;      // labelled values, both ends included when 2 or more; 0: none
+    /// About how many labelled values: both ends and round numbers between
+    /// (legend_ticks); 1: the middle alone; 0: none.
+    int ticks = 5;
     /// A TrueType font file; empty: default_legend_font().
     std::string font;
     LegendPosition position = LegendPosition::right;
@@ -72,6 +76,26 @@ ScreenRegion legend_free_region(const LegendLayout& layout, int image_width, int
 /// (horizontal) `along`: color_domain_min() at the bottom or left end,
 /// color_domain_max() at the top or right end, linear between.
 double legend_bar_value(const LegendLayout& layout, const TransferFunction& transfer, int along);
+
+/// One labelled value of the bar.
+struct LegendTick {
+    double value = 0.0;
+    std::string label;
+    int pixel = 0;  // its row (vertical) or column (horizontal), as bar_value's `along`
+};
+
+/// The round numbers strictly inside (lo, hi) at about `ticks` − 1 equal
+/// steps: multiples of a step of 1, 2 or 5 × 10^k (Heckbert's "nice
+/// numbers", Graphics Gems, 1990). Empty for ticks < 2 or lo >= hi.
+std::vector<double> round_values_between(double lo, double hi, int ticks);
+
+/// The ticks `draw_legend` marks and labels: the colour domain's two ends,
+/// labelled with the range to 4 significant digits, and the round numbers
+/// between them with as many digits as their step needs; a round number
+/// whose label would touch an end's or an earlier one's (estimated from the
+/// font size) is left out. ticks = 1: the middle alone; none for images
+/// too small for text.
+std::vector<LegendTick> legend_ticks(const LegendLayout& layout, const TransferFunction& transfer, int ticks);
 
 /// The panel's fill and the colour of its text and marks for a background.
 struct LegendColors {

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "io/legend.h"
 
@@ -187,6 +190,70 @@ TEST(Legend, ASecondColourFieldsMapIsShown) {
     const LegendLayout layout = legend_layout(200, 200, LegendOptions{}, both);
     EXPECT_EQ(legend_bar_value(layout, both, layout.bar.bottom() - 1), 0.0);
     EXPECT_EQ(legend_bar_value(layout, both, layout.bar.y), 3.39);
+}
+
+TEST(Legend, RoundValuesAreMultiplesOfOneTwoOrFiveTimesAPowerOfTen) {
+    EXPECT_EQ(round_values_between(0.29, 4.83, 5), (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
+    EXPECT_EQ(round_values_between(-2.0, 6.0, 5), (std::vector<double>{0.0, 2.0, 4.0}));  // the ends are not repeated
+    EXPECT_EQ(round_values_between(0.0, 1000.0, 3), (std::vector<double>{500.0}));
+    const std::vector<double> tenths = round_values_between(0.0, 1.0, 11);
+    ASSERT_EQ(tenths.size(), 9u);
+    EXPECT_EQ(tenths[2], 3 * 0.1);  // a multiple, not a running sum
+    EXPECT_TRUE(round_values_between(1.0, 1.0, 5).empty());
+    EXPECT_TRUE(round_values_between(0.0, 1.0, 1).empty());
+}
+
+std::vector<std::string> labels_of(const std::vector<LegendTick>& ticks) {
+    std::vector<std::string> out;
+    for (const LegendTick& t : ticks) out.push_back(t.label);
+    return out;
+}
+
+// ParaView's scalar bar: the range at the ends, round numbers between.
+TEST(Legend, TicksLabelTheRangeAndRoundNumbersBetween) {
+    const TransferFunction transfer = TransferFunction::paper(0.29, 4.83);
+    const LegendLayout layout = legend_layout(512, 512, LegendOptions{}, transfer);
+    const std::vector<LegendTick> ticks = legend_ticks(layout, transfer, 5);
+    EXPECT_EQ(labels_of(ticks), (std::vector<std::string>{"0.29", "4.83", "1", "2", "3", "4"}));
+    EXPECT_EQ(ticks[0].pixel, layout.bar.bottom() - 1);
+    EXPECT_EQ(ticks[1].pixel, layout.bar.y);
+    for (const LegendTick& t : ticks) EXPECT_EQ(t.pixel, ticks[0].pixel - std::lround((t.value - 0.29) / 4.54 * (layout.bar.height - 1)));
+}
+
+TEST(Legend, RoundLabelsCarryTheDigitsTheirStepNeeds) {
+    const TransferFunction transfer({{0.0, {0.0, 0.0, 0.0}}, {1.0, {1.0, 1.0, 1.0}}}, {{0.0, 0.0}, {1.0, 1.0}});
+    const LegendLayout layout = legend_layout(1024, 1024, LegendOptions{}, transfer);
+    EXPECT_EQ(labels_of(legend_ticks(layout, transfer, 11)),
+              (std::vector<std::string>{"0", "1", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"}));
+}
+
+// On a short bar, round numbers whose labels would touch another are left
+// out; the ends never are.
+TEST(Legend, CrowdedLabelsAreLeftOutButNeverTheEnds) {
+    const TransferFunction transfer = rainbow();
+    for (LegendPosition p : {LegendPosition::right, LegendPosition::bottom}) {
+        const LegendLayout layout = legend_layout(64, 64, options_at(p), transfer);
+        const std::vector<LegendTick> ticks = legend_ticks(layout, transfer, 9);
+        ASSERT_GE(ticks.size(), 2u);
+        EXPECT_EQ(ticks[0].label, "-2");
+        EXPECT_EQ(ticks[1].label, "6");
+        EXPECT_LT(ticks.size(), 9u);
+        for (std::size_t a = 0; a < ticks.size(); ++a)
+            for (std::size_t b = a + 1; b < ticks.size(); ++b) {
+                const double chars = static_cast<double>(ticks[a].label.size() + ticks[b].label.size());
+                const double needed = p == LegendPosition::right ? 1.15 * layout.font_size
+                                                                 : (0.33 * chars + 0.5) * layout.font_size;
+                EXPECT_GE(std::abs(ticks[a].pixel - ticks[b].pixel), needed) << ticks[a].label << " " << ticks[b].label;
+            }
+    }
+}
+
+TEST(Legend, OneTickLabelsTheMiddleAndZeroNone) {
+    const LegendLayout layout = legend_layout(300, 200, LegendOptions{}, rainbow());
+    const std::vector<LegendTick> one = legend_ticks(layout, rainbow(), 1);
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].label, "2");
+    EXPECT_TRUE(legend_ticks(layout, rainbow(), 0).empty());
 }
 
 }  // namespace
