@@ -6,6 +6,7 @@
 // ray caster, which tabulates its scalar opacity per sample distance).
 
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include "composite/transfer_function.h"
@@ -14,7 +15,7 @@ namespace hexray {
 
 class StepTransferTable {
 public:
-    struct Entry {
+    struct Entry {  // laid out as Rgba's four lanes
         float r = 0.0f, g = 0.0f, b = 0.0f;
         float alpha = 0.0f;  // opacity of a sample standing for `step` of ray
     };
@@ -25,17 +26,26 @@ public:
     double step() const { return step_; }
     std::size_t size() const { return entries_.size(); }
 
+    /// (r, g, b, alpha) in one SIMD register (GCC's and Clang's vector extension).
+    using Rgba = float __attribute__((vector_size(16)));
+
     /// Colour and step-corrected opacity at `value`: linear between the table
     /// entries, constant beyond the domain.
     Entry at(float value) const {
+        const Rgba v = at_rgba(value);
+        return {v[0], v[1], v[2], v[3]};
+    }
+    /// at() as four lanes, each interpolated alike (the same values to the bit).
+    Rgba at_rgba(float value) const {
         float p = (value - domain_min_) * scale_;
         p = p > 0.0f ? (p < last_ ? p : last_) : 0.0f;
         auto i = static_cast<std::size_t>(p);
         if (i >= entries_.size() - 1) i = entries_.size() - 2;
         const float f = p - static_cast<float>(i);
-        const Entry& a = entries_[i];
-        const Entry& b = entries_[i + 1];
-        return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b), a.alpha + f * (b.alpha - a.alpha)};
+        Rgba a, b;
+        std::memcpy(&a, &entries_[i], sizeof a);
+        std::memcpy(&b, &entries_[i + 1], sizeof b);
+        return a + f * (b - a);
     }
 
     /// The largest tabulated opacity at any value in [lo, hi]: zero means at()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include <tbb/parallel_for.h>
 
@@ -32,6 +33,33 @@ template <typename T, typename V>
     const T c11 = p[sy + sz] + fx * (p[sy + sz + sx] - p[sy + sz]);
     const T c0 = c00 + fy * (c10 - c00);
     const T c1 = c01 + fy * (c11 - c01);
+    return c0 + fz * (c1 - c0);
+}
+
+// Four floats in one SIMD register (GCC's and Clang's vector extension): a
+// lit node's value and gradient, interpolated together. Lane by lane the
+// same operations in the same order as trilinear8<float>, so the value lane
+// is that value to the bit.
+using Float4 = float __attribute__((vector_size(16)));
+
+[[gnu::always_inline]] inline Float4 load4(const float* p) {
+    Float4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// trilinear8 of four channels at once; sx, sy and sz in floats.
+[[gnu::always_inline]] inline Float4 trilinear4(const float* p, std::size_t sx, std::size_t sy, std::size_t sz,
+                                                float fx, float fy, float fz) {
+    const Float4 p000 = load4(p), p100 = load4(p + sx), p010 = load4(p + sy), p110 = load4(p + sy + sx);
+    const Float4 p001 = load4(p + sz), p101 = load4(p + sz + sx), p011 = load4(p + sy + sz),
+                 p111 = load4(p + sy + sz + sx);
+    const Float4 c00 = p000 + fx * (p100 - p000);
+    const Float4 c10 = p010 + fx * (p110 - p010);
+    const Float4 c01 = p001 + fx * (p101 - p001);
+    const Float4 c11 = p011 + fx * (p111 - p011);
+    const Float4 c0 = c00 + fy * (c10 - c00);
+    const Float4 c1 = c01 + fy * (c11 - c01);
     return c0 + fz * (c1 - c0);
 }
 
@@ -90,17 +118,16 @@ struct RectilinearMarcher::Accumulator {
     // The pixel is opaque, 1 − (1 − its alpha)(1 − alpha) at its threshold,
     // once alpha reaches this.
     float stop;
-    glm::vec3 color{0.0f};
-    float alpha = 0.0f;
+    Float4 sum{0.0f, 0.0f, 0.0f, 0.0f};  // colour (premultiplied) and alpha
 
     Accumulator(double pixel_alpha, double threshold)
         : stop(pixel_alpha < 1.0 ? static_cast<float>(1.0 - (1.0 - threshold) / (1.0 - pixel_alpha)) : 0.0f) {}
-    void add(const glm::vec3& premultiplied, float a) {
-        const float remaining = 1.0f - alpha;
-        color += remaining * premultiplied;
-        alpha += remaining * a;
-    }
-    bool opaque() const { return alpha >= stop; }
+    // Colour and opacity in one register: the same products as lane by lane.
+    void add(const Float4& premultiplied_and_alpha) { sum += (1.0f - sum[3]) * premultiplied_and_alpha; }
+    void add(const glm::vec3& premultiplied, float a) { add(Float4{premultiplied.x, premultiplied.y, premultiplied.z, a}); }
+    bool opaque() const { return sum[3] >= stop; }
+    glm::dvec3 color() const { return {sum[0], sum[1], sum[2]}; }
+    float alpha() const { return sum[3]; }
 };
 
 struct RectilinearMarcher::Cell {
@@ -124,7 +151,6 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
     stride_z_ = d.nx * d.ny;
     origin_ = grid.bounds_min();
     inverse_spacing_ = 1.0 / grid.uniform_spacing();
-    if (style.shading || !style.isosurfaces.empty()) gradients_ = node_gradients(grid, field);
     for (int a = 0; a < 3; ++a) top_[a] = static_cast<float>(n_[a] - 1);
     float largest = 0.0f;
     for (const float v : field.values) {
@@ -135,11 +161,27 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
     // Float trilinear interpolation errs by a few ulps of the largest value.
     level_tolerance_ = 1e-5 * (static_cast<double>(largest) + 1e-30);
     if (blocks_) index_blocks(*blocks_);
-    const glm::dmat3 a_inverse_transpose = glm::transpose(glm::dmat3(placement.inverse_matrix()));
-    gradient_to_world_d_ = a_inverse_transpose * glm::dmat3(glm::dvec3(inverse_spacing_.x, 0.0, 0.0),
-                                                            glm::dvec3(0.0, inverse_spacing_.y, 0.0),
-                                                            glm::dvec3(0.0, 0.0, inverse_spacing_.z));
-    gradient_to_world_ = glm::mat3(gradient_to_world_d_);
+    if (style.shading || !style.isosurfaces.empty()) build_lit_nodes(field);
+}
+
+// Each node's value beside its central-difference gradient taken to world
+// units (A^-T · diag(1 / spacing), linear, so interpolating the moved node
+// gradients is moving the interpolated one).
+void RectilinearMarcher::build_lit_nodes(const NamedField& field) {
+    const glm::dmat3 to_world = glm::transpose(glm::dmat3(placement_.inverse_matrix())) *
+                                glm::dmat3(glm::dvec3(inverse_spacing_.x, 0.0, 0.0),
+                                           glm::dvec3(0.0, inverse_spacing_.y, 0.0),
+                                           glm::dvec3(0.0, 0.0, inverse_spacing_.z));
+    const std::vector<float> index_gradients = node_gradients(*grid_, field);
+    const std::size_t nodes = field.values.size();
+    lit_nodes_.resize(4 * nodes);
+    tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t node) {
+        const glm::dvec3 g(index_gradients[3 * node], index_gradients[3 * node + 1], index_gradients[3 * node + 2]);
+        const glm::vec3 world(to_world * g);
+        float* out = lit_nodes_.data() + 4 * node;
+        out[0] = field.values[node];
+        out[1] = world.x, out[2] = world.y, out[3] = world.z;
+    });
 }
 
 // Per axis and cell, the block's share of its index (summed over the axes,
@@ -193,12 +235,11 @@ std::size_t RectilinearMarcher::node_of(const Cell& c) const {
            stride_z_ * static_cast<std::size_t>(c.k);
 }
 
-// The node gradients interpolated at the cell's point, in index units.
-glm::vec3 RectilinearMarcher::index_gradient(const Cell& c) const {
-    glm::vec3 g;
-    const float* p = gradients_.data() + 3 * node_of(c);
-    for (int a = 0; a < 3; ++a) g[a] = trilinear8<float>(p + a, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
-    return g;
+// The node gradients interpolated at the cell's point, in world units.
+glm::vec3 RectilinearMarcher::cell_gradient(const Cell& c) const {
+    const Float4 s = trilinear4(lit_nodes_.data() + 4 * node_of(c), 4, 4 * stride_y_, 4 * stride_z_, c.f.x, c.f.y,
+                                c.f.z);
+    return {s[1], s[2], s[3]};
 }
 
 double RectilinearMarcher::value(const glm::dvec3& u) const {
@@ -215,16 +256,13 @@ double RectilinearMarcher::value(const glm::dvec3& u) const {
 }
 
 glm::dvec3 RectilinearMarcher::world_gradient(const glm::dvec3& u) const {
-    if (gradients_.empty()) return glm::dvec3(0.0);
+    if (lit_nodes_.empty()) return glm::dvec3(0.0);
     const Cell c = locate(glm::vec3(u));
-    const std::size_t node = static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
-                             stride_z_ * static_cast<std::size_t>(c.k);
+    const float* p = lit_nodes_.data() + 4 * node_of(c);
     glm::dvec3 g;
-    for (int a = 0; a < 3; ++a) {
-        const float* p = gradients_.data() + 3 * node + a;
-        g[a] = trilinear8<double>(p, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
-    }
-    return gradient_to_world_d_ * g;
+    for (int a = 0; a < 3; ++a)
+        g[a] = trilinear8<double>(p + 1 + a, 4, 4 * stride_y_, 4 * stride_z_, c.f.x, c.f.y, c.f.z);
+    return g;
 }
 
 std::unique_ptr<const RectilinearMarcher::StepTables> RectilinearMarcher::build_tables(double step) const {
@@ -365,6 +403,103 @@ void RectilinearMarcher::add_surface(const Ray& ray, std::span<const Light> ligh
     if (crossings) crossings->push_back(t);
 }
 
+// One ray's stretch as the sampled march sees it, set up once.
+struct RectilinearMarcher::SampledRay {
+    const Ray& ray;
+    const SampledStretch& stretch;
+    std::span<const Light> lights;
+    const RayLighting& light;
+    const StepTables& tables;
+    IndexRay index;
+    glm::dvec3 u0, du;  // the same in double, for values taken again near a level
+    glm::vec3 inverse_du;
+    double t_first;
+    int n;
+    bool middle;  // no position inside: one sample at the middle stands for all of it
+    bool skipping;
+    std::vector<double>* crossings;
+    std::uint64_t interpolated = 0, skipped = 0;
+};
+
+// The samples of one stretch, front to back, into `acc`; true once opaque.
+// Lit: the value and gradient from the (value, gradient) nodes in one go.
+// Surfaces: isosurface crossings between consecutive samples, and `mine`
+// kept up to date for them (else set once at the end).
+template <bool Lit, bool Surfaces>
+bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine, Accumulator& acc) const {
+    const double dt = r.stretch.dt;
+    int last = -1;  // the last sample taken or jumped to, and its value
+    double last_value = 0.0;
+    bool opaque = false;
+    for (int j = 0; j < r.n && !opaque;) {
+        const Cell c = locate(r.index.at(j));
+        const double t = r.t_first + j * dt;
+        if (r.skipping) {
+            const std::size_t b = block_part_[0][static_cast<std::size_t>(c.i)] +
+                                  block_part_[1][static_cast<std::size_t>(c.j)] +
+                                  block_part_[2][static_cast<std::size_t>(c.k)];
+            if (r.tables.invisible[b]) {
+                // Every value in the block lies on the same side of each
+                // level as its minimum: it stands for the skipped samples.
+                const double representative = blocks_->range(b).min;
+                if (Surfaces && mine.valid && crosses_any(mine.value, representative))
+                    add_crossings(r.ray, r.stretch, r.lights, mine, t, representative, acc, r.crossings);
+                const int next = std::min(block_exit(r.index, r.inverse_du, j, c, r.tables.invisible[b]), r.n);
+                if (Surfaces) mine = {true, r.t_first + (next - 1) * dt, representative};
+                last = next - 1, last_value = representative;
+                r.skipped += static_cast<std::uint64_t>(next - j);
+                j = next;
+                opaque = acc.opaque();
+                continue;
+            }
+        }
+        const std::size_t node = node_of(c);
+        [[maybe_unused]] Float4 lit_sample;
+        float sample;
+        if constexpr (Lit) {
+            lit_sample = trilinear4(lit_nodes_.data() + 4 * node, 4, 4 * stride_y_, 4 * stride_z_, c.f.x, c.f.y, c.f.z);
+            sample = lit_sample[0];
+        } else {
+            sample = trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        }
+        double v = sample;
+        if constexpr (Surfaces) {
+            // Near a level, the value in double from the double position, as
+            // the general sampler has it: a level that lies on a sample is
+            // crossed exactly there, and float rounding never moves a value
+            // across one.
+            if (near_level(v)) v = value(r.u0 + static_cast<double>(j) * r.du);
+            if (mine.valid && crosses_any(mine.value, v))
+                add_crossings(r.ray, r.stretch, r.lights, mine, t, v, acc, r.crossings);
+            mine = {true, t, v};
+        }
+        last = j, last_value = v;
+        ++r.interpolated;
+        const Float4 e = r.tables.table.at_rgba(static_cast<float>(v));
+        float alpha = e[3];
+        if (r.middle || j == 0 || j == r.n - 1) {  // cut at the stretch's ends: its own length
+            const double from = (r.middle || j == 0) ? r.stretch.a : t - 0.5 * dt;
+            const double to = (r.middle || j == r.n - 1) ? r.stretch.b : t + 0.5 * dt;
+            alpha = e[3] >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e[3], (to - from) / dt));
+        }
+        ++j;
+        if (!(alpha > 0.0f)) continue;
+        Float4 premultiplied;
+        if constexpr (Lit) {
+            const glm::vec3 color = r.light.shade(glm::vec3(e[0], e[1], e[2]),
+                                                  glm::vec3(lit_sample[1], lit_sample[2], lit_sample[3]));
+            premultiplied = Float4{color.x, color.y, color.z, 1.0f} * alpha;
+        } else {
+            premultiplied = e * alpha;
+            premultiplied[3] = alpha;
+        }
+        acc.add(premultiplied);
+        opaque = acc.opaque();
+    }
+    if (last >= 0) mine = {true, r.t_first + last * dt, last_value};
+    return opaque;
+}
+
 std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledStretch& stretch,
                                                   std::span<const Light> lights, PreviousSample& previous,
                                                   Pixel& pixel, std::vector<double>* crossings) const {
@@ -373,82 +508,37 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
     const StepTables& tables = tables_for(stretch.dt);
     const double first = std::ceil((stretch.a - stretch.t0) / stretch.dt);
     const double last = std::ceil((stretch.b - stretch.t0) / stretch.dt) - 1.0;
-    // No position inside: one sample at the middle, standing for all of it.
     const bool middle = last < first;
-    const int n = middle ? 1 : static_cast<int>(last - first) + 1;
     const double t_first = middle ? 0.5 * (stretch.a + stretch.b) : stretch.t0 + first * stretch.dt;
-    const struct {
-        glm::dvec3 u0, du;
-    } index_d{(placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_,
-              placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt};
-    const IndexRay index{glm::vec3(index_d.u0), glm::vec3(index_d.du)};
-    const bool skipping = blocks_ && !tables.invisible.empty();
-    const bool lit = light->lit && !gradients_.empty();
-    const bool surfaces = !style_->isosurfaces.empty();
-    const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
+    const glm::dvec3 u0 = (placement_.inverse_point(ray.at(t_first)) - origin_) * inverse_spacing_;
+    const glm::dvec3 du = placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt;
+    const IndexRay index{glm::vec3(u0), glm::vec3(du)};
+    SampledRay r{ray,
+                 stretch,
+                 lights,
+                 *light,
+                 tables,
+                 index,
+                 u0,
+                 du,
+                 glm::vec3(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z),
+                 t_first,
+                 middle ? 1 : static_cast<int>(last - first) + 1,
+                 middle,
+                 blocks_ && !tables.invisible.empty(),
+                 crossings};
     PreviousSample mine = previous;  // in registers, written back at the end
     Accumulator acc(pixel.alpha(), pixel.threshold());
-    std::uint64_t interpolated = 0, skipped = 0;
-    bool opaque = false;
-    for (int j = 0; j < n && !opaque;) {
-        const Cell c = locate(index.at(j));
-        const double t = t_first + j * stretch.dt;
-        if (skipping) {
-            const std::size_t b = block_part_[0][static_cast<std::size_t>(c.i)] +
-                                  block_part_[1][static_cast<std::size_t>(c.j)] +
-                                  block_part_[2][static_cast<std::size_t>(c.k)];
-            if (tables.invisible[b]) {
-                // Every value in the block lies on the same side of each
-                // level as its minimum: it stands for the skipped samples.
-                const double representative = blocks_->range(b).min;
-                if (surfaces && mine.valid && crosses_any(mine.value, representative))
-                    add_crossings(ray, stretch, lights, mine, t, representative, acc, crossings);
-                const int next = std::min(block_exit(index, inverse_du, j, c, tables.invisible[b]), n);
-                mine = {true, t_first + (next - 1) * stretch.dt, representative};
-                skipped += static_cast<std::uint64_t>(next - j);
-                j = next;
-                opaque = acc.opaque();
-                continue;
-            }
-        }
-        const std::size_t node = static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
-                                 stride_z_ * static_cast<std::size_t>(c.k);
-        // Near a level, the value in double from the double position, as the
-        // general sampler has it: a level that lies on a sample is crossed
-        // exactly there, and float rounding never moves a value across one.
-        double v = trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
-        if (surfaces && near_level(v)) v = value(index_d.u0 + static_cast<double>(j) * index_d.du);
-        ++interpolated;
-        if (surfaces && mine.valid && crosses_any(mine.value, v))
-            add_crossings(ray, stretch, lights, mine, t, v, acc, crossings);
-        mine = {true, t, v};
-        const StepTransferTable::Entry e = tables.table.at(static_cast<float>(v));
-        float alpha = e.alpha;
-        if (middle || j == 0 || j == n - 1) {  // cut at the stretch's ends: its own length
-            const double from = (middle || j == 0) ? stretch.a : t - 0.5 * stretch.dt;
-            const double to = (middle || j == n - 1) ? stretch.b : t + 0.5 * stretch.dt;
-            alpha = e.alpha >= 1.0f ? 1.0f
-                                    : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (to - from) / stretch.dt));
-        }
-        ++j;
-        if (!(alpha > 0.0f)) continue;
-        glm::vec3 color(e.r, e.g, e.b);
-        if (lit) {
-            glm::vec3 g;
-            const float* p = gradients_.data() + 3 * node;
-            for (int a = 0; a < 3; ++a)
-                g[a] = trilinear8<float>(p + a, 3, 3 * stride_y_, 3 * stride_z_, c.f.x, c.f.y, c.f.z);
-            color = light->shade(color, gradient_to_world_ * g);
-        }
-        acc.add(color * alpha, alpha);
-        opaque = acc.opaque();
-    }
+    const bool lit = light->lit && !lit_nodes_.empty(), surfaces = !style_->isosurfaces.empty();
+    const bool opaque = lit ? (surfaces ? march_sampled<true, true>(r, mine, acc) : march_sampled<true, false>(r, mine, acc))
+                            : (surfaces ? march_sampled<false, true>(r, mine, acc)
+                                        : march_sampled<false, false>(r, mine, acc));
     previous = mine;
     if (counts_) {
-        counts_->interpolated += interpolated;
-        counts_->skipped += skipped;
+        counts_->interpolated += r.interpolated;
+        counts_->skipped += r.skipped;
     }
-    pixel.composite_premultiplied(glm::dvec3(acc.color), acc.alpha);
+    pixel.composite_premultiplied(acc.color(), acc.alpha());
     return opaque || pixel.is_opaque();
 }
 
@@ -461,7 +551,7 @@ void RectilinearMarcher::add_exact(const Ray& ray, const SampledStretch& stretch
                                    Accumulator& acc, std::vector<double>* crossings) const {
     if (!(tb > ta)) return;
     AffineLight affine;
-    if (light.lit && !gradients_.empty()) {
+    if (light.lit && !lit_nodes_.empty()) {
         glm::vec3 scale, offset;
         light.factors(glm::vec3(world_gradient(index_at(ray, 0.5 * (ta + tb)))), scale, offset);
         affine = {glm::dvec3(scale), glm::dvec3(offset)};
@@ -528,10 +618,9 @@ void RectilinearMarcher::add_cut_step_of(const Ray& ray, const SampledStretch& s
     const float alpha =
         e.alpha >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (tb - ta) / stretch.dt));
     glm::vec3 color = glm::vec3(e.r, e.g, e.b) * (alpha / e.alpha);
-    if (light.lit && !gradients_.empty()) {
+    if (light.lit && !lit_nodes_.empty()) {
         glm::vec3 scale, offset;
-        const glm::vec3 g = index_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb)))));
-        light.factors(gradient_to_world_ * g, scale, offset);
+        light.factors(cell_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb))))), scale, offset);
         color = color * scale + alpha * offset;
     }
     acc.add(color, alpha);
@@ -555,7 +644,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     const IndexRay index{glm::vec3(u0), glm::vec3(du)};
     const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
     const bool skipping = blocks_ && !tables.invisible.empty();
-    const bool lit = light->lit && !gradients_.empty();
+    const bool lit = light->lit && !lit_nodes_.empty();
     const bool surfaces = !style_->isosurfaces.empty();
     Accumulator acc(pixel.alpha(), pixel.threshold());
     std::uint64_t interpolated = 0, skipped = 0;
@@ -595,11 +684,11 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
                 if (e.alpha > 0.0f) {
                     glm::vec3 color(e.r, e.g, e.b);
                     if (lit) {
-                        if (!g_known) g_front = index_gradient(front);
-                        g_back = index_gradient(back);
+                        if (!g_known) g_front = cell_gradient(front);
+                        g_back = cell_gradient(back);
                         g_back_known = true;
                         glm::vec3 scale, offset;
-                        light->factors(gradient_to_world_ * (0.5f * (g_front + g_back)), scale, offset);
+                        light->factors(0.5f * (g_front + g_back), scale, offset);
                         color = color * scale + e.alpha * offset;
                     }
                     acc.add(color, e.alpha);
@@ -637,7 +726,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
         counts_->interpolated += interpolated;
         counts_->skipped += skipped;
     }
-    pixel.composite_premultiplied(glm::dvec3(acc.color), acc.alpha);
+    pixel.composite_premultiplied(acc.color(), acc.alpha());
     return acc.opaque() || pixel.is_opaque();
 }
 

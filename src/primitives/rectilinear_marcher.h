@@ -6,7 +6,9 @@
 //  - the step-corrected opacity and the colour are one table lookup
 //    (composite/step_transfer_table.h), tabulated once per step length;
 //  - gradients are interpolated from per-node central differences
-//    (grid/node_gradients.h), not six extra interpolations per sample;
+//    (grid/node_gradients.h), not six extra interpolations per sample; a lit
+//    sample's value and gradient come from one four-wide interpolation of
+//    nodes that hold both (value, world gradient), 16 bytes a node;
 //  - blocks of cells whose value range maps to zero tabulated opacity and
 //    holds no isosurface level (grid/value_range_blocks.h, classified once
 //    per step length against the table) are jumped over, together with
@@ -115,14 +117,18 @@ private:
     struct RayLighting;
     struct Accumulator;
     struct Cell;
+    struct SampledRay;
 
     const StepTables& tables_for(double step) const;
     std::unique_ptr<const StepTables> build_tables(double step) const;
     [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
     [[gnu::always_inline]] inline std::size_t node_of(const Cell& c) const;
-    [[gnu::always_inline]] inline glm::vec3 index_gradient(const Cell& c) const;
+    [[gnu::always_inline]] inline glm::vec3 cell_gradient(const Cell& c) const;
+    template <bool Lit, bool Surfaces>
+    bool march_sampled(SampledRay& r, PreviousSample& mine, Accumulator& acc) const;
     glm::dvec3 index_at(const Ray& ray, double t) const;
     void index_blocks(const ValueRangeBlocks& blocks);
+    void build_lit_nodes(const NamedField& field);
     bool near_level(double v) const;
     bool crosses_any(double a, double b) const;
     int block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell, int radius) const;
@@ -152,11 +158,11 @@ private:
                                             -std::numeric_limits<double>::infinity()};  // the field's
     std::vector<std::uint32_t> block_part_[3];    // per cell: its block's index, this axis's part
     std::size_t stride_y_, stride_z_;
-    std::vector<float> gradients_;  // node_gradients, when needed
+    // Per node (value, world gradient), when lighting or isosurfaces need
+    // gradients: a lit sample's eight corners are eight 16-byte loads.
+    std::vector<float> lit_nodes_;
     glm::dvec3 origin_, inverse_spacing_;
     Transform placement_;
-    glm::mat3 gradient_to_world_;  // index units -> world, A^-T · diag(1 / spacing)
-    glm::dmat3 gradient_to_world_d_;
     MarchCounts* counts_ = nullptr;
 
     mutable std::mutex tables_mutex_;
