@@ -12,6 +12,7 @@
 // after the lookup, exactly: ∫(c·s + o)τT = C·s + o·α.
 
 #include <cstddef>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct PreintegrationRange {
 
 class PreintegrationTable {
 public:
-    struct Entry {
+    struct Entry {  // four floats, read as one SIMD register
         float r = 0.0f, g = 0.0f, b = 0.0f;  // premultiplied, unlit
         float alpha = 0.0f;
     };
@@ -61,16 +62,16 @@ public:
         const std::size_t i = cell(pf), k = cell(pb);
         const float fi = pf - static_cast<float>(i), fk = pb - static_cast<float>(k);
         const Entry* e = entries_.data() + i * n_ + k;  // row: front, column: back
-        const Entry& a = e[0];
-        const Entry& b = e[1];
-        const Entry& c = e[n_];
-        const Entry& d = e[n_ + 1];
-        const auto mix = [&](float x00, float x01, float x10, float x11) {
-            const float lo = x00 + fk * (x01 - x00), hi = x10 + fk * (x11 - x10);
-            return lo + fi * (hi - lo);
-        };
-        return {mix(a.r, b.r, c.r, d.r), mix(a.g, b.g, c.g, d.g), mix(a.b, b.b, c.b, d.b),
-                mix(a.alpha, b.alpha, c.alpha, d.alpha)};
+        // The four channels at once, each lane mixed as the others.
+        using Rgba = float __attribute__((vector_size(16)));
+        Rgba a, b, c, d;
+        std::memcpy(&a, &e[0], sizeof a);
+        std::memcpy(&b, &e[1], sizeof b);
+        std::memcpy(&c, &e[n_], sizeof c);
+        std::memcpy(&d, &e[n_ + 1], sizeof d);
+        const Rgba lo = a + fk * (b - a), hi = c + fk * (d - c);
+        const Rgba m = lo + fi * (hi - lo);
+        return {m[0], m[1], m[2], m[3]};
     }
 
 private:
