@@ -16,7 +16,7 @@ namespace {
 
 // The keys, by source: every source's, a file's, a generated field's.
 constexpr std::string_view kCommonKeys[] = {"type", "field", "color_field", "interpolation", "step", "skip_empty",
-                                            "transform"};
+                                            "sharp_features", "transform"};
 constexpr std::string_view kFileKeys[] = {"file"};
 constexpr std::string_view kGeneratedKeys[] = {"source", "dims", "min", "max", "stretched"};
 
@@ -86,6 +86,7 @@ RectilinearVolumeSettings read_settings(const TomlTable& object) {
     s.step = object.number("step", 0.0);
     if (object.has("step") && !(s.step > 0.0)) object.fail("step", "is not positive", "a positive length");
     s.skip_empty_space = object.boolean("skip_empty", true);
+    if (object.has("sharp_features")) s.sharp_features = object.boolean("sharp_features", true);
     return s;
 }
 
@@ -157,6 +158,7 @@ public:
         out.insert("interpolation", std::string(to_string(settings_.interpolation)));
         if (settings_.step > 0.0) out.insert("step", settings_.step);
         out.insert("skip_empty", settings_.skip_empty_space);
+        if (settings_.sharp_features) out.insert("sharp_features", *settings_.sharp_features);
         print_transform(keys_, out);
         style_.print(out);
         return out;

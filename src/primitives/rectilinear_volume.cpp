@@ -54,7 +54,8 @@ RectilinearVolume::RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid
       color_field_(settings.color_field.empty() ? field_ : &grid_->field(settings.color_field)),
       interpolation_(settings.interpolation),
       placement_(placement),
-      step_(settings.step > 0.0 ? settings.step : default_volume_step(*grid_, placement)) {
+      step_(settings.step > 0.0 ? settings.step : default_volume_step(*grid_, placement)),
+      sharp_features_(settings.sharp_features) {
     if (settings.skip_empty_space) {
         blocks_.emplace(*grid_, *field_);
         block_invisible_ = classify_blocks();

@@ -3,6 +3,7 @@
 // enters and leaves through the grid's bounding box, found in grid space.
 
 #include <memory>
+#include <optional>
 
 #include "core/transform.h"
 #include "grid/rectilinear_sampler.h"
@@ -21,6 +22,12 @@ struct RectilinearVolumeSettings {
     /// The fast marcher (primitives/rectilinear_marcher.h) for sampled spans
     /// where it applies; false: the general sampler always, for comparison.
     bool fast_march = true;
+    /// Whether adaptive refinement must trace every pixel of the volume's
+    /// footprint (Renderable::has_sharp_features); unset: the volumes' rule
+    /// (isosurfaces or a steep transfer function). false suits isosurfaces
+    /// that are large on screen: refinement finds their silhouettes as it
+    /// finds any edge, and interpolates the rest.
+    std::optional<bool> sharp_features;
 };
 
 class RectilinearVolume final : public BatchedVolume<RectilinearVolume> {
@@ -32,6 +39,9 @@ public:
     RectilinearVolume& operator=(const RectilinearVolume&) = delete;
 
     std::string_view kind() const override { return "rectilinear_volume"; }
+    bool has_sharp_features() const override {
+        return sharp_features_ ? *sharp_features_ : VolumePrimitive::has_sharp_features();
+    }
     std::vector<ScreenFootprint> prepare(const Camera& camera) override;
     void intersect(const Ray& ray, std::span<const ElementId> candidates, std::uint32_t self,
                    IntersectionList& list) const override;
@@ -70,6 +80,7 @@ private:
     Interpolation interpolation_;
     Transform placement_;
     double step_;
+    std::optional<bool> sharp_features_;
     std::optional<ValueRangeBlocks> blocks_;
     std::vector<std::uint8_t> block_invisible_;
     std::unique_ptr<RectilinearMarcher> marcher_;

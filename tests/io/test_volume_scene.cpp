@@ -120,6 +120,20 @@ TEST(VolumeScene, IsosurfacesShadingAndMaterial) {
     EXPECT_EQ(s.material.shininess, 8.0);
 }
 
+TEST(VolumeScene, SharpFeaturesOverridesTheIsosurfaceRule) {
+    const fs::path dir = scene_dir();
+    const std::string iso = "isosurfaces = [{ value = 0.5 }]\n";
+    EXPECT_TRUE(only_volume(read_scene(write(dir / "a.toml", kVolumeHead + iso))).has_sharp_features())
+        << "isosurfaces: every pixel of the footprint traced";
+    EXPECT_FALSE(only_volume(read_scene(write(dir / "b.toml", kVolumeHead + iso + "sharp_features = false\n")))
+                     .has_sharp_features());
+    EXPECT_FALSE(only_volume(read_scene(write(dir / "c.toml", kVolumeHead))).has_sharp_features());
+    EXPECT_TRUE(only_volume(read_scene(write(dir / "d.toml", kVolumeHead + "sharp_features = true\n")))
+                    .has_sharp_features());
+    const fs::path bad = write(dir / "e.toml", kVolumeHead + "sharp_features = 1\n");
+    EXPECT_THAT(error_of(bad), StartsWith(bad.string() + ":5:"));
+}
+
 TEST(VolumeScene, LegendAndRenderStep) {
     const fs::path dir = scene_dir();
     const Scene scene = read_scene(write(dir / "l.toml", "[image]\nlegend = true\nlegend_title = \"rho\"\n[render]\nstep = 0.01\n" + kVolumeHead));

@@ -138,6 +138,52 @@ TEST(RectilinearMarcher, SkippingChangesNothingAndJumpsSamples) {
     EXPECT_LT(counts[1].interpolated, counts[0].interpolated);
 }
 
+// Skipping against no skipping from viewpoints that stress the jumps: rays
+// that start inside the volume (camera inside, data behind it too), a view
+// with all the data behind the camera, and a transfer function whose zero
+// range lies inside the field's (visible values below and above it).
+TEST(RectilinearMarcher, SkippingChangesNothingFromAnyViewpoint) {
+    auto grid = blobs(41);
+    struct View {
+        glm::dvec3 eye, look_at;
+        bool sees_data;
+    };
+    const View views[] = {{{2.2, 1.4, 3.1}, {0.0, 0.0, 0.0}, true},
+                          {{0.1, -0.2, 0.3}, {0.8, 0.5, -0.6}, true},   // inside, blobs ahead and behind
+                          {{0.3, -0.2, 0.1}, {-0.4, -0.3, -0.2}, true},  // at a blob's peak: rays start in sight
+                          {{2.2, 1.4, 3.1}, {5.0, 3.0, 6.0}, false}};  // the volume behind the camera
+    VolumeStyle middle_zero = style(true, true);
+    middle_zero.transfer = TransferFunction({{0.0, {0.2, 0.4, 1.0}}, {1.0, {1.0, 0.2, 0.1}}},
+                                            {{0.0, 0.4}, {0.08, 0.0}, {0.6, 0.0}, {0.8, 0.7}}, 0.5);
+    middle_zero.isosurfaces = {Isosurface{0.7, {0.9, 0.9, 0.9}, 0.4}};
+    for (const Integration integration : {Integration::sampled, Integration::preintegrated})
+        for (const VolumeStyle& look : {style(false, false), style(true, true), middle_zero})
+            for (const View& view : views) {
+                MarchCounts counts[2];
+                Image images[2];
+                for (const bool skip : {false, true}) {
+                    Scene s = scene(grid, look, true, skip, Transform(), integration);
+                    s.camera.eye = view.eye;
+                    s.camera.look_at = view.look_at;
+                    static_cast<RectilinearVolume&>(*s.objects.front()).marcher()->count_into(&counts[skip]);
+                    images[skip] = render_frame(s);
+                }
+                double coverage = 0.0;
+                const std::string what = std::string(integration == Integration::sampled ? "sampled" : "preintegrated") +
+                                         " eye " + std::to_string(view.eye.x) + " look " +
+                                         std::to_string(view.look_at.x) + " lit " + std::to_string(look.shading);
+                EXPECT_LT(max_difference(images[0], images[1], &coverage), 1e-6) << what;
+                if (!view.sees_data) {
+                    EXPECT_EQ(coverage, 0.0) << what;
+                    EXPECT_EQ(counts[1].interpolated + counts[1].skipped, 0u) << what;
+                    continue;
+                }
+                EXPECT_GT(coverage, 5.0) << what;
+                EXPECT_EQ(counts[0].skipped, 0u) << what;
+                EXPECT_GT(counts[1].skipped, 0u) << what;
+            }
+}
+
 // The pre-integrated march against the generic pre-integration (which
 // subdivides each step until the field is linear along it): the steps'
 // curvature, the table's bilinear lookup and the averaged gradient are the
