@@ -426,41 +426,53 @@ struct RectilinearMarcher::SampledRay {
 // Surfaces: isosurface crossings between consecutive samples, and `mine`
 // kept up to date for them (else set once at the end).
 template <bool Lit, bool Surfaces>
-bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine, Accumulator& acc) const {
-    const double dt = r.stretch.dt;
+bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, Accumulator& acc_out) const {
+    // Locals, so the loop stores nothing to memory and what it reads stays
+    // in registers (a store through a reference could alias any member).
+    Accumulator acc = acc_out;
+    PreviousSample mine = mine_out;
+    const IndexRay index = r.index;
+    const int n = r.n;
+    const double dt = r.stretch.dt, t_first = r.t_first;
+    const float* const nodes = Lit ? lit_nodes_.data() : values_;
+    const std::size_t sx = Lit ? 4 : 1, sy = sx * stride_y_, sz = sx * stride_z_;
+    const std::uint32_t *const part_x = block_part_[0].data(), *const part_y = block_part_[1].data(),
+                        *const part_z = block_part_[2].data();
+    const std::uint8_t* const invisible = r.skipping ? r.tables.invisible.data() : nullptr;
+    const StepTransferTable& table = r.tables.table;
+    std::uint64_t interpolated = 0, skipped = 0;
     int last = -1;  // the last sample taken or jumped to, and its value
     double last_value = 0.0;
     bool opaque = false;
-    for (int j = 0; j < r.n && !opaque;) {
-        const Cell c = locate(r.index.at(j));
-        const double t = r.t_first + j * dt;
-        if (r.skipping) {
-            const std::size_t b = block_part_[0][static_cast<std::size_t>(c.i)] +
-                                  block_part_[1][static_cast<std::size_t>(c.j)] +
-                                  block_part_[2][static_cast<std::size_t>(c.k)];
-            if (r.tables.invisible[b]) {
+    for (int j = 0; j < n && !opaque;) {
+        const Cell c = locate(index.at(j));
+        const double t = t_first + j * dt;
+        if (invisible) {
+            const std::size_t b = part_x[c.i] + part_y[c.j] + part_z[c.k];
+            if (invisible[b]) {
                 // Every value in the block lies on the same side of each
                 // level as its minimum: it stands for the skipped samples.
                 const double representative = blocks_->range(b).min;
                 if (Surfaces && mine.valid && crosses_any(mine.value, representative))
                     add_crossings(r.ray, r.stretch, r.lights, mine, t, representative, acc, r.crossings);
-                const int next = std::min(block_exit(r.index, r.inverse_du, j, c, r.tables.invisible[b]), r.n);
-                if (Surfaces) mine = {true, r.t_first + (next - 1) * dt, representative};
+                const int next = std::min(block_exit(index, r.inverse_du, j, c, invisible[b]), n);
+                if (Surfaces) mine = {true, t_first + (next - 1) * dt, representative};
                 last = next - 1, last_value = representative;
-                r.skipped += static_cast<std::uint64_t>(next - j);
+                skipped += static_cast<std::uint64_t>(next - j);
                 j = next;
                 opaque = acc.opaque();
                 continue;
             }
         }
-        const std::size_t node = node_of(c);
+        const float* const p = nodes + sx * (static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
+                                             stride_z_ * static_cast<std::size_t>(c.k));
         [[maybe_unused]] Float4 lit_sample;
         float sample;
         if constexpr (Lit) {
-            lit_sample = trilinear4(lit_nodes_.data() + 4 * node, 4, 4 * stride_y_, 4 * stride_z_, c.f.x, c.f.y, c.f.z);
+            lit_sample = trilinear4(p, sx, sy, sz, c.f.x, c.f.y, c.f.z);
             sample = lit_sample[0];
         } else {
-            sample = trilinear8<float>(values_ + node, 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+            sample = trilinear8<float>(p, sx, sy, sz, c.f.x, c.f.y, c.f.z);
         }
         double v = sample;
         if constexpr (Surfaces) {
@@ -474,12 +486,12 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine, Accu
             mine = {true, t, v};
         }
         last = j, last_value = v;
-        ++r.interpolated;
-        const Float4 e = r.tables.table.at_rgba(static_cast<float>(v));
+        ++interpolated;
+        const Float4 e = table.at_rgba(static_cast<float>(v));
         float alpha = e[3];
-        if (r.middle || j == 0 || j == r.n - 1) {  // cut at the stretch's ends: its own length
+        if (r.middle || j == 0 || j == n - 1) {  // cut at the stretch's ends: its own length
             const double from = (r.middle || j == 0) ? r.stretch.a : t - 0.5 * dt;
-            const double to = (r.middle || j == r.n - 1) ? r.stretch.b : t + 0.5 * dt;
+            const double to = (r.middle || j == n - 1) ? r.stretch.b : t + 0.5 * dt;
             alpha = e[3] >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e[3], (to - from) / dt));
         }
         ++j;
@@ -496,7 +508,10 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine, Accu
         acc.add(premultiplied);
         opaque = acc.opaque();
     }
-    if (last >= 0) mine = {true, r.t_first + last * dt, last_value};
+    mine_out = last >= 0 ? PreviousSample{true, t_first + last * dt, last_value} : mine;
+    acc_out = acc;
+    r.interpolated += interpolated;
+    r.skipped += skipped;
     return opaque;
 }
 
