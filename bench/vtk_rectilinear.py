@@ -24,7 +24,10 @@ Rounds are interleaved (every row's hexray frame, then VTK's, then the next
 row), and each figure is the median over rounds; VTK's figure per round is
 the median of --frames frames after an untimed first. hexray's is its
 --stats render_ms (the frame loop; loading and the first frame's tables are
-not in VTK's figure either). Prints one JSON line.
+not in VTK's figure either). Prints one JSON line; per row the box samples
+and cells (over all pixel-centre rays, before skipping and early
+termination) and, for each caster, ns per box sample and per cell crossed,
+per core (ms · threads / count).
 
     xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py \\
         [--rounds 3] [--hexray build/hexray] [--threads 2] [--size 512] [--rows iron,iron_shaded,blobs256]
@@ -66,9 +69,10 @@ def view(lo, hi):
 
 
 ROWS = {
-    "iron": {"lo": (0, 0, 0), "hi": (67, 67, 67), "step": 0.5, "shaded": False},
-    "iron_shaded": {"lo": (0, 0, 0), "hi": (67, 67, 67), "step": 0.5, "shaded": True},
-    "blobs256": {"lo": (-1, -1, -1), "hi": (1, 1, 1), "step": 0.5 * 2.0 / 255.0, "shaded": False},
+    "iron": {"lo": (0, 0, 0), "hi": (67, 67, 67), "spacing": 1.0, "step": 0.5, "shaded": False},
+    "iron_shaded": {"lo": (0, 0, 0), "hi": (67, 67, 67), "spacing": 1.0, "step": 0.5, "shaded": True},
+    "blobs256": {"lo": (-1, -1, -1), "hi": (1, 1, 1), "spacing": 2.0 / 255.0, "step": 0.5 * 2.0 / 255.0,
+                 "shaded": False},
 }
 
 
@@ -205,7 +209,8 @@ class VtkRow:
 
 
 def box_samples(row, size):
-    """Sample positions inside the volume's box over all pixel-centre rays:
+    """Sample positions inside the volume's box over all pixel-centre rays,
+    and the cells those rays cross (cell faces passed, summed over the axes):
     the work both casters face before skipping and early termination."""
     eye, centre, fov = view(row["lo"], row["hi"])
     import math
@@ -216,7 +221,7 @@ def box_samples(row, size):
     u = norm(cross(w, [0.0, 1.0, 0.0]))
     v = cross(u, w)
     half = math.tan(math.radians(fov) / 2.0)
-    total = 0.0
+    total = cells = 0.0
     for py in range(size):
         sy = (1.0 - 2.0 * (py + 0.5) / size) * half
         for px in range(size):
@@ -230,7 +235,8 @@ def box_samples(row, size):
                 t0, t1 = max(t0, min(n, f)), min(t1, max(n, f))
             if t1 > t0:
                 total += (t1 - t0) / row["step"]
-    return total
+                cells += 1.0 + sum(abs(x) for x in d) * (t1 - t0) / row["spacing"]
+    return total, cells
 
 
 def hexray_ms(hexray, scene, threads, out, folder):
@@ -281,14 +287,16 @@ def main():
               "rounds": args.rounds, "load_1min": loads}
     for n in names:
         vm = statistics.median(v[n])
-        samples = box_samples(ROWS[n], args.size)
+        samples, cells = box_samples(ROWS[n], args.size)
         per = lambda ms: round(ms * 1e6 * args.threads / samples, 1)  # ns per box sample per core
+        per_cell = lambda ms: round(ms * 1e6 * args.threads / cells, 1)  # ns per cell crossed per core
         result[n] = {"vtk_ms": [round(x, 1) for x in v[n]], "vtk_median": round(vm, 1),
-                     "box_samples_M": round(samples / 1e6, 2), "vtk_ns_per_sample_core": per(vm)}
+                     "box_samples_M": round(samples / 1e6, 2), "box_cells_M": round(cells / 1e6, 2),
+                     "vtk_ns_per_sample_core": per(vm), "vtk_ns_per_cell_core": per_cell(vm)}
         for i in integrations:
             hm = statistics.median(h[(n, i)])
             result[n][i] = {"hexray_ms": h[(n, i)], "hexray_median": hm, "ratio": round(hm / vm, 3),
-                            "hexray_ns_per_sample_core": per(hm)}
+                            "hexray_ns_per_sample_core": per(hm), "hexray_ns_per_cell_core": per_cell(hm)}
     print(json.dumps(result))
     return 0
 
