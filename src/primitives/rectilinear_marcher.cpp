@@ -424,7 +424,8 @@ struct RectilinearMarcher::SampledRay {
 // The samples of one stretch, front to back, into `acc`; true once opaque.
 // Lit: the value and gradient from the (value, gradient) nodes in one go.
 // Surfaces: isosurface crossings between consecutive samples, and `mine`
-// kept up to date for them (else set once at the end).
+// kept up to date for them (else set once at the end). One function,
+// though long, so the whole loop's state stays in registers.
 template <bool Lit, bool Surfaces>
 bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, Accumulator& acc_out) const {
     // Locals, so the loop stores nothing to memory and what it reads stays

@@ -97,6 +97,27 @@ TEST(RectilinearMarcher, IndexStepsLandOnTheDirectlyEvaluatedPositions) {
     EXPECT_LT(worst, 1e-3);  // voxels, over 4000 steps (about 1500 voxels)
 }
 
+// The lit nodes hold gradients taken to world units once (A^-T · diag(1 / h));
+// on a linear field central differences are exact, so the world gradient
+// anywhere is A^-T times the field's grid-space gradient.
+TEST(RectilinearMarcher, WorldGradientsOfALinearFieldUnderAPlacement) {
+    RectilinearGrid grid = RectilinearGrid::uniform({6, 9, 5}, glm::dvec3(-1.0, 0.5, 2.0), glm::dvec3(0.5, 0.25, 1.0));
+    const glm::dvec3 slope(2.0, -3.0, 0.5);
+    std::vector<float> values(grid.node_count());
+    for (std::size_t n = 0; n < values.size(); ++n)
+        values[n] = static_cast<float>(glm::dot(slope, grid.node_position(n % 6, (n / 6) % 9, n / 54)));
+    grid.add_field("value", std::move(values));
+    const Transform placement(glm::dmat4(glm::dvec4(0.0, 1.3, 0.0, 0.0), glm::dvec4(-0.7, 0.0, 0.2, 0.0),
+                                         glm::dvec4(0.0, 0.0, 0.9, 0.0), glm::dvec4(4.0, -7.0, 3.0, 1.0)));
+    const VolumeStyle look = style(true, false);
+    const RectilinearMarcher marcher(grid, grid.field("value"), placement, look, false);
+    const glm::dvec3 expected = glm::transpose(glm::dmat3(placement.inverse_matrix())) * slope;
+    for (const glm::dvec3 u : {glm::dvec3(0.3, 0.2, 0.1), glm::dvec3(2.5, 4.75, 3.2), glm::dvec3(5.0, 8.0, 4.0)}) {
+        const glm::dvec3 g = marcher.world_gradient(u);
+        EXPECT_LT(glm::length(g - expected), 1e-5 * glm::length(expected)) << u.x << " " << u.y << " " << u.z;
+    }
+}
+
 TEST(RectilinearMarcher, UnlitFramesMatchTheGeneralSampler) {
     auto grid = blobs(33);
     const Transform placement = Transform(glm::dmat4(glm::dvec4(1.2, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, -1.0, 0.0),
