@@ -31,17 +31,33 @@ StepTransferTable::StepTransferTable(const TransferFunction& transfer, double st
     domain_min_ = static_cast<float>(lo);
     scale_ = static_cast<float>(static_cast<double>(n - 1) / (hi - lo));
     last_ = static_cast<float>(n - 1);
+    next_shown_.resize(n);
+    auto next = static_cast<std::uint32_t>(n);
+    for (std::size_t i = n; i-- > 0;) {
+        if (entries_[i].alpha > 0.0f) next = static_cast<std::uint32_t>(i);
+        next_shown_[i] = next;
+    }
 }
 
-float StepTransferTable::max_alpha(float lo, float hi) const {
-    // at() interpolates between the entries around each value: every entry
-    // touching [lo, hi] counts.
+// at() interpolates between the entries around each value: every entry
+// touching [lo, hi] counts.
+std::pair<std::size_t, std::size_t> StepTransferTable::entries_touching(float lo, float hi) const {
     const auto position = [&](float v) { return std::clamp((v - domain_min_) * scale_, 0.0f, last_); };
     const auto first = static_cast<std::size_t>(std::floor(position(lo)));
     const auto last = std::min(static_cast<std::size_t>(std::ceil(position(hi))), entries_.size() - 1);
+    return {first, last};
+}
+
+float StepTransferTable::max_alpha(float lo, float hi) const {
+    const auto [first, last] = entries_touching(lo, hi);
     float m = 0.0f;
     for (std::size_t i = first; i <= last; ++i) m = std::max(m, entries_[i].alpha);
     return m;
+}
+
+bool StepTransferTable::transparent(float lo, float hi) const {
+    const auto [first, last] = entries_touching(lo, hi);
+    return first > last || next_shown_[first] > last;
 }
 
 }  // namespace hexray

@@ -6,7 +6,9 @@
 // ray caster, which tabulates its scalar opacity per sample distance).
 
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "composite/transfer_function.h"
@@ -51,11 +53,17 @@ public:
     /// The largest tabulated opacity at any value in [lo, hi]: zero means at()
     /// gives zero opacity for every value there (empty-space skipping).
     float max_alpha(float lo, float hi) const;
+    /// max_alpha(lo, hi) ≤ 0 in constant time (classifying a volume's
+    /// blocks once per step asks this of every block).
+    bool transparent(float lo, float hi) const;
 
 private:
     double step_;
     float domain_min_ = 0.0f, scale_ = 1.0f, last_ = 1.0f;
     std::vector<Entry> entries_;
+    std::vector<std::uint32_t> next_shown_;  // per entry: the first entry from it on with opacity, or size()
+    // The entries at() interpolates between for values in [lo, hi].
+    std::pair<std::size_t, std::size_t> entries_touching(float lo, float hi) const;
 };
 
 }  // namespace hexray

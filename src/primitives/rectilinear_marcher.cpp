@@ -271,7 +271,7 @@ std::unique_ptr<const RectilinearMarcher::StepTables> RectilinearMarcher::build_
     t->invisible.assign(blocks_->block_count(), 0);
     for (std::size_t b = 0; b < t->invisible.size(); ++b) {
         const ValueRange& r = blocks_->range(b);
-        bool hidden = t->table.max_alpha(r.min, r.max) <= 0.0f;
+        bool hidden = t->table.transparent(r.min, r.max);
         for (const Isosurface& iso : style_->isosurfaces)
             hidden = hidden && (r.max < iso.value || r.min >= iso.value);  // entirely on one side
         t->invisible[b] = hidden;

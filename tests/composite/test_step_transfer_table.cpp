@@ -54,11 +54,32 @@ TEST(StepTransferTable, MaxAlphaIsZeroOnlyWhereEveryValueMapsToZero) {
     for (int a = 0; a < 120; ++a)
         for (int w = 1; w < 40; w += 3) {
             const float lo = -0.1f + 0.01f * static_cast<float>(a), hi = lo + 0.0037f * static_cast<float>(w);
+            EXPECT_EQ(table.transparent(lo, hi), table.max_alpha(lo, hi) <= 0.0f) << lo << " " << hi;
             if (table.max_alpha(lo, hi) > 0.0f) continue;
             ++zero_ranges;
             for (int i = 0; i <= 64; ++i) EXPECT_EQ(table.at(lo + (hi - lo) * static_cast<float>(i) / 64.0f).alpha, 0.0f);
         }
     EXPECT_GT(zero_ranges, 100);
+}
+
+// The constant-time test against the scan, where the zero range lies inside
+// the domain: ranges inside it, straddling either end, and beyond the domain.
+TEST(StepTransferTable, TransparentIsMaxAlphaZeroForAZeroRangeInside) {
+    const StepTransferTable table(
+        TransferFunction({{0.0, glm::dvec3(1.0)}, {1.0, glm::dvec3(0.5)}}, {{0.0, 0.5}, {0.3, 0.0}, {0.6, 0.0}, {0.9, 0.4}}, 1.0),
+        0.5);
+    EXPECT_TRUE(table.transparent(0.35f, 0.55f));
+    EXPECT_FALSE(table.transparent(0.25f, 0.4f));
+    EXPECT_FALSE(table.transparent(0.5f, 0.7f));
+    EXPECT_FALSE(table.transparent(-3.0f, -2.0f));  // below the domain: its first entry, opaque
+    int transparent = 0;
+    for (int a = 0; a < 130; ++a)
+        for (int w = 0; w < 40; w += 3) {
+            const float lo = -0.1f + 0.01f * static_cast<float>(a), hi = lo + 0.0051f * static_cast<float>(w);
+            EXPECT_EQ(table.transparent(lo, hi), table.max_alpha(lo, hi) <= 0.0f) << lo << " " << hi;
+            transparent += table.transparent(lo, hi);
+        }
+    EXPECT_GT(transparent, 100);
 }
 
 TEST(StepTransferTable, RefusesAStepThatIsNotPositive) {
