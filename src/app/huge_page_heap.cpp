@@ -1,6 +1,5 @@
 #include "app/huge_page_heap.h"
 
-#include <cstdint>
 #include <cstdlib>
 
 #if defined(__linux__) && defined(__GLIBC__)
@@ -11,7 +10,14 @@
 
 namespace hexray {
 
-bool prepare_heap_for_large_arrays(std::size_t bytes) {
+namespace {
+// Holds the heap below the advised range for the rest of the process (its
+// pages are never touched past malloc's own header); kept here, reachable,
+// so that leak checkers do not count it.
+void* heap_below_advice = nullptr;
+}  // namespace
+
+HugePageRange prepare_heap_for_large_arrays(std::size_t bytes) {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
     constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
     // glibc's largest mmap threshold: arrays up to 32 MiB come from the heap
@@ -22,15 +28,24 @@ bool prepare_heap_for_large_arrays(std::size_t bytes) {
     // One small allocation past the free space grows the heap by the pad;
     // the pages are only reserved, never touched here.
     void* grow = std::malloc(std::size_t{1} << 20);
-    if (!grow) return false;
-    const auto lo = (reinterpret_cast<std::uintptr_t>(grow) + kHugePage - 1) & ~(kHugePage - 1);
-    const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHugePage - 1);
-    const bool advised = hi > lo && madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
-    std::free(grow);
-    return advised;
+    if (!grow) return {};
+    const auto start = reinterpret_cast<std::uintptr_t>(grow);
+    HugePageRange range{(start + kHugePage - 1) & ~(kHugePage - 1),
+                        reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHugePage - 1)};
+    if (range.empty() || madvise(reinterpret_cast<void*>(range.begin), range.end - range.begin, MADV_HUGEPAGE) != 0)
+        range = {};
+    std::free(grow);  // back into the heap's free top, where the next arrays start
+    // Those would start at `start`, below the advice, and fill up to 2 MiB
+    // in 4 KiB pages (~500 faults): one allocation takes that piece, so the
+    // next one's bytes begin at range.begin (each chunk's header, 16 B with
+    // glibc's 64-bit chunks, lies just ahead of its bytes).
+    constexpr std::uintptr_t kChunkHeader = 2 * sizeof(std::size_t);
+    if (!range.empty() && !heap_below_advice && range.begin - start > 2 * kChunkHeader)
+        heap_below_advice = std::malloc(range.begin - start - kChunkHeader);
+    return range;
 #else
     (void)bytes;
-    return false;
+    return {};
 #endif
 }
 

@@ -9,14 +9,24 @@
 // 2 MiB. Linux with glibc only; elsewhere it does nothing.
 
 #include <cstddef>
+#include <cstdint>
 
 namespace hexray {
 
+/// The part of the heap advised for huge pages: [begin, end), both on
+/// 2 MiB boundaries; empty where no advice was taken.
+struct HugePageRange {
+    std::uintptr_t begin = 0, end = 0;
+    bool empty() const { return begin >= end; }
+};
+
 /// Call once, early, from the main thread: reserves `bytes` of address
-/// space at the top of the heap (touched only as used) for huge pages.
-/// Returns whether the advice was taken (false elsewhere, or where the
-/// kernel has transparent huge pages off).
-bool prepare_heap_for_large_arrays(std::size_t bytes);
+/// space at the top of the heap (touched only as used) for huge pages, and
+/// makes the heap's next allocations start inside the advised range (the
+/// 2 MiB piece of heap below it, only part of which is free, would be
+/// faulted in 4 KiB pages). Returns the advised range: empty elsewhere, or
+/// where the kernel has transparent huge pages off.
+HugePageRange prepare_heap_for_large_arrays(std::size_t bytes);
 
 /// What the commands that fill large output grids (resample, splat) reserve:
 /// address space (not memory) for the input, the output arrays and the
