@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 
+#include <sys/resource.h>
+
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
@@ -177,8 +179,35 @@ std::array<std::vector<double>, 3> output_planes(const OutputBox& box, const Spl
 
 namespace {
 
+// Page faults so far (minor and major): on the VMs hexray is measured on a
+// first touch of a 4 KiB page costs 20-40 us, often more than the work.
+long long page_faults_so_far() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<long long>(usage.ru_minflt + usage.ru_majflt);
+}
+
+// The phases' ends, and the page faults counted at each.
 struct SplatTimes {
     Clock::time_point start, read, setup, splatted, end;
+    long long start_faults = 0, read_faults = 0, splat_faults = 0, end_faults = 0;
+
+    void mark_start() {
+        start = Clock::now();
+        start_faults = page_faults_so_far();
+    }
+    void mark_read() {
+        read = Clock::now();
+        read_faults = page_faults_so_far();
+    }
+    void mark_splatted() {
+        splatted = Clock::now();
+        splat_faults = page_faults_so_far();
+    }
+    void mark_end() {
+        end = Clock::now();
+        end_faults = page_faults_so_far();
+    }
 };
 
 struct SplatRun {
@@ -216,6 +245,11 @@ void print_stats(const SplatOptions& o, const SplatRun& run, const SplatTimes& t
     json.add("total_ms", ms_between(t.start, t.end));
     json.add("points_per_second_per_core",
              splat_s > 0.0 ? static_cast<double>(run.points) / splat_s / static_cast<double>(cores) : 0.0);
+    json.add("page_faults", t.end_faults);  // the whole process's, start-up included
+    json.add("start_page_faults", t.start_faults);
+    json.add("read_page_faults", t.read_faults - t.start_faults);
+    json.add("splat_page_faults", t.splat_faults - t.read_faults);
+    json.add("write_page_faults", t.end_faults - t.splat_faults);
     std::printf("%s\n", json.str().c_str());
 }
 
@@ -264,7 +298,7 @@ SplatSettings checked_settings(const SplatOptions& o) {
 
 int run_splat(const SplatOptions& o) {
     SplatTimes t;
-    t.start = Clock::now();
+    t.mark_start();
     prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     const auto thread_limit = limit_threads(o.threads);
     SplatRun run;
@@ -274,7 +308,7 @@ int run_splat(const SplatOptions& o) {
     const std::optional<NodeRanges> carve = o.carve ? std::optional(parse_carve(*o.carve)) : std::nullopt;
 
     SplatInput in = read_input(o, carve);
-    t.read = Clock::now();
+    t.mark_read();
     const OutputBox box = output_box(o, in);
     std::array<std::vector<double>, 3> planes = output_planes(box, o, in.points);
     run.settings.radius = grid_filter_radius(planes, o.radius_multiplier, "--dims");
@@ -283,9 +317,9 @@ int run_splat(const SplatOptions& o) {
     t.setup = Clock::now();
     const SplatResult result = splat_with_progress(in.points, std::move(planes), run.settings, o.field, o.quiet);
     run.grid = &result.grid;
-    t.splatted = Clock::now();
+    t.mark_splatted();
     write_volume(run.out, result.grid, splat_write_options(run.out));
-    t.end = Clock::now();
+    t.mark_end();
 
     const auto& valid = result.grid.validity();
     if (std::none_of(valid.begin(), valid.end(), [](std::uint8_t v) { return v != 0; }) && !o.quiet)

@@ -3,12 +3,12 @@
 #include <memory>
 #include <string>
 
+#include "io/mapped_file.h"
 #include "io/plot3d/ascii_reader.h"
 #include "io/plot3d/binary_reader.h"
 #include "io/plot3d/block_assembly.h"
 #include "io/plot3d/block_headers.h"
 #include "io/plot3d/layout_detection.h"
-#include "io/volume/text_header.h"
 
 namespace hexray {
 
@@ -45,13 +45,14 @@ void check_against_grid(const std::vector<BlockHeader>& headers, std::span<const
 }
 
 // Detects the layout, then reads every block with `read_block`; the file's
-// bytes stay in memory only while this runs.
+// bytes stay mapped only while this runs.
 template <typename Block, typename ReadBlock>
 std::pair<Plot3dFormat, std::vector<Block>> read_blocks(const std::filesystem::path& path, FileKind kind,
                                                         const Plot3dOverrides& overrides,
                                                         std::span<const GridDims> grid_dims,
                                                         ReadBlock read_block) {
-    const std::string bytes = read_file_bytes(path);
+    const MappedFile file(path);
+    const std::string_view bytes = file.bytes();
     const Plot3dFormat format = plot3d::detect_layout(bytes, path, kind, overrides);
     const auto reader = make_reader(bytes, format, path);
     const std::vector<BlockHeader> headers = plot3d::read_block_headers(*reader, kind, format.multi_block);

@@ -1,5 +1,6 @@
 #include "resample/structured_points.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "resample/local_spacing.h"
@@ -9,6 +10,17 @@ namespace hexray {
 void append_structured_points(const CurvilinearGrid& grid, const std::string& field, const CellRange& cells,
                               SplatPoints& points, std::vector<double>* spacing) {
     const std::vector<float>& values = grid.field(field).values;
+    // Room for every node of the range at once: growing a point at a time
+    // copies the points into fresh memory again and again (a page fault a
+    // 4 KiB page, on the VMs hexray is measured on 20-40 us each). Still
+    // at least doubling, so that many blocks do not copy once each.
+    const std::size_t nodes = (cells.i1 - cells.i0 + 1) * (cells.j1 - cells.j0 + 1) * (cells.k1 - cells.k0 + 1);
+    const auto make_room = [nodes](auto& v) {
+        if (v.capacity() < v.size() + nodes) v.reserve(std::max(v.size() + nodes, 2 * v.capacity()));
+    };
+    make_room(points.positions);
+    make_room(points.values);
+    if (spacing) make_room(*spacing);
     for (std::size_t k = cells.k0; k <= cells.k1; ++k)
         for (std::size_t j = cells.j0; j <= cells.j1; ++j)
             for (std::size_t i = cells.i0; i <= cells.i1; ++i) {

@@ -3,7 +3,13 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include <vector>
+
 #include <gtest/gtest.h>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace hexray {
 namespace {
@@ -18,6 +24,15 @@ TEST(HugePageHeap, NextLargeArraysStartInsideTheAdvisedRange) {
     EXPECT_EQ(range.begin % kHugePage, 0U);
     EXPECT_EQ(range.end % kHugePage, 0U);
     EXPECT_GE(range.end - range.begin, std::uintptr_t{32} << 20);
+#if defined(__linux__)
+    // Nothing of the advised range may be touched yet: one 4 KiB page in
+    // use keeps its whole 2 MiB piece out of huge pages (malloc's header of
+    // the free top landed there in half of all runs, by the heap's random
+    // start, and ~500 page faults followed).
+    std::vector<unsigned char> resident(kHugePage / 4096);
+    ASSERT_EQ(mincore(reinterpret_cast<void*>(range.begin), kHugePage, resident.data()), 0);
+    for (std::size_t page = 0; page < resident.size(); ++page) EXPECT_EQ(resident[page] & 1, 0) << "page " << page;
+#endif
     void* array = std::malloc(std::size_t{4} << 20);
     ASSERT_NE(array, nullptr);
     const auto at = reinterpret_cast<std::uintptr_t>(array);

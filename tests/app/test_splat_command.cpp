@@ -49,6 +49,11 @@ TEST(SplatCommand, CsvOntoItsOwnLatticeWithTheZBufferGivesTheValuesBack) {
     EXPECT_DOUBLE_EQ(stats["radius"].get<double>(), 1.0);
     for (const char* key : {"read_ms", "setup_ms", "splat_ms", "write_ms", "total_ms", "points_per_second_per_core"})
         EXPECT_TRUE(stats.contains(key)) << key;
+    // Every process faults pages in to start; the phases' counts add up to the whole.
+    EXPECT_GT(stats["start_page_faults"].get<long long>(), 0);
+    EXPECT_EQ(stats["page_faults"].get<long long>(),
+              stats["start_page_faults"].get<long long>() + stats["read_page_faults"].get<long long>() +
+                  stats["splat_page_faults"].get<long long>() + stats["write_page_faults"].get<long long>());
     const RectilinearGrid g = read_volume(folder.work() / "out.vti");
     for (std::size_t k = 0; k < 4; ++k)
         for (std::size_t j = 0; j < 4; ++j)

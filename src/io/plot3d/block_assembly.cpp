@@ -6,11 +6,14 @@ CurvilinearGrid read_grid_block(ValueReader& in, const BlockHeader& block, bool 
     const auto records = block_records(FileKind::Grid, block, iblank);
     in.open_record(records[0]);
     const std::uint64_t n = block.nodes;
-    const std::vector<double> x = in.read_reals(n);
-    const std::vector<double> y = in.read_reals(n);
-    const std::vector<double> z = in.read_reals(n);
-    std::vector<glm::dvec3> points(x.size());
-    for (std::size_t i = 0; i < points.size(); ++i) points[i] = {x[i], y[i], z[i]};
+    // One coordinate at a time, each freed before the next is read, so the
+    // next reuses its memory: fresh pages cost more than the decoding.
+    std::vector<glm::dvec3> points;
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::vector<double> c = in.read_reals(n);
+        if (axis == 0) points.resize(c.size());
+        for (std::size_t i = 0; i < points.size(); ++i) points[i][axis] = c[i];
+    }
     CurvilinearGrid grid(block.dims, std::move(points));
     // In the same record as the coordinates, as PLOT3D writes it.
     if (iblank) grid.set_iblank(in.read_ints(n));
