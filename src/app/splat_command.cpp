@@ -25,7 +25,10 @@
 #include "io/atomic_file.h"
 #include "io/curvilinear_input.h"
 #include "io/point_cloud_file.h"
+#include "io/streamed_vtk_xml.h"
 #include "io/volume_file.h"
+#include "io/volume/volume_arrays.h"
+#include "io/volume/vtk_xml.h"
 #include "resample/block_choice.h"
 #include "resample/local_spacing.h"
 #include "resample/output_box.h"
@@ -214,7 +217,8 @@ struct SplatRun {
     std::filesystem::path out;
     SplatSettings settings;
     std::size_t points = 0;
-    const RectilinearGrid* grid = nullptr;
+    GridDims dims;
+    long long filled = 0;  // nodes some point reached
 };
 
 void print_stats(const SplatOptions& o, const SplatRun& run, const SplatTimes& t) {
@@ -222,9 +226,7 @@ void print_stats(const SplatOptions& o, const SplatRun& run, const SplatTimes& t
         tbb::this_task_arena::max_concurrency(),
         static_cast<long long>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
     const double splat_s = ms_between(t.setup, t.splatted) / 1000.0;
-    long long filled = 0;
-    for (std::uint8_t v : run.grid->validity()) filled += v;
-    const GridDims d = run.grid->dims();
+    const GridDims d = run.dims;
     StatsJson json;
     json.add("input", o.input.string());
     json.add("output", run.out.string());
@@ -232,8 +234,8 @@ void print_stats(const SplatOptions& o, const SplatRun& run, const SplatTimes& t
     json.add("spacing", o.spacing);
     json.add("dims", std::to_string(d.nx) + "x" + std::to_string(d.ny) + "x" + std::to_string(d.nz));
     json.add("points", static_cast<long long>(run.points));
-    json.add("nodes", static_cast<long long>(run.grid->node_count()));
-    json.add("filled_nodes", filled);
+    json.add("nodes", static_cast<long long>(d.nx * d.ny * d.nz));
+    json.add("filled_nodes", run.filled);
     json.add("radius", run.settings.radius);
     json.add("adaptive_radius", o.adaptive_radius ? 1 : 0);
     json.add("sigmas", run.settings.sigmas);
@@ -261,16 +263,64 @@ VolumeWriteOptions splat_write_options(const std::filesystem::path& out) {
     return write;
 }
 
-SplatResult splat_with_progress(const SplatPoints& points, std::array<std::vector<double>, 3> planes,
-                                const SplatSettings& settings, const std::string& field, bool quiet) {
-    ProgressBar bar("splatting", !quiet && ProgressBar::stderr_is_terminal());
-    std::mutex bar_mutex;  // taken once a plane, never inside a plane's loop
-    SplatResult result = splat_points(points, std::move(planes), settings, field, [&](std::size_t done, std::size_t total) {
-        const std::lock_guard<std::mutex> lock(bar_mutex);
-        bar.update(static_cast<int>(done), static_cast<int>(total));
+// The progress bar's callback, once a plane; the bar's lock is never taken
+// inside a plane's loop.
+class SplatProgressBar {
+public:
+    explicit SplatProgressBar(bool quiet) : bar_("splatting", !quiet && ProgressBar::stderr_is_terminal()) {}
+    ~SplatProgressBar() { bar_.finish(); }
+    SplatProgress callback() {
+        return [this](std::size_t done, std::size_t total) {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            bar_.update(static_cast<int>(done), static_cast<int>(total));
+        };
+    }
+
+private:
+    ProgressBar bar_;
+    std::mutex mutex_;
+};
+
+// .vti and .vtr take the planes as they are splatted (io/streamed_vtk_xml.h),
+// so the grid is never in memory whole; the other formats want it whole.
+bool streams_planes(const std::filesystem::path& out) {
+    const std::string ext = lower_extension(out);
+    return ext == ".vti" || ext == ".vtr";
+}
+
+void splat_streamed(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
+                    const std::string& field, bool quiet, SplatRun& run, SplatTimes& t) {
+    const std::size_t nx = planes[0].size(), plane_nodes = nx * planes[1].size();
+    const std::uint64_t nodes = plane_nodes * planes[2].size();
+    const VtkXmlKind kind = lower_extension(run.out) == ".vti" ? VtkXmlKind::ImageData : VtkXmlKind::RectilinearGrid;
+    const std::array<VtkXmlArraySpec, 2> arrays{{{field, ValueType::Float32, nodes * sizeof(float)},
+                                                 {std::string(kValidityArrayName), ValueType::UInt8, nodes}}};
+    const VtkXmlRawLayout layout = vtk_xml_raw_layout(RectilinearGrid(planes[0], planes[1], planes[2]), kind, arrays,
+                                                      splat_write_options(run.out));
+    SplatProgressBar bar(quiet);
+    write_file_atomically(run.out, [&](const std::filesystem::path& tmp) {
+        StreamedVtkXmlFile file(tmp, run.out, layout);
+        const auto to_file = [&](const SplatPlane& plane) {
+            file.write(0, plane.k * plane_nodes * sizeof(float), std::as_bytes(plane.values));
+            // The validity's empty rows stay unwritten: zeros, read back from a hole.
+            const std::size_t from = plane.rows_begin * nx, to = plane.rows_end * nx;
+            if (from < to) file.write(1, plane.k * plane_nodes + from, std::as_bytes(plane.valid.subspan(from, to - from)));
+        };
+        run.filled = static_cast<long long>(splat_points_to(points, planes, run.settings, to_file, bar.callback()));
+        t.mark_splatted();
+        file.close();
     });
-    bar.finish();
-    return result;
+}
+
+void splat_in_memory(const SplatPoints& points, std::array<std::vector<double>, 3> planes, const std::string& field,
+                     bool quiet, SplatRun& run, SplatTimes& t) {
+    SplatResult result = [&] {
+        SplatProgressBar bar(quiet);
+        return splat_points(points, std::move(planes), run.settings, field, bar.callback());
+    }();
+    t.mark_splatted();
+    for (std::uint8_t v : result.grid.validity()) run.filled += v;
+    write_volume(run.out, result.grid, splat_write_options(run.out));
 }
 
 // Everything the command line alone can get wrong, before any reading.
@@ -314,15 +364,15 @@ int run_splat(const SplatOptions& o) {
     run.settings.radius = grid_filter_radius(planes, o.radius_multiplier, "--dims");
     if (o.adaptive_radius) in.points.radii = adaptive_radii(in.spacing, o.radius_multiplier, run.settings.radius);
     run.points = in.points.size();
+    run.dims = GridDims{planes[0].size(), planes[1].size(), planes[2].size()};
     t.setup = Clock::now();
-    const SplatResult result = splat_with_progress(in.points, std::move(planes), run.settings, o.field, o.quiet);
-    run.grid = &result.grid;
-    t.mark_splatted();
-    write_volume(run.out, result.grid, splat_write_options(run.out));
+    if (streams_planes(run.out))
+        splat_streamed(in.points, planes, o.field, o.quiet, run, t);
+    else
+        splat_in_memory(in.points, std::move(planes), o.field, o.quiet, run, t);
     t.mark_end();
 
-    const auto& valid = result.grid.validity();
-    if (std::none_of(valid.begin(), valid.end(), [](std::uint8_t v) { return v != 0; }) && !o.quiet)
+    if (run.filled == 0 && !o.quiet)
         std::fprintf(stderr, "hexray: warning: no point reached an output node: %s is all empty\n",
                      run.out.string().c_str());
     if (!o.quiet && !o.stats) std::printf("wrote %s\n", run.out.string().c_str());

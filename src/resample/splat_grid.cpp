@@ -179,9 +179,13 @@ FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, con
 // take a whole grid of doubles. Between planes every node holds its empty
 // value; a plane's points touch only rows [rows.begin, rows.end), and only
 // those are read and emptied again (a sparse splat: a few rows of a plane).
+// The finished plane goes out in `values` and `valid` (NaN and 0 where
+// empty, kept so between planes like the sums).
 struct Accumulator {
     std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
     std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+    std::vector<float> values;
+    std::vector<std::uint8_t> valid;
     Span rows{std::numeric_limits<std::size_t>::max(), 0};
 
     static double empty_weight(bool zbuffer) { return zbuffer ? std::numeric_limits<double>::infinity() : 0.0; }
@@ -189,6 +193,8 @@ struct Accumulator {
         if (sum.size() == nodes) return;
         sum.assign(nodes, 0.0);
         weight.assign(nodes, empty_weight(zbuffer));
+        values.assign(nodes, std::numeric_limits<float>::quiet_NaN());
+        valid.assign(nodes, 0);
     }
     void touch(Span r) {
         if (r.begin >= r.end) return;
@@ -272,47 +278,61 @@ void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_
     }
 }
 
-// The plane's nodes from its sums: Σ w·v / Σ w rounded to float once, the
-// Z-buffer's value, or (as `values` and `valid` start) NaN and validity 0
-// where nothing reached the node; the touched rows emptied for the next
-// plane. With `weights`, every node's weight is written.
-void finish_plane(Accumulator& acc, SplatFilter filter, std::size_t first, std::size_t nx, std::vector<float>& values,
-                  std::vector<std::uint8_t>& valid, std::vector<double>* weights) {
+// The plane's nodes from its sums into acc.values and acc.valid: Σ w·v / Σ w
+// rounded to float once, the Z-buffer's value, or (as they start) NaN and
+// validity 0 where nothing reached the node; the sums emptied for the next
+// plane. With `weights` (the plane's), every node's weight is written.
+// Returns the nodes filled.
+std::size_t finish_plane(Accumulator& acc, SplatFilter filter, std::size_t nx, double* weights) {
     const bool zbuffer = filter == SplatFilter::zbuffer;
     const double empty = Accumulator::empty_weight(zbuffer);
     if (weights) acc.touch({0, acc.sum.size() / nx});
+    std::size_t filled = 0;
     for (std::size_t n = acc.rows.begin * nx; n < acc.rows.end * nx; ++n) {
         const double w = acc.weight[n], sum = acc.sum[n];
         acc.sum[n] = 0.0;
         acc.weight[n] = empty;
-        if (weights) (*weights)[first + n] = zbuffer ? std::sqrt(w) : w;
+        if (weights) weights[n] = zbuffer ? std::sqrt(w) : w;
         const bool reached = zbuffer ? w != std::numeric_limits<double>::infinity() : w > 0.0;
         if (!reached) continue;
-        values[first + n] = static_cast<float>(zbuffer ? sum : sum / w);
-        valid[first + n] = 1;
+        acc.values[n] = static_cast<float>(zbuffer ? sum : sum / w);
+        acc.valid[n] = 1;
+        ++filled;
+    }
+    return filled;
+}
+
+// After the plane went out: its rows empty again for the next.
+void clear_plane(Accumulator& acc, std::size_t nx) {
+    if (acc.rows.begin < acc.rows.end) {
+        std::fill(acc.values.begin() + std::ptrdiff_t(acc.rows.begin * nx),
+                  acc.values.begin() + std::ptrdiff_t(acc.rows.end * nx), std::numeric_limits<float>::quiet_NaN());
+        std::fill(acc.valid.begin() + std::ptrdiff_t(acc.rows.begin * nx),
+                  acc.valid.begin() + std::ptrdiff_t(acc.rows.end * nx), std::uint8_t{0});
     }
     acc.rows = Span{std::numeric_limits<std::size_t>::max(), 0};
 }
 
-}  // namespace
-
-SplatResult splat_points(const SplatPoints& points, std::array<std::vector<double>, 3> planes,
-                         const SplatSettings& settings, const std::string& field_name, const SplatProgress& progress) {
+void check_splat_input(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes) {
     if (points.values.size() != points.size() || (!points.radii.empty() && points.radii.size() != points.size()))
         throw std::invalid_argument("splat_points: positions, values and radii differ in number");
     if (points.size() >= std::numeric_limits<std::uint32_t>::max() ||
         planes[2].size() >= std::numeric_limits<std::uint32_t>::max())
         throw std::invalid_argument("splat_points: more than 2^32 points or z-planes");
+}
+
+// The planes, each splatted by one task and handed to `sink`; with
+// `weights` (a double per node of the grid), every node's weight is kept.
+std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
+                         const SplatSettings& settings, const SplatPlaneSink& sink, const SplatProgress& progress,
+                         std::vector<double>* weights) {
+    check_splat_input(points, planes);
     const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
-    const std::size_t plane_nodes = planes[0].size() * planes[1].size();
-    const std::size_t nodes = plane_nodes * planes[2].size();
+    const std::size_t nx = planes[0].size(), plane_nodes = nx * planes[1].size();
     const bool zbuffer = settings.filter == SplatFilter::zbuffer;
-    std::vector<float> values(nodes, std::numeric_limits<float>::quiet_NaN());
-    std::vector<std::uint8_t> valid(nodes, 0);
-    std::vector<double> weights(settings.keep_weights ? nodes : 0);
     const FiledPoints filed = file_by_plane(points, settings, axes);
     tbb::enumerable_thread_specific<Accumulator> accumulators;
-    std::atomic<std::size_t> planes_done{0};
+    std::atomic<std::size_t> planes_done{0}, filled{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           Accumulator& acc = accumulators.local();
@@ -324,11 +344,43 @@ SplatResult splat_points(const SplatPoints& points, std::array<std::vector<doubl
                                   splat_plane_zbuffer(filed, axes, k, members, acc);
                               else
                                   splat_plane_abuffer(filed, settings, axes, k, members, acc);
-                              finish_plane(acc, settings.filter, k * plane_nodes, planes[0].size(), values, valid,
-                                           settings.keep_weights ? &weights : nullptr);
+                              filled += finish_plane(acc, settings.filter, nx,
+                                                     weights ? weights->data() + k * plane_nodes : nullptr);
+                              const bool any = acc.rows.begin < acc.rows.end;
+                              sink(SplatPlane{k, acc.values, acc.valid, any ? acc.rows.begin : 0, any ? acc.rows.end : 0});
+                              clear_plane(acc, nx);
                               if (progress) progress(++planes_done, axes.z.size());
                           }
                       });
+    return filled;
+}
+
+}  // namespace
+
+std::size_t splat_points_to(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
+                            const SplatSettings& settings, const SplatPlaneSink& sink, const SplatProgress& progress) {
+    return splat_planes(points, planes, settings, sink, progress, nullptr);
+}
+
+SplatResult splat_points(const SplatPoints& points, std::array<std::vector<double>, 3> planes,
+                         const SplatSettings& settings, const std::string& field_name, const SplatProgress& progress) {
+    check_splat_input(points, planes);
+    const std::size_t nx = planes[0].size(), plane_nodes = nx * planes[1].size();
+    const std::size_t nodes = plane_nodes * planes[2].size();
+    std::vector<float> values(nodes, std::numeric_limits<float>::quiet_NaN());
+    std::vector<std::uint8_t> valid(nodes, 0);
+    std::vector<double> weights(settings.keep_weights ? nodes : 0);
+    // Each plane's touched rows into the grid, which starts empty.
+    splat_planes(
+        points, planes, settings,
+        [&](const SplatPlane& plane) {
+            const std::size_t from = plane.rows_begin * nx, to = plane.rows_end * nx, first = plane.k * plane_nodes;
+            std::copy(plane.values.begin() + std::ptrdiff_t(from), plane.values.begin() + std::ptrdiff_t(to),
+                      values.begin() + std::ptrdiff_t(first + from));
+            std::copy(plane.valid.begin() + std::ptrdiff_t(from), plane.valid.begin() + std::ptrdiff_t(to),
+                      valid.begin() + std::ptrdiff_t(first + from));
+        },
+        progress, settings.keep_weights ? &weights : nullptr);
     RectilinearGrid grid(std::move(planes[0]), std::move(planes[1]), std::move(planes[2]));
     grid.add_field(field_name, std::move(values));
     grid.set_validity(std::move(valid));

@@ -16,7 +16,9 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "grid/rectilinear_grid.h"
@@ -47,6 +49,28 @@ struct SplatResult {
     /// none did); empty otherwise.
     std::vector<double> weights;
 };
+
+/// One finished z-plane of a splat, x fastest: NaN and validity 0 at the
+/// nodes no point reached, everywhere outside rows [rows_begin, rows_end)
+/// (y indices) among them. The spans live only for the call.
+struct SplatPlane {
+    std::size_t k = 0;
+    std::span<const float> values;
+    std::span<const std::uint8_t> valid;
+    std::size_t rows_begin = 0, rows_end = 0;
+};
+
+/// Receives each finished plane, from the thread that finished it, planes
+/// in any order; must be thread-safe.
+using SplatPlaneSink = std::function<void(const SplatPlane& plane)>;
+
+/// splat_points, but each plane is handed to `sink` as it is finished
+/// instead of kept: a large output need never be in memory whole (a
+/// streamed file). Returns the number of nodes filled. The planes' values
+/// are splat_points' bit for bit.
+std::size_t splat_points_to(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
+                            const SplatSettings& settings, const SplatPlaneSink& sink,
+                            const SplatProgress& progress = {});
 
 /// Splats `points` onto the grid of `planes` (each strictly increasing).
 /// A-buffer: every node within a point's radius (d ≤ r) gets w·v and w.

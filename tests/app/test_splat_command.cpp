@@ -61,6 +61,39 @@ TEST(SplatCommand, CsvOntoItsOwnLatticeWithTheZBufferGivesTheValuesBack) {
                 EXPECT_EQ(g.field("v").values[g.node_index(i, j, k)], float(i + j + k));
 }
 
+// A .vti or .vtr is written plane by plane as the splat goes
+// (io/streamed_vtk_xml.h), a .vtk from the whole grid: the same nodes.
+TEST(SplatCommand, StreamedVtiAndVtrHoldWhatTheWholeGridHolds) {
+    CommandFolder folder;
+    std::string csv = "x,y,z,v\n";
+    for (int n = 0; n < 300; ++n)
+        csv += std::to_string((n * 37 % 101) / 10.0) + "," + std::to_string((n * 53 % 97) / 12.0) + "," +
+               std::to_string((n * 19 % 89) / 9.0) + "," + std::to_string(n % 11) + "\n";
+    folder.write("c.csv", csv);
+    for (const char* filter : {"gaussian", "zbuffer"}) {
+        SCOPED_TRACE(filter);
+        const std::string splat = std::string("splat c.csv --field v --dims 9x7x6 -q --filter ") + filter;
+        ASSERT_EQ(folder.hexray(splat + " -o a.vti").status, 0);
+        ASSERT_EQ(folder.hexray(splat + " -o a.vtk").status, 0);
+        ASSERT_EQ(folder.hexray(splat + " --spacing variable -f -o b.vtr").status, 0);
+        ASSERT_EQ(folder.hexray(splat + " --spacing variable -f -o b.vtk").status, 0);
+        for (const auto& [streamed, whole] : {std::pair{"a.vti", "a.vtk"}, std::pair{"b.vtr", "b.vtk"}}) {
+            const RectilinearGrid s = read_volume(folder.work() / streamed);
+            const RectilinearGrid w = read_volume(folder.work() / whole);
+            ASSERT_EQ(s.node_count(), w.node_count());
+            EXPECT_EQ(s.validity(), w.validity());
+            std::size_t filled = 0;
+            for (std::size_t n = 0; n < s.node_count(); ++n) {
+                if (!w.is_valid(n)) continue;
+                ++filled;
+                EXPECT_EQ(s.field("v").values[n], w.field("v").values[n]) << streamed << " node " << n;
+            }
+            EXPECT_GT(filled, 20U);
+            EXPECT_LT(filled, s.node_count());
+        }
+    }
+}
+
 TEST(SplatCommand, EmptyNodesAreNanAndInvalidInVtiAndFlaggedInViper) {
     CommandFolder folder;
     folder.write("two.csv", "x,y,z,v\n0,0,0,1\n3,3,3,2\n");

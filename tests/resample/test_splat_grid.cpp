@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <set>
@@ -268,6 +269,53 @@ TEST(SplatGrid, TouchedRowsAloneGiveWhatEveryRowGives) {
         for (std::uint8_t v : rows->grid.validity()) filled += v;
         EXPECT_GT(filled, 1000u);
         EXPECT_LT(filled, a.size() / 2);  // sparse: most rows untouched
+    }
+}
+
+// The planes handed out one by one are the grid's, bit for bit, each once;
+// outside its rows a plane is empty; the count returned is the nodes filled.
+TEST(SplatGrid, PlanesHandedToASinkAreTheGridsOwn) {
+    const SplatPoints points = random_points(2000, 11, [](const glm::dvec3& q, std::size_t) {
+        return static_cast<float>(q.x - 2.0 * q.y + q.z * q.z);
+    });
+    for (SplatFilter f : kFilters) {
+        SCOPED_TRACE(std::string(splat_filter_name(f)));
+        SplatSettings s;
+        s.filter = f;
+        s.radius = 0.06;
+        const auto planes = std::array<std::vector<double>, 3>{constant_planes(0, 1, 17), constant_planes(0, 1, 13),
+                                                               constant_planes(0, 1, 11)};
+        const SplatResult whole = splat_points(points, planes, s, "v");
+        const std::size_t nx = 17, plane_nodes = 17 * 13;
+        std::vector<float> values(whole.grid.node_count(), 1.0F);
+        std::vector<std::uint8_t> valid(whole.grid.node_count(), 9);
+        std::vector<int> seen(11, 0);
+        std::mutex mutex;
+        const std::size_t filled = splat_points_to(points, planes, s, [&](const SplatPlane& plane) {
+            const std::lock_guard<std::mutex> lock(mutex);
+            ASSERT_EQ(plane.values.size(), plane_nodes);
+            ASSERT_EQ(plane.valid.size(), plane_nodes);
+            ASSERT_LE(plane.rows_begin, plane.rows_end);
+            ASSERT_LE(plane.rows_end, 13U);
+            ++seen[plane.k];
+            for (std::size_t n = 0; n < plane_nodes; ++n) {
+                const std::size_t row = n / nx;
+                if (row < plane.rows_begin || row >= plane.rows_end) {
+                    EXPECT_TRUE(std::isnan(plane.values[n]));
+                    EXPECT_EQ(plane.valid[n], 0);
+                }
+                values[plane.k * plane_nodes + n] = plane.values[n];
+                valid[plane.k * plane_nodes + n] = plane.valid[n];
+            }
+        });
+        EXPECT_EQ(seen, std::vector<int>(11, 1));
+        const auto& expected = whole.grid.field("v").values;
+        EXPECT_EQ(std::memcmp(values.data(), expected.data(), values.size() * sizeof(float)), 0);
+        EXPECT_EQ(valid, whole.grid.validity());
+        std::size_t count = 0;
+        for (std::uint8_t v : valid) count += v;
+        EXPECT_EQ(filled, count);
+        EXPECT_GT(count, 100U);
     }
 }
 

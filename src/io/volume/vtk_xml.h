@@ -6,7 +6,11 @@
 // zlib-compressed blocks (vtkZLibDataCompressor). Layout per the VTK
 // file-format documentation ("XML File Formats").
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "grid/rectilinear_grid.h"
 #include "io/volume/volume_options.h"
@@ -26,5 +30,31 @@ enum class VtkXmlKind { ImageData, RectilinearGrid };
 /// Default/Binary (inline base64), Appended (raw) or Ascii.
 void write_vtk_xml(const std::filesystem::path& path, const RectilinearGrid& grid, VtkXmlKind kind,
                    const VolumeWriteOptions& options);
+
+/// A point array whose bytes the caller writes itself (native byte order).
+struct VtkXmlArraySpec {
+    std::string name;
+    ValueType type = ValueType::Float32;
+    std::uint64_t bytes = 0;
+};
+
+/// A raw-appended VTK XML file laid out around point arrays it does not
+/// hold, so that they can be written piece by piece as they are made (a
+/// splat streams its planes): every byte but the arrays' own, at its offset,
+/// exactly as write_vtk_xml writes a grid of `shape`'s planes with those
+/// arrays (first array the Scalars), header_type and byte order from
+/// `options`, which must ask for raw appended data in the machine's order.
+struct VtkXmlRawLayout {
+    struct Text {
+        std::uint64_t offset = 0;
+        std::string bytes;
+    };
+    std::vector<Text> texts;                   // the XML, the arrays' size headers, what follows
+    std::vector<std::uint64_t> array_offsets;  // where each array's first byte goes
+    std::vector<std::uint64_t> array_sizes;    // and how many bytes it has
+    std::uint64_t size = 0;                    // the whole file's
+};
+VtkXmlRawLayout vtk_xml_raw_layout(const RectilinearGrid& shape, VtkXmlKind kind,
+                                   std::span<const VtkXmlArraySpec> arrays, const VolumeWriteOptions& options);
 
 }  // namespace hexray
