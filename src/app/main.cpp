@@ -2,7 +2,10 @@
 // Exit status: 0 success, 2 a mistake in the input or the command line,
 // 3 an internal error.
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
+#include <string_view>
 #include <exception>
 #include <iostream>
 
@@ -76,6 +79,21 @@ void report_command_line_error(const CLI::App& app, const CLI::ParseError& e) {
     std::fprintf(stderr, "hexray: %s (see %s)\n", what.c_str(), help.c_str());
 }
 
+constexpr std::string_view kCommands[] = {"render", "generate", "info", "resample", "splat", "bench"};
+
+// Whether to build subcommand `name`'s options. Building all six (CLI11's
+// strings, callbacks and validators, a few hundred heap objects) costs a
+// process ~0.5 ms of fresh pages at start-up, more than many a splat's
+// reading; a command line whose first word is a subcommand needs only that
+// one. Anything else (--help, --version, a mistake) gets them all, so help
+// and messages still name every command.
+bool builds(std::string_view name, int argc, char** argv) {
+    if (argc < 2) return true;
+    const std::string_view first = argv[1];
+    const bool is_command = std::find(std::begin(kCommands), std::end(kCommands), first) != std::end(kCommands);
+    return !is_command || first == name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -83,17 +101,17 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("hexray ") + HEXRAY_VERSION);
     app.require_subcommand(1);
     hexray::RenderOptions render_options;
-    add_render_command(app, render_options);
+    if (builds("render", argc, argv)) add_render_command(app, render_options);
     hexray::GenerateOptions generate_options;
-    hexray::add_generate_command(app, generate_options);
+    if (builds("generate", argc, argv)) hexray::add_generate_command(app, generate_options);
     hexray::InfoOptions info_options;
-    add_info_command(app, info_options);
+    if (builds("info", argc, argv)) add_info_command(app, info_options);
     hexray::ResampleOptions resample_options;
-    hexray::add_resample_command(app, resample_options);
+    if (builds("resample", argc, argv)) hexray::add_resample_command(app, resample_options);
     hexray::SplatOptions splat_options;
-    hexray::add_splat_command(app, splat_options);
+    if (builds("splat", argc, argv)) hexray::add_splat_command(app, splat_options);
     hexray::BenchOptions bench_options;
-    hexray::add_bench_command(app, bench_options);
+    if (builds("bench", argc, argv)) hexray::add_bench_command(app, bench_options);
 
     try {
         app.parse(argc, argv);
@@ -109,12 +127,14 @@ int main(int argc, char** argv) {
     }
 
     try {
-        if (app.got_subcommand("render")) return hexray::run_render(render_options);
-        if (app.got_subcommand("generate")) return hexray::run_generate(generate_options, std::cout);
-        if (app.got_subcommand("info")) return hexray::run_info(info_options);
-        if (app.got_subcommand("resample")) return hexray::run_resample(resample_options);
-        if (app.got_subcommand("splat")) return hexray::run_splat(splat_options);
-        if (app.got_subcommand("bench")) return hexray::run_bench(bench_options);
+        // The parsed one (got_subcommand would throw for one not built).
+        const std::string chosen = app.get_subcommands().empty() ? "" : app.get_subcommands().front()->get_name();
+        if (chosen == "render") return hexray::run_render(render_options);
+        if (chosen == "generate") return hexray::run_generate(generate_options, std::cout);
+        if (chosen == "info") return hexray::run_info(info_options);
+        if (chosen == "resample") return hexray::run_resample(resample_options);
+        if (chosen == "splat") return hexray::run_splat(splat_options);
+        if (chosen == "bench") return hexray::run_bench(bench_options);
     } catch (const hexray::InputError& e) {
         std::fprintf(stderr, "hexray: %s\n", e.what());
         return kExitInputError;

@@ -142,6 +142,29 @@ TEST(CommandLine, HelpExitsZeroAndNamesTheSubcommand) {
     EXPECT_EQ(r.err, "");
 }
 
+// main builds only the subcommand a command line names (start-up cost):
+// --help still lists all six, and each one, built alone, runs and reports
+// its own mistakes.
+TEST(CommandLine, EverySubcommandWorksBuiltAloneAndHelpNamesThemAll) {
+    const fs::path dir = work_and_logs_dir();
+    const Result help = hexray(dir, "--help");
+    EXPECT_EQ(help.status, 0);
+    for (const char* name : {"render", "generate", "info", "resample", "splat", "bench"}) {
+        SCOPED_TRACE(name);
+        EXPECT_THAT(help.out, HasSubstr(std::string("  ") + name + " "));
+        const Result own = hexray(dir, std::string(name) + " --help");
+        EXPECT_EQ(own.status, 0);
+        EXPECT_THAT(own.out, HasSubstr(std::string("hexray ") + name));
+        const Result wrong = hexray(dir, std::string(name) + " --no-such-option");
+        EXPECT_EQ(wrong.status, 2);
+        EXPECT_THAT(wrong.err, HasSubstr(std::string("(see hexray ") + name + " --help)"));
+        EXPECT_THAT(wrong.err, ::testing::Not(HasSubstr("internal error")));
+    }
+    const Result info = hexray(dir, "info no_such.xyz");  // a subcommand's own work, not only its parsing
+    EXPECT_EQ(info.status, 2);
+    EXPECT_THAT(info.err, HasSubstr("no_such.xyz"));
+}
+
 TEST(CommandLine, RenderHelpExitsZeroAndListsEveryOption) {
     const fs::path dir = work_and_logs_dir();
     const Result r = hexray(dir, "render --help");
