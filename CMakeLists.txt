@@ -29,7 +29,23 @@ pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 # Debian 12's OpenImageIOConfig.cmake insists on the command-line tools (and
 # so on Qt) being installed; its pkg-config file asks for the library alone.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-find_package(ZLIB REQUIRED)
+# pugixml (MIT) and zlib (zlib licence) are linked from their static
+# archives where installed (Debian's libpugixml-dev, zlib1g-dev): two shared
+# objects fewer for every hexray process to map and relocate at start-up.
+set(ZLIB_USE_STATIC_LIBS ON)
+find_package(ZLIB)
+if(NOT ZLIB_FOUND)
+  set(ZLIB_USE_STATIC_LIBS OFF)
+  find_package(ZLIB REQUIRED)
+endif()
+find_library(HEXRAY_PUGIXML_ARCHIVE NAMES libpugixml.a HINTS ${PUGIXML_LIBRARY_DIRS})
+if(HEXRAY_PUGIXML_ARCHIVE)
+  add_library(hexray_pugixml INTERFACE)
+  target_include_directories(hexray_pugixml SYSTEM INTERFACE ${PUGIXML_INCLUDE_DIRS})
+  target_link_libraries(hexray_pugixml INTERFACE ${HEXRAY_PUGIXML_ARCHIVE})
+else()
+  add_library(hexray_pugixml ALIAS PkgConfig::PUGIXML)
+endif()
 # nanoflann (header only, Debian libnanoflann-dev): the k-d tree behind splat --adaptive-radius.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 
@@ -70,7 +86,7 @@ set(HEXRAY_LAYER_INCLUDES_resample ${NANOFLANN_INCLUDE_DIR})
 # shared libraries at start-up (~0.3-0.6 s), assimp costs ~15 ms, so each
 # lives in a module below that io loads with dlopen only when an image or a
 # mesh file is touched (src/io/module_loader.h).
-set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus PkgConfig::PUGIXML ZLIB::ZLIB ${CMAKE_DL_LIBS})
+set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
 set(below "")
 foreach(layer ${HEXRAY_LAYERS})

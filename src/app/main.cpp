@@ -85,11 +85,12 @@ constexpr std::string_view kCommands[] = {"render", "generate", "info", "resampl
 // strings, callbacks and validators, a few hundred heap objects) costs a
 // process ~0.5 ms of fresh pages at start-up, more than many a splat's
 // reading; a command line whose first word is a subcommand needs only that
-// one. Anything else (--help, --version, a mistake) gets them all, so help
-// and messages still name every command.
+// one, and `hexray --version` none. Anything else (--help, a mistake) gets
+// them all, so help and messages still name every command.
 bool builds(std::string_view name, int argc, char** argv) {
     if (argc < 2) return true;
     const std::string_view first = argv[1];
+    if (argc == 2 && first == "--version") return false;
     const bool is_command = std::find(std::begin(kCommands), std::end(kCommands), first) != std::end(kCommands);
     return !is_command || first == name;
 }
