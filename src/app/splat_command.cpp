@@ -295,7 +295,7 @@ void splat_streamed(const SplatPoints& points, const std::array<std::vector<doub
     const VtkXmlKind kind = lower_extension(run.out) == ".vti" ? VtkXmlKind::ImageData : VtkXmlKind::RectilinearGrid;
     const std::array<VtkXmlArraySpec, 2> arrays{{{field, ValueType::Float32, nodes * sizeof(float)},
                                                  {std::string(kValidityArrayName), ValueType::UInt8, nodes}}};
-    const VtkXmlRawLayout layout = vtk_xml_raw_layout(RectilinearGrid(planes[0], planes[1], planes[2]), kind, arrays,
+    const VtkXmlRawLayout layout = vtk_xml_raw_layout(run.out, RectilinearGrid(planes[0], planes[1], planes[2]), kind, arrays,
                                                       splat_write_options(run.out));
     SplatProgressBar bar(quiet);
     write_file_atomically(run.out, [&](const std::filesystem::path& tmp) {

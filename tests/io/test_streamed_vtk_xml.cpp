@@ -52,7 +52,7 @@ std::array<VtkXmlArraySpec, 2> specs_of(const RectilinearGrid& g) {
 std::string streamed(const RectilinearGrid& g, VtkXmlKind kind, const VolumeWriteOptions& o, std::size_t piece) {
     const auto path = temp_path("streamed.out");
     const auto arrays = specs_of(g);
-    const VtkXmlRawLayout layout = vtk_xml_raw_layout(RectilinearGrid(g.planes(0), g.planes(1), g.planes(2)), kind,
+    const VtkXmlRawLayout layout = vtk_xml_raw_layout(path, RectilinearGrid(g.planes(0), g.planes(1), g.planes(2)), kind,
                                                       arrays, o);
     write_file_atomically(path, [&](const std::filesystem::path& tmp) {
         StreamedVtkXmlFile file(tmp, path, layout);
@@ -93,7 +93,7 @@ TEST(StreamedVtkXml, RectilinearGridKeepsItsCoordinatesAfterTheArrays) {
     const RectilinearGrid g = masked_grid({0.0, 0.1, 0.35, 1.0}, {-2.0, 3.0, 3.5}, {1.0, 1.5, 4.0, 4.25, 10.0});
     const VolumeWriteOptions o = raw_appended(VtkHeaderType::UInt64);
     EXPECT_EQ(streamed(g, VtkXmlKind::RectilinearGrid, o, 5), written(g, ".vtr", o));
-    const VtkXmlRawLayout layout = vtk_xml_raw_layout(g, VtkXmlKind::RectilinearGrid, specs_of(g), o);
+    const VtkXmlRawLayout layout = vtk_xml_raw_layout("g.vtr", g, VtkXmlKind::RectilinearGrid, specs_of(g), o);
     ASSERT_EQ(layout.array_offsets.size(), 2U);
     EXPECT_EQ(layout.array_sizes, (std::vector<std::uint64_t>{g.node_count() * 4, g.node_count()}));
     EXPECT_EQ(layout.array_offsets[1], layout.array_offsets[0] + g.node_count() * 4 + 8);  // a size header between
@@ -104,20 +104,27 @@ TEST(StreamedVtkXml, LayoutNeedsRawAppendedNativeData) {
     const RectilinearGrid g = masked_grid({0.0, 1.0}, {0.0, 1.0}, {0.0, 1.0});
     VolumeWriteOptions o = raw_appended(VtkHeaderType::UInt64);
     o.compress = true;
-    EXPECT_THROW(vtk_xml_raw_layout(g, VtkXmlKind::ImageData, specs_of(g), o), std::invalid_argument);
+    EXPECT_THROW(vtk_xml_raw_layout("g.vti", g, VtkXmlKind::ImageData, specs_of(g), o), std::invalid_argument);
     o = raw_appended(VtkHeaderType::UInt64);
     o.byte_order = native_byte_order() == ByteOrder::Little ? ByteOrder::Big : ByteOrder::Little;
-    EXPECT_THROW(vtk_xml_raw_layout(g, VtkXmlKind::ImageData, specs_of(g), o), std::invalid_argument);
+    EXPECT_THROW(vtk_xml_raw_layout("g.vti", g, VtkXmlKind::ImageData, specs_of(g), o), std::invalid_argument);
     o.encoding = VolumeEncoding::Binary;
     o.byte_order.reset();
-    EXPECT_THROW(vtk_xml_raw_layout(g, VtkXmlKind::ImageData, specs_of(g), o), std::invalid_argument);
+    EXPECT_THROW(vtk_xml_raw_layout("g.vti", g, VtkXmlKind::ImageData, specs_of(g), o), std::invalid_argument);
+}
+
+TEST(StreamedVtkXml, ImageDataOfUnevenPlanesIsAnInputErrorAtTheTarget) {
+    const RectilinearGrid g = masked_grid({0.0, 0.1, 0.35, 1.0}, {-2.0, 3.0, 3.5}, {1.0, 1.5, 4.0, 4.25, 10.0});
+    testing::expect_input_error(
+        [&] { vtk_xml_raw_layout("out.vti", g, VtkXmlKind::ImageData, specs_of(g), raw_appended(VtkHeaderType::UInt64)); },
+        {"out.vti", "evenly spaced"});
 }
 
 TEST(StreamedVtkXml, WritesPastAnArraysEndAreRefused) {
     const RectilinearGrid g = masked_grid({0.0, 1.0}, {0.0, 1.0}, {0.0, 1.0});
     const auto path = temp_path("refused.vti");
     const VtkXmlRawLayout layout =
-        vtk_xml_raw_layout(g, VtkXmlKind::ImageData, specs_of(g), raw_appended(VtkHeaderType::UInt64));
+        vtk_xml_raw_layout(path, g, VtkXmlKind::ImageData, specs_of(g), raw_appended(VtkHeaderType::UInt64));
     write_file_atomically(path, [&](const std::filesystem::path& tmp) {
         StreamedVtkXmlFile file(tmp, path, layout);
         const std::array<std::byte, 4> four{};

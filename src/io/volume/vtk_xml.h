@@ -44,6 +44,8 @@ struct VtkXmlArraySpec {
 /// exactly as write_vtk_xml writes a grid of `shape`'s planes with those
 /// arrays (first array the Scalars), header_type and byte order from
 /// `options`, which must ask for raw appended data in the machine's order.
+/// `target` names the file in messages (InputError: ImageData of uneven
+/// planes).
 struct VtkXmlRawLayout {
     struct Text {
         std::uint64_t offset = 0;
@@ -54,7 +56,7 @@ struct VtkXmlRawLayout {
     std::vector<std::uint64_t> array_sizes;    // and how many bytes it has
     std::uint64_t size = 0;                    // the whole file's
 };
-VtkXmlRawLayout vtk_xml_raw_layout(const RectilinearGrid& shape, VtkXmlKind kind,
+VtkXmlRawLayout vtk_xml_raw_layout(const std::filesystem::path& target, const RectilinearGrid& shape, VtkXmlKind kind,
                                    std::span<const VtkXmlArraySpec> arrays, const VolumeWriteOptions& options);
 
 }  // namespace hexray

@@ -327,9 +327,9 @@ void write_vtk_xml(const std::filesystem::path& path, const RectilinearGrid& gri
     VtkXmlWriter(path, options).write(grid, kind);
 }
 
-VtkXmlRawLayout vtk_xml_raw_layout(const RectilinearGrid& shape, VtkXmlKind kind,
+VtkXmlRawLayout vtk_xml_raw_layout(const std::filesystem::path& target, const RectilinearGrid& shape, VtkXmlKind kind,
                                    std::span<const VtkXmlArraySpec> arrays, const VolumeWriteOptions& options) {
-    return VtkXmlWriter("streamed", options).raw_layout(shape, kind, arrays);
+    return VtkXmlWriter(target, options).raw_layout(shape, kind, arrays);
 }
 
 }  // namespace hexray
