@@ -2,8 +2,11 @@
 // A whole input file's bytes, mapped read-only from the page cache rather
 // than copied into the heap. A copy touches a fresh page of memory for
 // every 4 KiB of file, and on the VMs hexray is measured on each first
-// touch costs 20-40 us: reading the blunt fin's two PLOT3D files (1.3 MB)
-// took 5-15 ms that way, against 0.5 ms mapped. Where mapping is not
+// touch costs 20-40 us: the blunt fin's two PLOT3D files (1.3 MB) took
+// 5-15 ms to copy into 4 KiB pages, against 0.5 ms mapped (a heap in huge
+// pages, app/huge_page_heap.h, copies about as fast; a mapping costs a
+// page-table entry a 4 KiB page, which for a 16 MB file is more than the
+// copy into huge pages, so large readers copy). Where mapping is not
 // available (another system, an empty file, a pipe) the bytes are read as
 // read_file_bytes reads them; the view is the same either way.
 
