@@ -19,7 +19,8 @@ namespace {
 // 4 KiB pages (~500 page faults in a blunt-fin splat).
 TEST(HugePageHeap, NextLargeArraysStartInsideTheAdvisedRange) {
     const HugePageRange range = prepare_heap_for_large_arrays(std::size_t{64} << 20);
-    if (range.empty()) GTEST_SKIP() << "no transparent huge pages here (or not Linux with glibc)";
+    if (range.empty())
+        GTEST_SKIP() << "no heap advised here: no transparent huge pages, not Linux, or not glibc's heap (under ASan)";
     constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
     EXPECT_EQ(range.begin % kHugePage, 0U);
     EXPECT_EQ(range.end % kHugePage, 0U);
