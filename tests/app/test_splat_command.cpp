@@ -49,11 +49,49 @@ TEST(SplatCommand, CsvOntoItsOwnLatticeWithTheZBufferGivesTheValuesBack) {
     EXPECT_DOUBLE_EQ(stats["radius"].get<double>(), 1.0);
     for (const char* key : {"read_ms", "setup_ms", "splat_ms", "write_ms", "total_ms", "points_per_second_per_core"})
         EXPECT_TRUE(stats.contains(key)) << key;
+    // Every process faults pages in to start; the phases' counts add up to the whole.
+    EXPECT_GT(stats["start_page_faults"].get<long long>(), 0);
+    EXPECT_EQ(stats["page_faults"].get<long long>(),
+              stats["start_page_faults"].get<long long>() + stats["read_page_faults"].get<long long>() +
+                  stats["splat_page_faults"].get<long long>() + stats["write_page_faults"].get<long long>());
     const RectilinearGrid g = read_volume(folder.work() / "out.vti");
     for (std::size_t k = 0; k < 4; ++k)
         for (std::size_t j = 0; j < 4; ++j)
             for (std::size_t i = 0; i < 4; ++i)
                 EXPECT_EQ(g.field("v").values[g.node_index(i, j, k)], float(i + j + k));
+}
+
+// A .vti or .vtr is written plane by plane as the splat goes
+// (io/streamed_vtk_xml.h), a .vtk from the whole grid: the same nodes.
+TEST(SplatCommand, StreamedVtiAndVtrHoldWhatTheWholeGridHolds) {
+    CommandFolder folder;
+    std::string csv = "x,y,z,v\n";
+    for (int n = 0; n < 300; ++n)
+        csv += std::to_string((n * 37 % 101) / 10.0) + "," + std::to_string((n * 53 % 97) / 12.0) + "," +
+               std::to_string((n * 19 % 89) / 9.0) + "," + std::to_string(n % 11) + "\n";
+    folder.write("c.csv", csv);
+    for (const char* filter : {"gaussian", "zbuffer"}) {
+        SCOPED_TRACE(filter);
+        const std::string splat = std::string("splat c.csv --field v --dims 9x7x6 -q --filter ") + filter;
+        ASSERT_EQ(folder.hexray(splat + " -o a.vti").status, 0);
+        ASSERT_EQ(folder.hexray(splat + " -o a.vtk").status, 0);
+        ASSERT_EQ(folder.hexray(splat + " --spacing variable -f -o b.vtr").status, 0);
+        ASSERT_EQ(folder.hexray(splat + " --spacing variable -f -o b.vtk").status, 0);
+        for (const auto& [streamed, whole] : {std::pair{"a.vti", "a.vtk"}, std::pair{"b.vtr", "b.vtk"}}) {
+            const RectilinearGrid s = read_volume(folder.work() / streamed);
+            const RectilinearGrid w = read_volume(folder.work() / whole);
+            ASSERT_EQ(s.node_count(), w.node_count());
+            EXPECT_EQ(s.validity(), w.validity());
+            std::size_t filled = 0;
+            for (std::size_t n = 0; n < s.node_count(); ++n) {
+                if (!w.is_valid(n)) continue;
+                ++filled;
+                EXPECT_EQ(s.field("v").values[n], w.field("v").values[n]) << streamed << " node " << n;
+            }
+            EXPECT_GT(filled, 20U);
+            EXPECT_LT(filled, s.node_count());
+        }
+    }
 }
 
 TEST(SplatCommand, EmptyNodesAreNanAndInvalidInVtiAndFlaggedInViper) {
