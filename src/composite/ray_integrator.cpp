@@ -27,6 +27,7 @@ IntegratorSetup::IntegratorSetup(std::vector<const VolumeSource*> sources, Integ
     std::vector<std::uint64_t> keys;
     group_.assign(sources_.size(), 0);
     integration_.assign(sources_.size(), scene_default);
+    unlit_cells_.assign(sources_.size(), 0);
     for (std::size_t o = 0; o < sources_.size(); ++o) {
         if (!sources_[o]) continue;
         const std::uint64_t key = sources_[o]->volume_group();
@@ -34,6 +35,8 @@ IntegratorSetup::IntegratorSetup(std::vector<const VolumeSource*> sources, Integ
         group_[o] = static_cast<std::uint32_t>(it - keys.begin());
         if (it == keys.end()) keys.push_back(key);
         integration_[o] = sources_[o]->style().integration.value_or(scene_default);
+        unlit_cells_[o] = integration_[o] == Integration::preintegrated && sources_[o]->spans_are_cells() &&
+                          !sources_[o]->style().shading;
     }
     group_count_ = std::max<std::size_t>(keys.size(), 1);
 }
@@ -84,6 +87,8 @@ bool RayIntegrator::integrate(double a, double b, Pixel& pixel) {
     const double dt = stretch_step();
     if (!(dt > 0.0) || open_.empty()) return false;
     tolerance_t_ = 1e-6 * dt;
+    if (one_cell_path_ && open_.size() == 1 && setup_->unlit_cells(open_.front().object))
+        return integrate_one_cell(a, b, pixel);
     if (const auto opaque = composite_alone(a, b, dt, pixel)) return *opaque;
     if (media_.size() < open_.size() * kBatch) media_.resize(open_.size() * kBatch);
     const bool any_preintegrated = std::any_of(open_.begin(), open_.end(), [&](const VolumeSpan& s) {
@@ -385,6 +390,61 @@ void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, 
             piece.c[j] = source.has_color_field() ? colors_[3 * i + static_cast<std::size_t>(j)] : piece.v[j];
         subdivide(span, piece, 0, tolerance, light, media[i]);
     }
+}
+
+// One unlit cell alone on the ray, [a, b] between its faces: the common
+// curvilinear case, and what integrate_preintegrated, preintegrate_span and
+// composite_batch do for it (the same evaluations in the same order, the
+// same pieces, the result bit for bit) without their batches, scratch
+// vectors and sample mix, which cost as much as the cell's integral.
+bool RayIntegrator::integrate_one_cell(double a, double b, Pixel& pixel) {
+    const VolumeSpan& span = open_.front();
+    const VolumeSource& source = *setup_->source(span.object);
+    const VolumeStyle& style = source.style();
+    const TransferFunction& transfer = style.transfer;
+    const bool two_fields = source.has_color_field();
+    VolumeRayState& state = states_[span.object];
+    const double h = b - a;
+    Piece piece{{a, a + h / 3.0, a + 2.0 * h / 3.0, b}, {}, {}};
+    std::array<std::uint8_t, 4> skipped{};
+    cubic_ = source.cubics_along(ray_, span.element, a, b, kCubicFraction * transfer.value_resolution(), state,
+                                 opacity_cubic_, color_cubic_);
+    if (cubic_) {
+        cubic_ta_ = a;
+        cubic_length_ = h;
+        for (std::size_t j = 0; j < 4; ++j) {
+            const double x = j == 3 ? 1.0 : static_cast<double>(j) / 3.0;
+            piece.v[j] = opacity_cubic_(x);
+            if (two_fields) piece.c[j] = color_cubic_(x);
+        }
+    } else {
+        source.values_along(ray_, span.element, piece.t, FieldRole::opacity, state, piece.v, skipped);
+        if (two_fields) source.values_along(ray_, span.element, piece.t, FieldRole::color, state, piece.c, {});
+    }
+    Track& track = tracks_[setup_->group(span.object)];
+    const double* v = piece.v;
+    const bool empty = std::isnan(v[0]) || std::isnan(v[1]) || std::isnan(v[2]) || std::isnan(v[3]);
+    const double tolerance = kLinearityFraction * transfer.value_resolution();
+    bool visible = false;
+    if (!empty && !(skipped[0] && skipped[1] && skipped[2] && skipped[3])) {
+        double lo = std::min({v[0], v[1], v[2], v[3]}) - tolerance, hi = std::max({v[0], v[1], v[2], v[3]}) + tolerance;
+        if (track.has_previous) lo = std::min(lo, track.value), hi = std::max(hi, track.value);
+        visible = transfer.max_opacity(lo, hi) > 0.0 || level_between(style, lo, hi);
+    }
+    if (!visible) {
+        if (empty) track.has_previous = false;
+        else track = {true, b, v[3], track.open, track.closed_at, track.ever_closed};
+        return pixel.is_opaque();
+    }
+    // Partly in skipped space: evaluated again in full (preintegrate_span).
+    if (skipped[0] || skipped[1] || skipped[2] || skipped[3])
+        source.values_along(ray_, span.element, piece.t, FieldRole::opacity, state, piece.v, {});
+    if (!two_fields) std::copy(piece.v, piece.v + 4, piece.c);
+    SegmentColor out;
+    subdivide(span, piece, 0, tolerance, AffineLight{}, out);
+    // The sample mix of one medium composites it exactly as given.
+    if (out.alpha > 0.0) pixel.composite_premultiplied(out.premultiplied, out.alpha);
+    return pixel.is_opaque();
 }
 
 // A piece whose values at its thirds lie within `tolerance` of the chord is

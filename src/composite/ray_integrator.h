@@ -77,6 +77,10 @@ public:
     const VolumeSource* source(std::uint32_t object) const { return sources_[object]; }
     std::uint32_t group(std::uint32_t object) const { return group_[object]; }
     Integration integration(std::uint32_t object) const { return integration_[object]; }
+    /// Whether the object is a pre-integrated volume of cells (a curvilinear
+    /// grid's: VolumeSource::spans_are_cells) whose samples are not lit: a
+    /// span of it alone on the ray takes RayIntegrator's one-cell path.
+    bool unlit_cells(std::uint32_t object) const { return unlit_cells_[object] != 0; }
     std::span<const Light> lights() const { return lights_; }
     SamplePositions samples() const { return samples_; }
 
@@ -84,6 +88,7 @@ private:
     std::vector<const VolumeSource*> sources_;
     std::vector<std::uint32_t> group_;
     std::vector<Integration> integration_;
+    std::vector<std::uint8_t> unlit_cells_;
     std::size_t group_count_ = 0;
     std::span<const Light> lights_;
     SamplePositions samples_;
@@ -115,6 +120,10 @@ public:
     /// For tests and diagnostics: when on, the depths of the isosurface
     /// crossings composited since begin_ray, in the order found.
     void keep_crossings(bool on) { keep_crossings_ = on; }
+    /// For tests: off, a lone unlit cell takes the general path (batches of
+    /// stretches, the sample mix) instead of integrate_one_cell; the result
+    /// is the same bit for bit.
+    void allow_one_cell_path(bool on) { one_cell_path_ = on; }
     const std::vector<double>& crossings() const { return kept_crossings_; }
 
 private:
@@ -141,6 +150,7 @@ private:
     std::optional<bool> composite_alone(double a, double b, double dt, Pixel& pixel);
     bool integrate_sampled(double a, double b, double dt, Pixel& pixel);
     bool integrate_preintegrated(double a, double b, double dt, Pixel& pixel);
+    bool integrate_one_cell(double a, double b, Pixel& pixel);
     bool composite_batch(std::size_t n, Pixel& pixel);
     void sample_span(const VolumeSpan& span, std::size_t slot, std::size_t n);
     void preintegrate_span(const VolumeSpan& span, std::size_t slot, std::size_t n);
@@ -177,6 +187,7 @@ private:
     double cubic_ta_ = 0.0, cubic_length_ = 0.0;
     bool keep_crossings_ = false;
     std::vector<double> kept_crossings_;
+    bool one_cell_path_ = true;
 };
 
 }  // namespace hexray

@@ -295,6 +295,60 @@ TEST(CurvilinearVolume, CubicsAlongACellEqualTheInterpolantWhereTheyAreGiven) {
     }
 }
 
+// The integrator's one-cell path (a lone unlit cell: RayIntegrator::
+// integrate_one_cell) against its general path, ray by ray, bit for bit:
+// warped cells with and without cubics, an isosurface, a colour field, a
+// camera outside and one inside the grid (rays that start in a cell).
+TEST(CurvilinearVolume, TheOneCellPathGivesTheGeneralPathsPixelsBitForBit) {
+    auto grid = warped_box(6, 0.35, curved);
+    std::vector<float> colours;
+    for (const auto& p : grid->points()) colours.push_back(static_cast<float>(0.2 + 0.6 * p.y));
+    grid->add_field("colour", std::move(colours));
+    struct Case {
+        glm::dvec3 eye;
+        bool isosurface, colour_field;
+    };
+    for (const Case& c : {Case{{2.2, 1.7, 2.9}, false, false}, Case{{2.2, 1.7, 2.9}, true, false},
+                          Case{{2.2, 1.7, 2.9}, false, true}, Case{{0.45, 0.52, 0.48}, false, false}}) {
+        VolumeStyle style;
+        style.transfer = TransferFunction({{0.3, glm::dvec3(0.0, 1.0, 0.0)}, {0.8, glm::dvec3(0.0, 0.0, 1.0)},
+                                           {1.3, glm::dvec3(1.0, 0.0, 0.0)}},
+                                          {{0.3, 0.0}, {1.3, 1.0}});
+        if (c.isosurface) style.isosurfaces = {Isosurface{0.7, glm::dvec3(1.0, 1.0, 0.0), 0.4}};
+        CurvilinearVolumeSettings s = settings(CellStrategy::walk, Interpolation::isoparametric);
+        if (c.colour_field) s.color_field = "colour";
+        CurvilinearVolume v(grid, s, style);
+        CameraSettings cs;
+        cs.eye = c.eye;
+        cs.look_at = {0.5, 0.5, 0.5};
+        cs.fov_degrees = c.eye.x > 1.0 ? 32.0 : 70.0;  // outside: the box fills most of the view
+        const int size = 24;
+        const Camera camera(cs, size, size);
+        const auto footprints = v.prepare(camera);
+        std::vector<ElementId> all(footprints.size());
+        for (std::size_t e = 0; e < all.size(); ++e) all[e] = static_cast<ElementId>(e);
+        std::vector<const Renderable*> objects{&v};
+        const IntegratorSetup setup({&v}, Integration::preintegrated, {}, SamplePositions{});
+        RayIntegrator fast(setup), general(setup);
+        general.allow_one_cell_path(false);
+        int seen = 0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const Ray ray = camera.ray_through(x + 0.5, y + 0.5);
+                IntersectionList list;
+                v.intersect(ray, all, 0, list);
+                list.sort();
+                Pixel a(1.0), b(1.0);
+                walk_intersections(ray, list, objects, ShadeContext{{}, SamplePositions{}}, fast, a);
+                walk_intersections(ray, list, objects, ShadeContext{{}, SamplePositions{}}, general, b);
+                ASSERT_EQ(a.alpha(), b.alpha()) << x << " " << y;
+                ASSERT_EQ(a.color(), b.color()) << x << " " << y;
+                seen += a.alpha() > 0.05;
+            }
+        EXPECT_GT(seen, size * size / 4) << "most rays see the volume";
+    }
+}
+
 TEST(CurvilinearVolume, NoCubicWhereTheCellIsTooFarFromAffineForTheTolerance) {
     const auto grid = warped_box(5, 0.35, curved);
     CurvilinearVolume v(grid, settings(CellStrategy::walk, Interpolation::isoparametric), constant_style(0.5));
