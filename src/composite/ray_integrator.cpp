@@ -19,6 +19,17 @@ bool level_between(const VolumeStyle& style, double lo, double hi) {
     return false;
 }
 
+// Whether a stretch whose values lie in [lo, hi] can show anything:
+// max_opacity(lo, hi) > 0 or a level inside. The table at the ends is one of
+// the values max_opacity takes its largest of, and positive for nearly every
+// cell a visible ray crosses, so it is asked first: the same answer, without
+// max_opacity's searches where it is positive.
+bool can_show(const VolumeStyle& style, double lo, double hi) {
+    const TransferFunction& transfer = style.transfer;
+    return transfer.opacity(lo) > 0.0 || transfer.opacity(hi) > 0.0 || transfer.max_opacity(lo, hi) > 0.0 ||
+           level_between(style, lo, hi);
+}
+
 }  // namespace
 
 IntegratorSetup::IntegratorSetup(std::vector<const VolumeSource*> sources, Integration scene_default,
@@ -359,7 +370,7 @@ void RayIntegrator::preintegrate_span(const VolumeSpan& span, std::size_t slot, 
         if (skipped_[3 * i] && skipped_[3 * i + 1] && skipped_[3 * i + 2] && skipped_[3 * i + 3]) continue;
         double lo = std::min({v[0], v[1], v[2], v[3]}) - tolerance, hi = std::max({v[0], v[1], v[2], v[3]}) + tolerance;
         if (track.has_previous && i == 0) lo = std::min(lo, track.value), hi = std::max(hi, track.value);
-        visible_[i] = transfer.max_opacity(lo, hi) > 0.0 || level_between(style, lo, hi);
+        visible_[i] = can_show(style, lo, hi);
         if (visible_[i] && style.shading) gradient_t_.push_back(0.5 * (points_[i] + points_[i + 1]));
     }
     gradients_.resize(gradient_t_.size());
@@ -429,7 +440,7 @@ bool RayIntegrator::integrate_one_cell(double a, double b, Pixel& pixel) {
     if (!empty && !(skipped[0] && skipped[1] && skipped[2] && skipped[3])) {
         double lo = std::min({v[0], v[1], v[2], v[3]}) - tolerance, hi = std::max({v[0], v[1], v[2], v[3]}) + tolerance;
         if (track.has_previous) lo = std::min(lo, track.value), hi = std::max(hi, track.value);
-        visible = transfer.max_opacity(lo, hi) > 0.0 || level_between(style, lo, hi);
+        visible = can_show(style, lo, hi);
     }
     if (!visible) {
         if (empty) track.has_previous = false;
