@@ -22,21 +22,22 @@ constexpr double kNegligibleDepth = 40.0;
 // for 1 − α(x) = u0 + du·x.
 class OpticalDepth {
 public:
-    OpticalDepth(double u0, double u1, double length, double unit) : u0_(u0), unit_(unit) {
+    OpticalDepth(double u0, double u1, double length, double unit) : u0_(u0) {
         // Nearly constant: −ln of the mean, exact to O((Δu/u)²) ≈ 1e-14.
         constant_ = std::abs(u1 - u0) <= 1e-7 * std::max(u0, u1);
         du_ = (u1 - u0) / length;
         g0_ = g(u0);
-        log_mean_ = constant_ ? std::log(0.5 * (u0 + u1)) : 0.0;
+        // One division here, none per point: depth is asked at every node.
+        scale_ = constant_ ? -std::log(0.5 * (u0 + u1)) / unit : -1.0 / (du_ * unit);
     }
     double operator()(double s) const {
-        if (constant_) return -log_mean_ * s / unit_;
-        return -(g(u0_ + du_ * s) - g0_) / du_ / unit_;
+        if (constant_) return scale_ * s;
+        return (g(u0_ + du_ * s) - g0_) * scale_;
     }
 
 private:
     static double g(double u) { return u > 0.0 ? u * std::log(u) - u : 0.0; }  // ∫ ln u du
-    double u0_, unit_, du_ = 0.0, g0_ = 0.0, log_mean_ = 0.0;
+    double u0_, du_ = 0.0, g0_ = 0.0, scale_ = 0.0;
     bool constant_ = false;
 };
 
