@@ -45,6 +45,11 @@ struct CellWalk {
     std::array<TrilinearMap, 2> maps;  // cell's, and room for the next cell's
     std::size_t current = 0;           // which of maps is cell's
     InversionHint hint;
+    /// The point before hint's, in the same cell, and its local
+    /// coordinates: with equal steps along a row, 2·local − before's is the
+    /// next point's guess (the secant, blind to a frozen J⁻¹'s age).
+    bool has_before = false;
+    glm::dvec3 before_local{0.0}, before_world{0.0};
     const TrilinearMap& map() const { return maps[current]; }
 };
 
@@ -68,13 +73,18 @@ public:
 
     /// The fast path for a point next to the last one (the next node of an
     /// output row): from walk.cell, at most kCellSteps steps from cell to
-    /// cell guided by Newton's local coordinates, as locate() steps. It
+    /// cell guided by Newton's local coordinates, as locate() steps (the
+    /// inversions there by the chord method, grid/row_inversion.h). It
     /// answers only where that ends strictly inside a usable, uncollapsed
     /// cell (more than kContainmentTolerance from each face), where the
     /// rule above gives that cell whichever way it was reached; nullopt
     /// otherwise (near a face, at the usable cells' boundary, far off):
     /// then locate() decides. On an answer `walk` is moved to it.
     std::optional<BlockLocation> step_within(const glm::dvec3& p, CellWalk& walk) const;
+    /// step_within without building its answer: true where it answers,
+    /// then walk.cell is the cell and walk.hint.local p's local coordinates
+    /// there (the inner loop of CurvilinearSampler::sample_row).
+    bool advance_within(const glm::dvec3& p, CellWalk& walk) const;
     /// Points walk at `cell` with Newton's state `hint` (the map built once).
     void move_walk(CellWalk& walk, std::uint32_t cell, const InversionHint& hint) const;
 

@@ -97,6 +97,27 @@ TEST(RectilinearMarcher, IndexStepsLandOnTheDirectlyEvaluatedPositions) {
     EXPECT_LT(worst, 1e-3);  // voxels, over 4000 steps (about 1500 voxels)
 }
 
+// The lit nodes hold gradients taken to world units once (A^-T · diag(1 / h));
+// on a linear field central differences are exact, so the world gradient
+// anywhere is A^-T times the field's grid-space gradient.
+TEST(RectilinearMarcher, WorldGradientsOfALinearFieldUnderAPlacement) {
+    RectilinearGrid grid = RectilinearGrid::uniform({6, 9, 5}, glm::dvec3(-1.0, 0.5, 2.0), glm::dvec3(0.5, 0.25, 1.0));
+    const glm::dvec3 slope(2.0, -3.0, 0.5);
+    std::vector<float> values(grid.node_count());
+    for (std::size_t n = 0; n < values.size(); ++n)
+        values[n] = static_cast<float>(glm::dot(slope, grid.node_position(n % 6, (n / 6) % 9, n / 54)));
+    grid.add_field("value", std::move(values));
+    const Transform placement(glm::dmat4(glm::dvec4(0.0, 1.3, 0.0, 0.0), glm::dvec4(-0.7, 0.0, 0.2, 0.0),
+                                         glm::dvec4(0.0, 0.0, 0.9, 0.0), glm::dvec4(4.0, -7.0, 3.0, 1.0)));
+    const VolumeStyle look = style(true, false);
+    const RectilinearMarcher marcher(grid, grid.field("value"), placement, look, false);
+    const glm::dvec3 expected = glm::transpose(glm::dmat3(placement.inverse_matrix())) * slope;
+    for (const glm::dvec3 u : {glm::dvec3(0.3, 0.2, 0.1), glm::dvec3(2.5, 4.75, 3.2), glm::dvec3(5.0, 8.0, 4.0)}) {
+        const glm::dvec3 g = marcher.world_gradient(u);
+        EXPECT_LT(glm::length(g - expected), 1e-5 * glm::length(expected)) << u.x << " " << u.y << " " << u.z;
+    }
+}
+
 TEST(RectilinearMarcher, UnlitFramesMatchTheGeneralSampler) {
     auto grid = blobs(33);
     const Transform placement = Transform(glm::dmat4(glm::dvec4(1.2, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, -1.0, 0.0),
@@ -136,6 +157,52 @@ TEST(RectilinearMarcher, SkippingChangesNothingAndJumpsSamples) {
     EXPECT_EQ(counts[0].skipped, 0u);
     EXPECT_GT(counts[1].skipped, counts[1].interpolated / 4);
     EXPECT_LT(counts[1].interpolated, counts[0].interpolated);
+}
+
+// Skipping against no skipping from viewpoints that stress the jumps: rays
+// that start inside the volume (camera inside, data behind it too), a view
+// with all the data behind the camera, and a transfer function whose zero
+// range lies inside the field's (visible values below and above it).
+TEST(RectilinearMarcher, SkippingChangesNothingFromAnyViewpoint) {
+    auto grid = blobs(41);
+    struct View {
+        glm::dvec3 eye, look_at;
+        bool sees_data;
+    };
+    const View views[] = {{{2.2, 1.4, 3.1}, {0.0, 0.0, 0.0}, true},
+                          {{0.1, -0.2, 0.3}, {0.8, 0.5, -0.6}, true},   // inside, blobs ahead and behind
+                          {{0.3, -0.2, 0.1}, {-0.4, -0.3, -0.2}, true},  // at a blob's peak: rays start in sight
+                          {{2.2, 1.4, 3.1}, {5.0, 3.0, 6.0}, false}};  // the volume behind the camera
+    VolumeStyle middle_zero = style(true, true);
+    middle_zero.transfer = TransferFunction({{0.0, {0.2, 0.4, 1.0}}, {1.0, {1.0, 0.2, 0.1}}},
+                                            {{0.0, 0.4}, {0.08, 0.0}, {0.6, 0.0}, {0.8, 0.7}}, 0.5);
+    middle_zero.isosurfaces = {Isosurface{0.7, {0.9, 0.9, 0.9}, 0.4}};
+    for (const Integration integration : {Integration::sampled, Integration::preintegrated})
+        for (const VolumeStyle& look : {style(false, false), style(true, true), middle_zero})
+            for (const View& view : views) {
+                MarchCounts counts[2];
+                Image images[2];
+                for (const bool skip : {false, true}) {
+                    Scene s = scene(grid, look, true, skip, Transform(), integration);
+                    s.camera.eye = view.eye;
+                    s.camera.look_at = view.look_at;
+                    static_cast<RectilinearVolume&>(*s.objects.front()).marcher()->count_into(&counts[skip]);
+                    images[skip] = render_frame(s);
+                }
+                double coverage = 0.0;
+                const std::string what = std::string(integration == Integration::sampled ? "sampled" : "preintegrated") +
+                                         " eye " + std::to_string(view.eye.x) + " look " +
+                                         std::to_string(view.look_at.x) + " lit " + std::to_string(look.shading);
+                EXPECT_LT(max_difference(images[0], images[1], &coverage), 1e-6) << what;
+                if (!view.sees_data) {
+                    EXPECT_EQ(coverage, 0.0) << what;
+                    EXPECT_EQ(counts[1].interpolated + counts[1].skipped, 0u) << what;
+                    continue;
+                }
+                EXPECT_GT(coverage, 5.0) << what;
+                EXPECT_EQ(counts[0].skipped, 0u) << what;
+                EXPECT_GT(counts[1].skipped, 0u) << what;
+            }
 }
 
 // The pre-integrated march against the generic pre-integration (which
