@@ -46,13 +46,6 @@ if(HEXRAY_PUGIXML_ARCHIVE)
 else()
   add_library(hexray_pugixml ALIAS PkgConfig::PUGIXML)
 endif()
-# toml++ compiled into io (src/io/toml_implementation.cpp defines
-# TOML_IMPLEMENTATION) rather than bound from libtomlplusplus.so at every
-# start-up; only its headers are used from the package.
-get_target_property(HEXRAY_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-add_library(hexray_toml INTERFACE)
-target_include_directories(hexray_toml SYSTEM INTERFACE ${HEXRAY_TOML_INCLUDES})
-target_compile_definitions(hexray_toml INTERFACE TOML_HEADER_ONLY=0)
 # nanoflann (header only, Debian libnanoflann-dev): the k-d tree behind splat --adaptive-radius.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 
@@ -93,7 +86,7 @@ set(HEXRAY_LAYER_INCLUDES_resample ${NANOFLANN_INCLUDE_DIR})
 # shared libraries at start-up (~0.3-0.6 s), assimp costs ~15 ms, so each
 # lives in a module below that io loads with dlopen only when an image or a
 # mesh file is touched (src/io/module_loader.h).
-set(HEXRAY_LAYER_LIBS_io glm::glm hexray_toml hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
+set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
 set(below "")
 foreach(layer ${HEXRAY_LAYERS})
