@@ -10,12 +10,12 @@
 #include <memory>
 #include <mutex>
 
-#include <sys/resource.h>
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include "app/page_faults.h"
 #include "app/grid_output_options.h"
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
@@ -182,9 +182,7 @@ void print_stats(const ResampleOptions& o, const std::filesystem::path& out, con
     json.add("total_ms", ms_between(t.start, t.end));
     json.add("points_per_second_per_core",
              sample_s > 0.0 ? static_cast<double>(grid.node_count()) / sample_s / static_cast<double>(cores) : 0.0);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);  // page faults cost more than the sampling on some machines
-    json.add("page_faults", static_cast<long long>(usage.ru_minflt + usage.ru_majflt));
+    json.add("page_faults", page_faults_so_far());  // they cost more than the sampling on some machines
     json.add("walk", static_cast<long long>(counts.walk));
     json.add("fallback", static_cast<long long>(counts.fallback));
     json.add("outside", static_cast<long long>(counts.outside));

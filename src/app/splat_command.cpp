@@ -10,11 +10,11 @@
 #include <memory>
 #include <mutex>
 
-#include <sys/resource.h>
 
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "app/page_faults.h"
 #include "app/grid_output_options.h"
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
@@ -182,13 +182,6 @@ std::array<std::vector<double>, 3> output_planes(const OutputBox& box, const Spl
 
 namespace {
 
-// Page faults so far (minor and major): on the VMs hexray is measured on a
-// first touch of a 4 KiB page costs 20-40 us, often more than the work.
-long long page_faults_so_far() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<long long>(usage.ru_minflt + usage.ru_majflt);
-}
 
 // The phases' ends, and the page faults counted at each.
 struct SplatTimes {
