@@ -3,22 +3,13 @@
 #include <array>
 #include <random>
 
+#include "support/grid_builders.h"
 #include "grid/hex_interpolation.h"
 
 namespace hexray {
 namespace {
 
-// A unit cube's corners (corner = di + 2·dj + 4·dk), each moved by up to
-// `amount` in every coordinate: warped, non-planar faces, still valid.
-CellCorners warped_cube(std::uint32_t seed, double amount) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> jitter(-amount, amount);
-    CellCorners c;
-    for (int corner = 0; corner < 8; ++corner)
-        c[corner] = glm::dvec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1) +
-                    glm::dvec3(jitter(rng), jitter(rng), jitter(rng));
-    return c;
-}
+using test::warped_cube;
 
 // The map in its Lagrange form Σ N_c P_c: what the monomial form must equal.
 glm::dvec3 lagrange(const CellCorners& c, const glm::dvec3& u) {

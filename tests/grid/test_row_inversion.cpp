@@ -3,22 +3,13 @@
 #include <algorithm>
 #include <random>
 
+#include "support/grid_builders.h"
 #include "grid/row_inversion.h"
 
 namespace hexray {
 namespace {
 
-// A unit cube's corners, each moved by up to `amount` along every axis
-// (as test_hex_interpolation's): warped, non-planar faces, still valid.
-CellCorners warped_cube(std::uint32_t seed, double amount) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> jitter(-amount, amount);
-    CellCorners c;
-    for (int corner = 0; corner < 8; ++corner)
-        c[corner] = glm::dvec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1) +
-                    glm::dvec3(jitter(rng), jitter(rng), jitter(rng));
-    return c;
-}
+using test::warped_cube;
 
 double largest_difference(const glm::dvec3& a, const glm::dvec3& b) {
     const glm::dvec3 d = glm::abs(a - b);

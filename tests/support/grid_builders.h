@@ -1,15 +1,31 @@
 #pragma once
-// Curvilinear grids built node by node from a position function, for the
+// Curvilinear grids built node by node from a position function, and warped
+// single cells, for the
 // grid-layer tests (no renderer needed).
 
+#include <cstdint>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "grid/curvilinear_grid.h"
+#include "grid/hex_interpolation.h"
 
 namespace hexray::test {
+
+/// A unit cube's corners (corner = di + 2·dj + 4·dk), each moved by up to
+/// `amount` in every coordinate: warped, non-planar faces, still valid.
+inline CellCorners warped_cube(std::uint32_t seed, double amount) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> jitter(-amount, amount);
+    CellCorners c;
+    for (int corner = 0; corner < 8; ++corner)
+        c[corner] = glm::dvec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1) +
+                    glm::dvec3(jitter(rng), jitter(rng), jitter(rng));
+    return c;
+}
 
 /// A grid of dims nodes, node (i, j, k) at position(i, j, k), carrying the
 /// float field "value" = field(position).
