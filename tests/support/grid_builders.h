@@ -1,7 +1,6 @@
 #pragma once
 // Curvilinear grids built node by node from a position function, and warped
-// single cells, for the
-// grid-layer tests (no renderer needed).
+// single cells, for the grid-layer tests (no renderer needed).
 
 #include <cstdint>
 #include <memory>
