@@ -10,15 +10,14 @@
 
 #include "app/memory_budget.h"
 #include "app/progress_bar.h"
+#include "app/render_command_legend.h"
 #include "app/thread_limit.h"
 #include "app/stats_json.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/image_file.h"
 #include "composite/colormap_presets.h"
-#include "io/legend.h"
 #include "primitives/octree_volume.h"
-#include "primitives/volume_primitive.h"
 #include "io/scene_file.h"
 #include "io/scene_description.h"
 #include "scanline/frame.h"
@@ -55,37 +54,6 @@ void ensure_output_folder(const std::filesystem::path& out, bool may_create) {
         if (ec) throw InputError(SourceLocation(folder), "cannot create the output folder: " + ec.message());
     }
     check_output_folder(out);
-}
-
-// M §6's colour legend shows the first volume's colour map.
-const VolumeStyle* legend_style(const Scene& scene) {
-    if (!scene.image.legend) return nullptr;
-    for (const auto& object : scene.objects)
-        if (const auto* volume = dynamic_cast<const VolumePrimitive*>(object.get())) return &volume->style();
-    return nullptr;
-}
-
-LegendOptions legend_options(const Scene& scene, const VolumeStyle& style) {
-    LegendOptions options;
-    options.title = scene.image.legend_title.empty() ? style.colors_field : scene.image.legend_title;
-    options.position = parse_legend_position(scene.image.legend_position).value_or(LegendPosition::right);
-    options.size = scene.image.legend_size;
-    options.background = scene.image.background;
-    return options;
-}
-
-// Without an eye in the scene file, the camera frames every object's bounds
-// in the part of the image the legend leaves free (ParaView's Reset Camera).
-void frame_camera(Scene& scene) {
-    if (!scene.framing) return;
-    Bounds bounds;
-    for (const auto& object : scene.objects) bounds.add(object->world_bounds());
-    const int w = scene.image.width, h = scene.image.height;
-    ScreenRegion region{0.0, 0.0, double(w), double(h)};
-    if (const VolumeStyle* style = legend_style(scene))
-        region = legend_free_region(legend_layout(w, h, legend_options(scene, *style), style->transfer), w, h);
-    scene.camera = frame_bounds(bounds, *scene.framing, scene.camera, w, h, region);
-    if (scene.default_lights) scene.lights = default_lights(scene.camera);
 }
 
 // --width or --height alone keeps the scene's aspect ratio; --scale then

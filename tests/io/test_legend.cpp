@@ -248,6 +248,14 @@ TEST(Legend, CrowdedLabelsAreLeftOutButNeverTheEnds) {
     }
 }
 
+// scenes/ogrid.toml's pressure, 0.64 to 0.76 in steps of 0.05: 0.65 and
+// 0.75 would sit a fifth of a step from the ends' labels, saying nothing new.
+TEST(Legend, RoundNumbersBesideAnEndAreLeftOut) {
+    const TransferFunction transfer({{0.64, {0.0, 0.0, 1.0}}, {0.76, {1.0, 0.0, 0.0}}}, {{0.64, 0.5}, {0.76, 0.5}});
+    const LegendLayout layout = legend_layout(512, 512, LegendOptions{}, transfer);
+    EXPECT_EQ(labels_of(legend_ticks(layout, transfer, 5)), (std::vector<std::string>{"0.64", "0.76", "0.7"}));
+}
+
 TEST(Legend, OneTickLabelsTheMiddleAndZeroNone) {
     const LegendLayout layout = legend_layout(300, 200, LegendOptions{}, rainbow());
     const std::vector<LegendTick> one = legend_ticks(layout, rainbow(), 1);
