@@ -1,5 +1,5 @@
 // Speed against error on NASA's blunt fin (R's own data set, issue 4 item 9):
-// a 512² frame of scenes/bluntfin.toml (density, the "paper" preset, its
+// a 512² frame of scenes/bluntfin_volume.toml (density, the "paper" preset, its
 // camera) for both cell strategies — (a) scanline: R's active element lists;
 // (b) walk: boundary faces, then cell to cell — and the four interpolations,
 // with prepare time (projecting and filing the elements) and render time (the
@@ -21,7 +21,7 @@
 //   rmse_rel_pct  = the same RMSE as a percentage of the reference's own RMS.
 //
 // The scene is read through read_scene with --set-style overrides, so the
-// frame is exactly the one `hexray render scenes/bluntfin.toml` makes (minus
+// frame is exactly the one `hexray render scenes/bluntfin_volume.toml` makes (minus
 // the legend, which would add the same pixels to both images). Loading (the
 // PLOT3D read, the derived density, the CGAL cell checks) is not timed.
 // Compare variants within one run: the machines are small and noisy.
@@ -48,7 +48,7 @@ namespace fs = std::filesystem;
 const fs::path kData = fs::path(HEXRAY_SHARED_DATA) / "bluntfin";
 const fs::path kGrid = kData / "bluntfinxyz.bin";
 const fs::path kSolution = kData / "bluntfinq.bin";
-const fs::path kScene = fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "bluntfin.toml";
+const fs::path kScene = fs::path(HEXRAY_SOURCE_DIR) / "scenes" / "bluntfin_volume.toml";
 
 constexpr const char* kStrategies[] = {"scanline", "walk"};
 constexpr const char* kInterpolations[] = {"nearest", "inverse_distance", "trilinear", "isoparametric"};

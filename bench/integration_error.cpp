@@ -10,7 +10,7 @@
 // Time: render_ms (the scanline loop), on the threads the machine has.
 //
 //   build/integration_error OUT_FOLDER [WIDTH] [SCENE_ID...]
-// scene ids: shells (scenes/shells.toml), bluntfin (scenes/bluntfin.toml
+// scene ids: shells (scenes/shells.toml), bluntfin (scenes/bluntfin_volume.toml
 // with the shared data; skipped with a message when absent). Writes
 // OUT_FOLDER/SCENE.dat (columns: integration step_scale render_ms rmse_pct)
 // and each frame as OUT_FOLDER/SCENE_INTEGRATION_SCALE.png, for looking at.
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     std::vector<SceneCase> cases{
         {"shells", source / "scenes/shells.toml", {}},
         {"bluntfin",
-         source / "scenes/bluntfin.toml",
+         source / "scenes/bluntfin_volume.toml",
          {"object.0.grid=" + (data / "bluntfinxyz.bin").string(), "object.0.solution=" + (data / "bluntfinq.bin").string()}}};
     std::vector<std::string> wanted(argv + std::min(argc, 3), argv + argc);
     for (const SceneCase& c : cases) {

@@ -41,7 +41,7 @@ hexray_ms=() every_ms=() trilinear_ms=() one_thread_ms=() vtk_ms=() base_ms=() b
 render_ms() {  # THREADS [--set ...]
     local n=$1
     shift
-    "${binary:-$hexray}" render scenes/bluntfin.toml --set "object.0.grid=$PWD/$data/bluntfinxyz.bin" \
+    "${binary:-$hexray}" render scenes/bluntfin_volume.toml --set "object.0.grid=$PWD/$data/bluntfinxyz.bin" \
         --set "object.0.solution=$PWD/$data/bluntfinq.bin" -q --stats -o "$out/frame.exr" \
         --width "$size" --height "$size" --threads "$n" "$@" |
         sed -n 's/.*"render_ms": \([0-9.]*\).*/\1/p'

@@ -5,7 +5,7 @@ Reads NASA's blunt fin with vtkMultiBlockPLOT3DReader (density, VTK's scalar
 function 100), tetrahedralises it with vtkDataSetTriangleFilter (the
 unstructured-grid ray cast mapper's Bunyk ray caster takes tetrahedra only),
 and renders it with vtkUnstructuredGridVolumeRayCastMapper at 512x512
-offscreen, with scenes/bluntfin.toml's camera and a transfer function like
+offscreen, with scenes/bluntfin_volume.toml's camera and a transfer function like
 hexray's "paper" preset (green - blue - red over the density's range,
 opacity linear from 0 to 1, opacity unit distance 2.0, no shading, black
 background). Prints one JSON line: ms per frame over N frames after a first,
@@ -33,9 +33,9 @@ import vtk  # noqa: E402  (python3-vtk9)
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "data", "bluntfin"))
 
-# scenes/bluntfin.toml's [camera]; fov is the vertical angle in both.
-EYE = (-14.0, 22.0, 24.0)
-LOOK_AT = (3.3, 4.2, 2.9)
+# scenes/bluntfin_volume.toml's [camera]; fov is the vertical angle in both.
+EYE = (-18.0, 28.0, 33.0)
+LOOK_AT = (5.6, 4.2, 5.0)
 UP = (0.0, 1.0, 0.0)
 FOV = 38.0
 OPACITY_UNIT = 2.0

@@ -51,11 +51,12 @@ std::optional<BenchDataset> blunt_fin(const std::filesystem::path& folder) {
     d.field = "density";
     for (CurvilinearGrid& g : input.blocks) d.blocks.push_back(std::make_shared<const CurvilinearGrid>(std::move(g)));
     d.description = "NASA's blunt fin (R §5's data), " + dims_text(d.blocks.front()->dims()) + ", density";
-    // scenes/bluntfin.toml's view, closer: R's "zooming in on the middle region of the volume".
+    // R's view of the fin (the blunt fin scenes' eye before they left the
+    // legend room), closer: R's "zooming in on the middle region of the volume".
     d.camera.eye = {-14.0, 22.0, 24.0};
     d.camera.look_at = {3.3, 4.2, 2.9};
     d.camera.fov_degrees = 30.0;
-    d.opacity_unit = 2.0;  // scenes/bluntfin.toml's
+    d.opacity_unit = 2.0;  // scenes/bluntfin_volume.toml's
     return d;
 }
 

@@ -52,9 +52,11 @@ void add_render_command(CLI::App& app, hexray::RenderOptions& options) {
 
 void add_info_command(CLI::App& app, hexray::InfoOptions& options) {
     CLI::App* info =
-        app.add_subcommand("info", "Report a PLOT3D grid's or a rectilinear volume's size, spacing and field ranges");
+        app.add_subcommand("info", "Report a PLOT3D or VTK structured grid's or a rectilinear volume's size, "
+                                   "spacing and field ranges");
     info->add_option("grid", options.grid,
-                     "PLOT3D grid (XYZ) file, or a volume file (.vti .vtr .vtk .nrrd .nhdr .mhd .mha .viper)")
+                     "PLOT3D grid (XYZ) file, a VTK structured grid (.vts, .vtk), or a volume file "
+                     "(.vti .vtr .vtk .nrrd .nhdr .mhd .mha .viper)")
         ->required();
     info->add_option("solution", options.solution, "PLOT3D solution (Q) file, for derived fields");
     info->add_flag("--json", options.json, "Print one JSON document instead of a table");

@@ -130,7 +130,8 @@ TEST(ResampleRender, BluntFinDirectAndInterpolate2Agree) {
     CurvilinearInput input = read_curvilinear_input(data / "bluntfinxyz.bin", data / "bluntfinq.bin", {});
     provide_field(input, "density", {}, data / "bluntfinxyz.bin");
     write_interpolate2(input.blocks, "density", dir / "fin.vti");
-    // scenes/bluntfin.toml's camera and look, smaller.
+    // R's view of the fin (the blunt fin scenes' camera before they left the
+    // legend room) and their look, smaller.
     const std::string head = R"(
 [image]
 width = 128
