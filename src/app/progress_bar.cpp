@@ -26,6 +26,11 @@ std::string clock_time_in(double seconds_from_now) {
     std::strftime(text, sizeof text, "%H:%M", &local);
     return text;
 }
+
+// ", about 42 s left", or nothing while there is no rate to tell it from.
+std::string left_text(double left) {
+    return std::isfinite(left) ? ", about " + ProgressBar::duration_text(left) + " left" : std::string();
+}
 }  // namespace
 
 ProgressBar::ProgressBar(std::string label, Mode mode, std::FILE* out)
@@ -54,30 +59,38 @@ std::string ProgressBar::duration_text(double s) {
     return text;
 }
 
+double ProgressBar::seconds_left_at(int done, int total, Clock::time_point now) const {
+    if (!updated_ || done <= first_done_ || now <= first_) return INFINITY;
+    return seconds_left(done - first_done_, total - first_done_, seconds(now - first_));
+}
+
 void ProgressBar::update(int done, int total, Clock::time_point now) {
     if (mode_ == Mode::quiet || total <= 0) return;
+    if (!updated_) updated_ = true, first_ = now, first_done_ = done;
     const double elapsed = seconds(now - start_);
-    announce_if_long(done, total, elapsed);
+    announce_if_long(done, total, now);
     if (elapsed < kQuietStartSeconds || done >= total) return;
     const double since = seconds(now - last_draw_);
     if (mode_ == Mode::terminal) {
         if (drawn_ && since < kRedrawEverySeconds) return;
         last_draw_ = now;
-        draw_bar(done, total, elapsed);
+        draw_bar(done, total, seconds_left_at(done, total, now));
     } else {
         if (drawn_ && since < kLineEverySeconds) return;
         if (!drawn_ && elapsed < kLineEverySeconds) return;
         last_draw_ = now;
         drawn_ = true;
-        write_line(done, total, elapsed);
+        write_line(done, total, seconds_left_at(done, total, now));
     }
 }
 
-void ProgressBar::announce_if_long(int done, int total, double elapsed) {
-    if (announced_ || done <= 0 || done >= total) return;
+void ProgressBar::announce_if_long(int done, int total, Clock::time_point now) {
+    // Wait for rows done since the first update: their rate is the estimate's.
+    if (announced_ || done <= first_done_ || done >= total) return;
+    const double elapsed = seconds(now - start_);
     if (static_cast<double>(done) < kEstimateAfterShare * total && elapsed < kEstimateAfterSeconds) return;
     announced_ = true;  // one estimate, from the first rows
-    const double left = seconds_left(done, total, elapsed);
+    const double left = seconds_left_at(done, total, now);
     if (elapsed + left <= kLongWorkSeconds) return;
     if (mode_ == Mode::terminal && drawn_) std::fprintf(out_, "\r\033[K");
     std::fprintf(out_, "hexray: %s will take about %s (done at about %s)\n", label_.c_str(),
@@ -86,19 +99,19 @@ void ProgressBar::announce_if_long(int done, int total, double elapsed) {
     drawn_ = false;
 }
 
-void ProgressBar::draw_bar(int done, int total, double elapsed) {
+void ProgressBar::draw_bar(int done, int total, double left) {
     drawn_ = true;
     const int filled = static_cast<int>(static_cast<long long>(kBarWidth) * done / total);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kBarWidth, '.');
-    std::fprintf(out_, "\r%s [%s] %3d%%  %s left\033[K", label_.c_str(), bar.c_str(),
-                 static_cast<int>(100LL * done / total), duration_text(seconds_left(done, total, elapsed)).c_str());
+    std::fprintf(out_, "\r%s [%s] %3d%%%s\033[K", label_.c_str(), bar.c_str(), static_cast<int>(100LL * done / total),
+                 left_text(left).c_str());
     std::fflush(out_);
 }
 
-void ProgressBar::write_line(int done, int total, double elapsed) {
-    std::fprintf(out_, "hexray: %s %d%%, about %s left\n", label_.c_str(), static_cast<int>(100LL * done / total),
-                 duration_text(seconds_left(done, total, elapsed)).c_str());
+void ProgressBar::write_line(int done, int total, double left) {
+    std::fprintf(out_, "hexray: %s %d%%%s\n", label_.c_str(), static_cast<int>(100LL * done / total),
+                 left_text(left).c_str());
     std::fflush(out_);
 }
 

@@ -35,6 +35,11 @@ public:
 
     /// Seconds left from `done` of `total` in `elapsed` seconds, at the rate so far.
     static double seconds_left(int done, int total, double elapsed);
+    /// The same at the rate since the first update (infinite until work is
+    /// done after it): the time before the first rows (the frame's set-up,
+    /// its first pass over the image's corners) says nothing of how long
+    /// rows take.
+    double seconds_left_at(int done, int total, Clock::time_point now) const;
     /// "42 s", "3 min 20 s", "1 h 05 min".
     static std::string duration_text(double seconds);
 
@@ -42,9 +47,9 @@ public:
     static constexpr double kLineEverySeconds = 5.0;  // Mode::lines
 
 private:
-    void announce_if_long(int done, int total, double elapsed);
-    void draw_bar(int done, int total, double elapsed);
-    void write_line(int done, int total, double elapsed);
+    void announce_if_long(int done, int total, Clock::time_point now);
+    void draw_bar(int done, int total, double left);
+    void write_line(int done, int total, double left);
 
     std::string label_;
     Mode mode_;
@@ -53,6 +58,9 @@ private:
     bool announced_ = false;
     Clock::time_point start_ = Clock::now();
     Clock::time_point last_draw_{};
+    bool updated_ = false;  // first_ holds the first update's time and work done
+    Clock::time_point first_{};
+    int first_done_ = 0;
 };
 
 }  // namespace hexray

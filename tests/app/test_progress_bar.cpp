@@ -66,6 +66,33 @@ TEST(ProgressBar, LongWorkIsAnnouncedOnceFromTheFirstRows) {
     EXPECT_NE(text.find("hexray: rendering will take about 1 min 40 s (done at about "), std::string::npos) << text;
 }
 
+// A frame's set-up (its first pass over the image's corners) comes before
+// any row: 3 s before the first band of 16 rows, then 32 rows in 0.5 s. The
+// rows left take about 24 s, not the 5 min the rate since the start says.
+TEST(ProgressBar, TheEstimateIsTheRowsRateNotTheSetUpsTime) {
+    Captured out;
+    {
+        ProgressBar bar("rendering", ProgressBar::Mode::lines, out.file());
+        const auto t0 = ProgressBar::Clock::now();
+        bar.update(16, 1600, t0 + 3s);
+        bar.update(48, 1600, t0 + 3500ms);
+        bar.update(400, 1600, t0 + 8500ms);
+    }
+    const std::string text = out.text();
+    EXPECT_EQ(text.find("will take"), std::string::npos) << text;
+    EXPECT_NE(text.find("hexray: rendering 25%, about 17 s left\n"), std::string::npos) << text;
+}
+
+// The first update's rows tell no rate: the line says how far, not how long.
+TEST(ProgressBar, NoEstimateBeforeASecondUpdate) {
+    Captured out;
+    {
+        ProgressBar bar("rendering", ProgressBar::Mode::lines, out.file());
+        bar.update(16, 1600, ProgressBar::Clock::now() + 6s);
+    }
+    EXPECT_EQ(out.text(), "hexray: rendering 1%\n");
+}
+
 TEST(ProgressBar, QuietWritesNothing) {
     Captured out;
     const auto t0 = ProgressBar::Clock::now();
@@ -81,10 +108,12 @@ TEST(ProgressBar, OnATerminalTheBarShowsTimeLeftAndIsClearedAtTheEnd) {
     {
         ProgressBar bar("rendering", ProgressBar::Mode::terminal, out.file());
         const auto t0 = ProgressBar::Clock::now();
+        bar.update(5, 20, t0 + 1s);
         bar.update(10, 20, t0 + 2s);
     }
     const std::string text = out.text();
-    EXPECT_NE(text.find("\rrendering [####################....................]  50%  2 s left"), std::string::npos)
+    EXPECT_NE(text.find("\rrendering [####################....................]  50%, about 2 s left"),
+              std::string::npos)
         << text;
     EXPECT_EQ(text.substr(text.size() - 4), "\r\033[K");
 }
