@@ -23,7 +23,8 @@ LegendOptions legend_options(const Scene& scene, const VolumeStyle& style) {
 std::optional<LegendLayout> scene_legend_layout(const Scene& scene) {
     const VolumeStyle* style = legend_style(scene);
     if (!style) return std::nullopt;
-    return legend_layout(scene.image.width, scene.image.height, legend_options(scene, *style), style->transfer);
+    return legend_layout(scene.image.width, scene.image.height, legend_options(scene, *style),
+                         style->transfer);
 }
 
 void frame_camera(Scene& scene) {

@@ -300,13 +300,25 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<SceneOverr
     return build_scene(parse_scene(path, overrides));
 }
 
+// A scene without [[light]] gets a headlight that follows the camera (placed
+// after the objects are loaded, when framed): printing its direction now
+// would fix it, so the printed scene says what it gets instead.
+std::string default_lights_comment(const CameraSettings& camera) {
+    const std::vector<Light> lights = default_lights(camera);
+    std::string text = "# no [[light]]: a headlight along the view and an ambient light, intensities";
+    for (const Light& light : lights) text += " " + toml_text(toml::value<double>(light.intensity));
+    return text + "\n\n";
+}
+
 std::string print_scene(const SceneDescription& description) {
     std::string out = "# " + description.source.string() + " as hexray reads it, every default filled in\n\n";
     if (description.lights.empty()) out += "light = []  # no lights\n\n";  // a root key: before any [table]
     write_section(out, "[image]", print_image(description.image));
     write_section(out, "[camera]", print_camera(description.camera, description.framing));
     write_section(out, "[render]", print_render(description.render));
-    for (const Light& light : description.lights) write_section(out, "[[light]]", print_light(light));
+    if (description.default_lights) out += default_lights_comment(description.camera);
+    else
+        for (const Light& light : description.lights) write_section(out, "[[light]]", print_light(light));
     for (const auto& object : description.objects) write_section(out, "[[object]]", object->to_toml());
     return out;
 }

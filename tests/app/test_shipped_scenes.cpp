@@ -28,8 +28,8 @@ struct ShippedScene {
 std::ostream& operator<<(std::ostream& out, const ShippedScene& s) { return out << s.file; }
 
 const ShippedScene kShippedScenes[] = {
-    {"demo.toml"},   {"rectilinear.toml"},   {"shells.toml"},           {"ogrid.toml"},
-    {"octree.toml"}, {"bluntfin.toml", 2}, {"bluntfin_volume.toml", 1},
+    {"demo.toml"},        {"rectilinear.toml"},        {"shells.toml"}, {"ogrid.toml"}, {"octree.toml"},
+    {"bluntfin.toml", 2}, {"bluntfin_volume.toml", 1},
 };
 
 const fs::path kBluntFin = fs::path(HEXRAY_SHARED_DATA) / "bluntfin";
@@ -88,21 +88,23 @@ TEST_P(ShippedScenes, TheLegendCoversNoData) {
     const Image image = render_frame(scene);
     const PixelRect& panel = layout->panel;
     int covered = 0;
-    for (int y = std::max(0, panel.y - layout->margin); y < std::min(image.height(), panel.bottom() + layout->margin); ++y)
-        for (int x = std::max(0, panel.x - layout->margin); x < std::min(image.width(), panel.right() + layout->margin); ++x)
+    for (int y = std::max(0, panel.y - layout->margin);
+         y < std::min(image.height(), panel.bottom() + layout->margin); ++y)
+        for (int x = std::max(0, panel.x - layout->margin);
+             x < std::min(image.width(), panel.right() + layout->margin); ++x)
             covered += image.at(x, y).w > 0.02f;
-    const double panel_pixels = double(panel.width + 2 * layout->margin) * (panel.height + 2 * layout->margin);
-    EXPECT_LT(covered / panel_pixels, 0.005) << s.file << ": " << covered << " data pixels under the legend's panel at ("
-                                             << panel.x << ", " << panel.y << ") " << panel.width << " x "
-                                             << panel.height;
+    const double panel_pixels =
+        double(panel.width + 2 * layout->margin) * (panel.height + 2 * layout->margin);
+    EXPECT_LT(covered / panel_pixels, 0.005)
+        << s.file << ": " << covered << " data pixels under the legend's panel at (" << panel.x << ", "
+        << panel.y << ") " << panel.width << " x " << panel.height;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScenes, ::testing::ValuesIn(kShippedScenes),
-                         [](const auto& info) {
-                             std::string name = info.param.file;
-                             name = name.substr(0, name.find('.'));
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScenes, ::testing::ValuesIn(kShippedScenes), [](const auto& info) {
+    std::string name = info.param.file;
+    name = name.substr(0, name.find('.'));
+    return name;
+});
 
 TEST(ShippedScenesList, EveryFileInScenesIsCovered) {
     int count = 0;

@@ -70,7 +70,7 @@ TEST(SceneDescription, PrintsEveryDefault) {
     const fs::path scene = scene_with("type = \"rectilinear_volume\"\nsource = \"generate:linear\"\n");
     const std::string printed = print_scene(parse_scene(scene));
     for (const char* expected :
-         {"samples_per_pixel = 1", "projection = 'perspective'", "opacity_threshold = 0.99", "type = 'ambient'",
+         {"samples_per_pixel = 1", "projection = 'perspective'", "opacity_threshold = 0.99", "# no [[light]]: a headlight",
           "dims = [64, 64, 64]", "field = 'value'", "interpolation = 'trilinear'", "skip_empty = true",
           "preset = 'paper'", "opacity_unit = 1.0", "shininess = 32.0", "[[object]]"})
         EXPECT_THAT(printed, HasSubstr(expected)) << printed;

@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 fs::path write(const std::string& text) {
     const fs::path dir = test::fresh_test_dir();
@@ -129,6 +130,17 @@ TEST(ViewAndColourKeys, ThePrintedDemoReadsBack) {
     EXPECT_EQ(again.framing->zoom, 2.6);
     EXPECT_EQ(again.image.legend_title, "Mach number");
     EXPECT_EQ(again.objects.size(), 2u);
+}
+
+// A scene without [[light]] gets the headlight that follows the framed
+// camera; printed back, it must still (not a light fixed where the camera
+// was before framing).
+TEST(ViewAndColourKeys, ThePrintedDefaultLightsStayDefault) {
+    const fs::path scene = write("[camera]\nview = \"+x\"\n[[object]]\ntype = \"mesh\"\nshape = \"box\"\n");
+    const std::string printed = print_scene(parse_scene(scene));
+    EXPECT_THAT(printed, Not(HasSubstr("type = 'directional'")));
+    EXPECT_THAT(printed, HasSubstr("# no [[light]]: a headlight along the view and an ambient light, intensities 0.85 0.15"));
+    EXPECT_TRUE(read_scene(write(printed)).default_lights);
 }
 
 }  // namespace
