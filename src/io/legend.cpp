@@ -51,7 +51,7 @@ struct Candidate {
 
 /// Every tick before crowded labels are left out: the ends first (they are
 /// never left out), then the round numbers from low to high, but those
-/// within a quarter step of an end.
+/// within a third of a step of an end.
 std::vector<Candidate> candidate_ticks(const TransferFunction& transfer, int ticks) {
     const double lo = transfer.color_domain_min(), hi = transfer.color_domain_max();
     if (ticks <= 0) return {};
@@ -63,10 +63,10 @@ std::vector<Candidate> candidate_ticks(const TransferFunction& transfer, int tic
     const double step = round_step(lo, hi, ticks);
     const double largest = std::max(std::abs(lo), std::abs(hi));
     const int digits = std::clamp(static_cast<int>(std::floor(std::log10(largest)) - std::floor(std::log10(step))) + 1, 1, 15);
-    // A round number within a quarter step of an end says nothing the end's
+    // A round number within a third of a step of an end says nothing the end's
     // label does not (0.65 beside 0.64 reads as a misprint): left out.
     for (double v : round_values_between(lo, hi, ticks))
-        if (std::min(v - lo, hi - v) >= 0.25 * step) out.push_back({v, fraction_of(v, lo, hi), format_with(v, digits)});
+        if (3.0 * std::min(v - lo, hi - v) >= step) out.push_back({v, fraction_of(v, lo, hi), format_with(v, digits)});
     return out;
 }
 

@@ -248,12 +248,17 @@ TEST(Legend, CrowdedLabelsAreLeftOutButNeverTheEnds) {
     }
 }
 
-// scenes/ogrid.toml's pressure, 0.64 to 0.76 in steps of 0.05: 0.65 and
-// 0.75 would sit a fifth of a step from the ends' labels, saying nothing new.
+// Round numbers within a third of a step of an end say nothing new.
+// scenes/ogrid.toml's pressure, 0.64 to 0.76 in steps of 0.05: 0.65 and 0.75
+// would sit a fifth of a step from the ends' labels.
 TEST(Legend, RoundNumbersBesideAnEndAreLeftOut) {
     const TransferFunction transfer({{0.64, {0.0, 0.0, 1.0}}, {0.76, {1.0, 0.0, 0.0}}}, {{0.64, 0.5}, {0.76, 0.5}});
     const LegendLayout layout = legend_layout(512, 512, LegendOptions{}, transfer);
     EXPECT_EQ(labels_of(legend_ticks(layout, transfer, 5)), (std::vector<std::string>{"0.64", "0.76", "0.7"}));
+    // scenes/shells.toml's radius, 1.85 to 3.65 in steps of 0.5: 2 and 3.5 are 0.3 of a step from the ends.
+    const TransferFunction radius({{1.85, {0.0, 0.0, 1.0}}, {3.65, {1.0, 0.0, 0.0}}}, {{1.85, 0.5}, {3.65, 0.5}});
+    EXPECT_EQ(labels_of(legend_ticks(legend_layout(512, 512, LegendOptions{}, radius), radius, 5)),
+              (std::vector<std::string>{"1.85", "3.65", "2.5", "3"}));
 }
 
 TEST(Legend, OneTickLabelsTheMiddleAndZeroNone) {
