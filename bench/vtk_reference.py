@@ -34,8 +34,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "data", "bluntfin"))
 
 # scenes/bluntfin_volume.toml's [camera]; fov is the vertical angle in both.
-EYE = (-18.0, 28.0, 33.0)
-LOOK_AT = (5.6, 4.2, 5.0)
+EYE = (-19.3, 30.4, 36.7)
+LOOK_AT = (6.7, 4.2, 5.9)
 UP = (0.0, 1.0, 0.0)
 FOV = 38.0
 OPACITY_UNIT = 2.0

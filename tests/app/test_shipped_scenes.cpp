@@ -1,6 +1,6 @@
 // Every scene in scenes/ loads and renders: they are the README's promise
 // that hexray works out of the box. Rendered small, checked for content and
-// for finite pixels; rendered at their own size, checked that the legend's
+// for finite pixels; rendered at half their size, checked that the legend's
 // panel does not cover the data (issue 12: "does not cover the data").
 // The blunt fin scenes need the shared data and skip without it.
 
@@ -73,14 +73,18 @@ TEST_P(ShippedScenes, RendersSomething) {
     EXPECT_GT(coverage_of_scene(GetParam()), 0.02);
 }
 
-// The scene at its own size, its camera placed as `hexray render` places it,
-// drawn without the legend: the legend's panel (and its margin) must fall
-// where the frame holds (almost) nothing. A pixel counts as data where its
-// alpha (the frame's coverage, before any background) is over 2%.
+// The scene as a `--scale 0.5` preview, its camera placed as `hexray render`
+// places it, drawn without the legend: the legend's panel (and its margin)
+// must fall where the frame holds (almost) nothing. Half size is the harder
+// case for a camera placed by hand (the panel's share of the image grows as
+// the image shrinks: its font has a smallest size) and a quarter of the
+// work. A pixel counts as data where its alpha (the frame's coverage,
+// before any background) is over 2%.
 TEST_P(ShippedScenes, TheLegendCoversNoData) {
     const ShippedScene& s = GetParam();
     if (data_absent(s)) GTEST_SKIP() << "skipped: " << kBluntFin << " is absent";
     Scene scene = read_scene(scene_path(s), data_overrides(s));
+    scene.image.width /= 2, scene.image.height /= 2;
     const auto layout = scene_legend_layout(scene);
     if (!layout) GTEST_SKIP() << s.file << " draws no legend";
     scene.image.samples_per_pixel = 1;
