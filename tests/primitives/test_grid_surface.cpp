@@ -115,5 +115,40 @@ TEST(GridSurface, IsARenderableWithNodeColours) {
     EXPECT_THROW(GridSurface(geometry, Transform(), {glm::dvec3(1.0)}), std::invalid_argument);
 }
 
+// Gouraud shading: the node colours interpolated across each triangle. A
+// colour linear in x is reproduced exactly at any point of the face, under
+// an ambient light of intensity 1 (colour × 1).
+TEST(GridSurface, NodeColoursAreInterpolatedAcrossTheFace) {
+    const GridDims d{3, 3, 2};
+    const auto grid = lattice(d);
+    const GridFaceRange k0 = plane(d, 2, 0);
+    const GridSurfaceGeometry geometry = grid_surface_geometry(*grid, std::span(&k0, 1));
+    std::vector<glm::dvec3> colors;
+    for (std::size_t node : geometry.nodes) {
+        const double x = grid->point(node).x / 2.0;
+        colors.push_back({x, 0.25, 1.0 - x});
+    }
+    const GridSurface surface(geometry, Transform(), colors);
+    Light ambient;
+    ambient.type = Light::Type::ambient;
+    ambient.intensity = 1.0;
+    const std::vector<Light> lights{ambient};
+    std::vector<ElementId> ids(surface.triangle_count());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<ElementId>(i);
+    for (const glm::dvec2 at : {glm::dvec2(0.7, 0.4), glm::dvec2(1.3, 1.9), glm::dvec2(0.2, 1.1)}) {
+        Ray ray;
+        ray.origin = {at.x, at.y, -5.0};
+        ray.direction = {0.0, 0.0, 1.0};
+        IntersectionList list;
+        surface.intersect(ray, ids, 0, list);
+        ASSERT_EQ(list.size(), 1u) << at.x << ", " << at.y;
+        Pixel pixel;
+        surface.shade(ray, list.entries()[0], {10.0, 10.0}, ShadeContext{lights, {}}, pixel);
+        EXPECT_NEAR(pixel.color().x, at.x / 2.0, 1e-12);
+        EXPECT_NEAR(pixel.color().y, 0.25, 1e-12);
+        EXPECT_NEAR(pixel.color().z, 1.0 - at.x / 2.0, 1e-12);
+    }
+}
+
 }  // namespace
 }  // namespace hexray
