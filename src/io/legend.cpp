@@ -59,10 +59,17 @@ std::vector<Candidate> candidate_ticks(const TransferFunction& transfer, int tic
         const double middle = hi > lo ? lo + 0.5 * (hi - lo) : lo;
         return {{middle, 0.5, format_with(middle, 4)}};
     }
-    std::vector<Candidate> out{{lo, 0.0, format_with(lo, 4)}, {hi, 1.0, format_with(hi, 4)}};
-    const double step = round_step(lo, hi, ticks);
+    // Every label shows its integer part, up to six digits (300 and 50000,
+    // not 3e+02 and 5e+04); the ends to 4 significant digits, the round
+    // numbers to as many as their step needs.
     const double largest = std::max(std::abs(lo), std::abs(hi));
-    const int digits = std::clamp(static_cast<int>(std::floor(std::log10(largest)) - std::floor(std::log10(step))) + 1, 1, 15);
+    const int magnitude = static_cast<int>(std::floor(std::log10(largest)));
+    const int integer_digits = std::min(magnitude + 1, 6);
+    const int end_digits = std::max(4, integer_digits);
+    std::vector<Candidate> out{{lo, 0.0, format_with(lo, end_digits)}, {hi, 1.0, format_with(hi, end_digits)}};
+    const double step = round_step(lo, hi, ticks);
+    const int digits = std::clamp(
+        std::max(magnitude - static_cast<int>(std::floor(std::log10(step))) + 1, integer_digits), 1, 15);
     // A round number within a third of a step of an end says nothing the end's
     // label does not (0.65 beside 0.64 reads as a misprint): left out.
     for (double v : round_values_between(lo, hi, ticks))

@@ -261,6 +261,18 @@ TEST(Legend, RoundNumbersBesideAnEndAreLeftOut) {
               (std::vector<std::string>{"1.85", "3.65", "2.5", "3"}));
 }
 
+// Round numbers of a step of 100 read as 100, 200, 300 (the combustor's
+// Momentum_magnitude, 0 to 382.3), not 1e+02; labels keep their integer
+// part up to six digits (50000, not 5e+04).
+TEST(Legend, RoundHundredsArePlainNumbers) {
+    const TransferFunction momentum({{0.0, {0.0, 0.0, 1.0}}, {382.347, {1.0, 0.0, 0.0}}}, {{0.0, 0.5}, {382.347, 0.5}});
+    EXPECT_EQ(labels_of(legend_ticks(legend_layout(512, 512, LegendOptions{}, momentum), momentum, 5)),
+              (std::vector<std::string>{"0", "382.3", "100", "200", "300"}));
+    const TransferFunction big({{0.0, {0.0, 0.0, 1.0}}, {50000.0, {1.0, 0.0, 0.0}}}, {{0.0, 0.5}, {50000.0, 0.5}});
+    EXPECT_EQ(labels_of(legend_ticks(legend_layout(512, 512, LegendOptions{}, big), big, 5)),
+              (std::vector<std::string>{"0", "50000", "10000", "20000", "30000", "40000"}));
+}
+
 TEST(Legend, OneTickLabelsTheMiddleAndZeroNone) {
     const LegendLayout layout = legend_layout(300, 200, LegendOptions{}, rainbow());
     const std::vector<LegendTick> one = legend_ticks(layout, rainbow(), 1);
