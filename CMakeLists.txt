@@ -29,6 +29,8 @@ pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 # Debian 12's OpenImageIOConfig.cmake insists on the command-line tools (and
 # so on Qt) being installed; its pkg-config file asks for the library alone.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 # pugixml (MIT) and zlib (zlib licence) are linked from their static
 # archives where installed (Debian's libpugixml-dev, zlib1g-dev): two shared
 # objects fewer for every hexray process to map and relocate at start-up.
@@ -82,17 +84,18 @@ set(HEXRAY_LAYER_LIBS_primitives glm::glm TBB::tbb)
 set(HEXRAY_LAYER_LIBS_scanline glm::glm TBB::tbb)
 set(HEXRAY_LAYER_LIBS_resample glm::glm TBB::tbb)
 set(HEXRAY_LAYER_INCLUDES_resample ${NANOFLANN_INCLUDE_DIR})
-# OpenImageIO and assimp are not among io's libraries: OIIO binds some 260
-# shared libraries at start-up (~0.3-0.6 s), assimp costs ~15 ms, so each
-# lives in a module below that io loads with dlopen only when an image or a
-# mesh file is touched (src/io/module_loader.h).
+# The image and mesh libraries are not among io's libraries: OIIO binds some
+# 260 shared libraries at start-up (~0.3-1.5 s), libpng and FreeType a few,
+# assimp costs ~15 ms, so each lives in a module below that io loads with
+# dlopen only when an image or a mesh file is touched
+# (src/io/module_loader.h, src/io/image_codec.h).
 set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
 set(below "")
 foreach(layer ${HEXRAY_LAYERS})
   file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-  list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/(oiio|assimp)_module/.*")
+  list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/(oiio|png|assimp)_module/.*")
   if(HEXRAY_EXCLUDE_SOURCES)
     list(FILTER layer_sources EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
   endif()
@@ -118,22 +121,25 @@ foreach(layer ${HEXRAY_LAYERS})
 endforeach()
 # io's modules, built beside the executables, where io/module_loader.cpp looks.
 target_compile_definitions(hexray_io PRIVATE HEXRAY_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
-function(hexray_io_module name source library)
-  add_library(${name} MODULE ${CMAKE_SOURCE_DIR}/src/io/${source})
+function(hexray_io_module name sources libraries)
+  list(TRANSFORM sources PREPEND ${CMAKE_SOURCE_DIR}/src/io/)
+  add_library(${name} MODULE ${sources})
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                                            CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(${name} PRIVATE ${CMAKE_BINARY_DIR}/layers/io ${CMAKE_BINARY_DIR}/layers/core)
-  target_link_libraries(${name} PRIVATE hexray_warnings glm::glm ${library})
+  target_link_libraries(${name} PRIVATE hexray_warnings glm::glm ${libraries})
   target_compile_definitions(${name} PRIVATE GLM_FORCE_XYZW_ONLY)
 endfunction()
 hexray_io_module(hexray_oiio oiio_module/oiio_image_codec.cpp PkgConfig::OIIO)
+hexray_io_module(hexray_png "png_module/png_module.cpp;png_module/png_file.cpp;png_module/freetype_text.cpp"
+                 "PkgConfig::PNG;PkgConfig::FREETYPE")
 hexray_io_module(hexray_assimp assimp_module/assimp_mesh_importer.cpp assimp::assimp)
 
 # Everything, for the executable, tests, benchmarks and fuzzers; each of them
-# needs the image module built beside it.
+# needs the image modules built beside it.
 add_library(hexray_lib INTERFACE)
 target_link_libraries(hexray_lib INTERFACE ${below} glm::glm TBB::tbb)
-add_dependencies(hexray_lib hexray_oiio hexray_assimp)
+add_dependencies(hexray_lib hexray_oiio hexray_png hexray_assimp)
 
 # LeakSanitizer (GCC 12, glibc 2.36) can crash scanning the dynamic TLS of
 # libraries that arrive by dlopen, when TBB's threads are exiting (CI saw
@@ -141,12 +147,13 @@ add_dependencies(hexray_lib hexray_oiio hexray_assimp)
 # libraries are linked up front, so their TLS is static; the modules are still
 # dlopen'ed as in every build.
 if(HEXRAY_SANITIZE)
-  target_link_libraries(hexray_lib INTERFACE -Wl,--no-as-needed PkgConfig::OIIO assimp::assimp -Wl,--as-needed)
+  target_link_libraries(hexray_lib INTERFACE -Wl,--no-as-needed PkgConfig::OIIO PkgConfig::PNG PkgConfig::FREETYPE
+                        assimp::assimp -Wl,--as-needed)
 endif()
 
 add_executable(hexray src/app/main.cpp)
 target_link_libraries(hexray PRIVATE hexray_lib hexray_warnings CLI11::CLI11)
-add_dependencies(hexray hexray_oiio hexray_assimp)
+add_dependencies(hexray hexray_oiio hexray_png hexray_assimp)
 
 enable_testing()
 add_subdirectory(tests)

@@ -30,13 +30,13 @@ void fill(Image& image, int x0, int y0, int w, int h, const glm::vec4& color) {
         for (int x = std::max(0, x0); x < std::min(image.width(), x0 + w); ++x) image.at(x, y) = color;
 }
 
-// Text through the image codec (OpenImageIO), DejaVu Sans; silently nothing
+// Text through the lettering module (FreeType), DejaVu Sans; silently nothing
 // where the module or the font is missing: the plot stays readable by its marks.
 class Text {
 public:
     explicit Text(Image& image) : image_(image) {
         try {
-            codec_ = &image_codec();
+            codec_ = &text_codec();
         } catch (const std::exception&) {
             codec_ = nullptr;
         }

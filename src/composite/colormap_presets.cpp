@@ -104,10 +104,6 @@ std::string colormap_preset_choices() {
     return out;
 }
 
-double srgb_to_linear(double encoded) {
-    return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
-}
-
 glm::dvec3 srgb_to_linear(const glm::dvec3& encoded) {
     return {srgb_to_linear(encoded.x), srgb_to_linear(encoded.y), srgb_to_linear(encoded.z)};
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "composite/transfer_function.h"
+#include "core/srgb.h"  // srgb_to_linear(double)
 
 namespace hexray {
 
@@ -29,8 +30,8 @@ const ColormapPreset* find_colormap_preset(std::string_view name);
 std::string colormap_preset_choices();
 
 /// sRGB-encoded display colour to the linear colour the renderer works in
-/// (IEC 61966-2-1), so a written sRGB image shows the published colour.
-double srgb_to_linear(double encoded);
+/// (core/srgb.h, channel by channel), so a written sRGB image shows the
+/// published colour.
 glm::dvec3 srgb_to_linear(const glm::dvec3& encoded);
 
 /// `points` (any range, e.g. ParaView's RGBPoints) stretched from their

@@ -1,10 +1,12 @@
 #pragma once
-// The one door to OpenImageIO. OIIO pulls in some 260 shared libraries whose
-// loading and relocation cost every hexray process ~0.3–0.6 s before main();
-// so it lives in a module of its own (libhexray_oiio.so, built from
-// io/oiio_module/) that is dlopen'ed the first time an image is written,
-// read or lettered — by `render`, never by `resample` or `info`
-// (io/module_loader.h).
+// The doors to the image libraries, each a module of its own loaded with
+// dlopen the first time it is needed (io/module_loader.h), so that
+// `resample` or `info` load none and a render loads only what it writes:
+// - libhexray_png.so (io/png_module/): PNG through libpng, and lettering
+//   through FreeType — a handful of small libraries;
+// - libhexray_oiio.so (io/oiio_module/): TIFF, EXR and reading any other
+//   format through OpenImageIO, which binds some 260 shared libraries
+//   (~0.3–1.5 s before its first call).
 
 #include <string>
 
@@ -28,7 +30,7 @@ struct TextStyle {
 /// What the module offers. Errors come back as text (empty: success), so no
 /// exception crosses the module's edge.
 struct ImageCodec {
-    static constexpr int kAbiVersion = 2;  // 2: write takes premultiplied linear RGBA and encodes it per format
+    static constexpr int kAbiVersion = 3;  // 3: two modules; draw_text only in libhexray_png.so
     int abi_version = kAbiVersion;
     /// Writes a premultiplied linear RGBA frame to `file` in the format the
     /// extension of `format_name` names: EXR as it is (premultiplied, linear),
@@ -41,15 +43,19 @@ struct ImageCodec {
     std::string (*read)(const std::string& file, Image& image, bool decode) = nullptr;
     /// The file's oiio:ColorSpace ("" where it has none) into `space`.
     std::string (*color_space)(const std::string& file, std::string& space) = nullptr;
-    /// Draws `text` into the image's pixels; false when it cannot (no such font).
+    /// Draws `text` into the image's pixels; false when it cannot (no such
+    /// font). Null in a module that letters nothing.
     bool (*draw_text)(Image& image, int x, int y, const std::string& text, const TextStyle& style) = nullptr;
 };
 
-/// The module, loaded on first use (io/module_loader.h). Throws
-/// std::runtime_error naming the places tried when it cannot be loaded.
-const ImageCodec& image_codec();
+/// The module for files with `path`'s extension: .png (any case) through
+/// libhexray_png.so, every other through libhexray_oiio.so. Loaded on first
+/// use; throws std::runtime_error naming the places tried when it cannot be.
+const ImageCodec& image_codec_for(const std::string& path);
+/// The module that letters images (FreeType, in libhexray_png.so).
+const ImageCodec& text_codec();
 
 }  // namespace hexray
 
-/// The module's one exported symbol.
+/// Each module's one exported symbol.
 extern "C" const void* hexray_image_codec();

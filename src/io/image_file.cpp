@@ -35,7 +35,7 @@ bool is_supported_image_extension(const std::filesystem::path& path) {
 
 void write_image(const std::filesystem::path& path, const Image& image) {
     const ImageStorage storage = storage_type(path);
-    const ImageCodec& codec = image_codec();
+    const ImageCodec& codec = image_codec_for(path.string());
     write_file_atomically(path, [&](const std::filesystem::path& tmp) {
         const std::string error = codec.write(path.string(), tmp.string(), image, storage);
         if (!error.empty()) throw InputError(SourceLocation{path}, "cannot write image: " + error);
@@ -45,7 +45,7 @@ void write_image(const std::filesystem::path& path, const Image& image) {
 namespace {
 Image read(const std::filesystem::path& path, bool decode) {
     Image image;
-    const std::string error = image_codec().read(path.string(), image, decode);
+    const std::string error = image_codec_for(path.string()).read(path.string(), image, decode);
     if (!error.empty()) throw InputError(SourceLocation{path}, "cannot read image: " + error);
     return image;
 }
@@ -57,7 +57,7 @@ Image read_stored_image(const std::filesystem::path& path) { return read(path, f
 
 std::string image_color_space(const std::filesystem::path& path) {
     std::string space;
-    const std::string error = image_codec().color_space(path.string(), space);
+    const std::string error = image_codec_for(path.string()).color_space(path.string(), space);
     if (!error.empty()) throw InputError(SourceLocation{path}, "cannot read image: " + error);
     return space;
 }

@@ -1,10 +1,11 @@
 #pragma once
-// Images through OpenImageIO (loaded only when needed: io/image_codec.h). The
-// extension picks the format: .png (8-bit), .tif/.tiff (16-bit), .exr (32-bit
-// float); all RGBA. An Image here is a frame: linear, premultiplied colour.
-// EXR stores it as it is (premultiplied by definition, linear); PNG and TIFF,
-// made for viewing, store unassociated alpha and sRGB-encoded colour, as
-// ParaView writes them; each file's metadata (oiio:ColorSpace) says which.
+// Images through libpng (PNG) or OpenImageIO (the rest), each loaded only
+// when needed (io/image_codec.h). The extension picks the format: .png
+// (8-bit), .tif/.tiff (16-bit), .exr (32-bit float); all RGBA. An Image here
+// is a frame: linear, premultiplied colour. EXR stores it as it is
+// (premultiplied by definition, linear); PNG and TIFF, made for viewing,
+// store unassociated alpha and sRGB-encoded colour, as ParaView writes them;
+// each file's metadata says which (PNG's sRGB chunk, oiio:ColorSpace).
 
 #include <filesystem>
 #include <string>
@@ -24,8 +25,8 @@ Image read_image(const std::filesystem::path& path);
 /// The values as the file stores them (sRGB-encoded, unassociated for PNG
 /// and TIFF), scaled to [0, 1] for integer formats.
 Image read_stored_image(const std::filesystem::path& path);
-/// The colour space the file's metadata names (oiio:ColorSpace: "sRGB",
-/// "Linear"), empty where it names none.
+/// The colour space the file's metadata names ("sRGB", "Linear": PNG's
+/// sRGB or gAMA chunk, oiio:ColorSpace elsewhere), empty where it names none.
 std::string image_color_space(const std::filesystem::path& path);
 
 /// True when the extension of `path` names a format write_image knows.

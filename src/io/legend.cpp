@@ -109,7 +109,7 @@ void draw_tick_marks(Image& image, const LegendLayout& layout, const std::vector
 class TextPainter {
 public:
     TextPainter(Image& image, std::string font, int font_size, const glm::vec4& ink)
-        : image_(image), codec_(image_codec()) {
+        : image_(image), codec_(text_codec()) {
         style_.font = std::move(font);
         style_.size = font_size;
         for (int c = 0; c < 4; ++c) style_.color[c] = ink[c];

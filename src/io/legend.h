@@ -5,7 +5,7 @@
 // any data. The bar shows a transfer function's colour map from its lowest
 // value to its highest (bottom to top, or left to right), labelled at both
 // ends with the range and between them at round numbers, as ParaView's
-// scalar bar does (OpenImageIO's text rendering, which needs a TrueType
+// scalar bar does (FreeType's lettering, io/png_module/, which needs a TrueType
 // font), with a title naming the field. The panel sits along one edge;
 // legend_free_region is the rest of the image, where a framing camera puts
 // the data (core/camera_framing.h).

@@ -74,11 +74,12 @@ public:
         return names;
     }
 
-    /// Runs `hexray ARGS` in work/.
-    CommandResult hexray(const std::string& args) const {
+    /// Runs `hexray ARGS` in work/, with `environment` ("NAME=VALUE ...")
+    /// set for it alone.
+    CommandResult hexray(const std::string& args, const std::string& environment = {}) const {
         const auto out = root_ / "logs" / "stdout.txt";
         const auto err = root_ / "logs" / "stderr.txt";
-        const std::string command = "cd " + shell_quoted(work().string()) + " && " +
+        const std::string command = "cd " + shell_quoted(work().string()) + " && " + environment + " " +
                                     shell_quoted(HEXRAY_EXECUTABLE) + " " + args + " >" +
                                     shell_quoted(out.string()) + " 2>" + shell_quoted(err.string()) + " </dev/null";
         const int raw = std::system(command.c_str());

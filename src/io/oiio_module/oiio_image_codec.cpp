@@ -1,6 +1,7 @@
-// libhexray_oiio.so: io/image_codec.h's ImageCodec through OpenImageIO. The
-// only file that includes OpenImageIO; see image_codec.h for why it is a
-// module of its own.
+// libhexray_oiio.so: io/image_codec.h's ImageCodec through OpenImageIO, for
+// TIFF and EXR (PNG and lettering are libhexray_png.so's). The only file
+// that includes OpenImageIO; see image_codec.h for why it is a module of its
+// own.
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -97,27 +98,7 @@ std::string color_space(const std::string& file, std::string& space) {
     return {};
 }
 
-OIIO::ImageBufAlgo::TextAlignX align(TextAlignX a) {
-    using X = OIIO::ImageBufAlgo::TextAlignX;
-    return a == TextAlignX::right ? X::Right : a == TextAlignX::center ? X::Center : X::Left;
-}
-
-OIIO::ImageBufAlgo::TextAlignY align(TextAlignY a) {
-    using Y = OIIO::ImageBufAlgo::TextAlignY;
-    return a == TextAlignY::top ? Y::Top : a == TextAlignY::bottom ? Y::Bottom : a == TextAlignY::center ? Y::Center : Y::Baseline;
-}
-
-bool draw_text(Image& image, int x, int y, const std::string& text, const TextStyle& style) {
-    // Wraps the image's own pixels: the text lands in them directly.
-    OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width(), image.height(), 4, OIIO::TypeDesc::FLOAT), image.data());
-    if (OIIO::ImageBufAlgo::render_text(buffer, x, y, text, style.size, style.font, style.color, align(style.align_x),
-                                        align(style.align_y), style.shadow))
-        return true;
-    (void)buffer.geterror();  // retrieved so OIIO does not report it again later
-    return false;
-}
-
-const ImageCodec kCodec{ImageCodec::kAbiVersion, &write, &read, &color_space, &draw_text};
+const ImageCodec kCodec{ImageCodec::kAbiVersion, &write, &read, &color_space, nullptr};
 
 }  // namespace
 }  // namespace hexray
