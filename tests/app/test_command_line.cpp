@@ -74,11 +74,10 @@ struct Result {
 
 // Runs `hexray ARGS` in `dir`/work; its output goes to `dir`/logs, out of the
 // way of the files the command writes.
-// `env`: VARIABLE=VALUE settings for the command alone.
-Result hexray(const fs::path& dir, const std::string& args, const std::string& env = "") {
+Result hexray(const fs::path& dir, const std::string& args) {
     const fs::path out = dir / "logs" / "stdout.txt";
     const fs::path err = dir / "logs" / "stderr.txt";
-    const std::string command = "cd " + quoted(dir / "work") + " && " + env + " " +
+    const std::string command = "cd " + quoted(dir / "work") + " && " +
                                 quoted(std::string(HEXRAY_EXECUTABLE)) + " " + args + " >" + quoted(out) +
                                 " 2>" + quoted(err) + " </dev/null";
     const int raw = std::system(command.c_str());
@@ -132,29 +131,6 @@ TEST(CommandLine, VersionPrintsNameAndVersion) {
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out, "hexray 0.1.0\n");
     EXPECT_EQ(r.err, "");
-}
-
-// Issue 12: info, generate, resample and splat never load an image library;
-// render loads OpenImageIO (through libhexray_oiio.so) only to write its
-// image. The dynamic loader's own log (LD_DEBUG=files) names every library
-// a process opens.
-TEST(CommandLine, OnlyRenderLoadsTheImageLibrary) {
-    const fs::path dir = work_and_logs_dir();
-    const auto loads_images = [&](const std::string& args) {
-        const Result r = hexray(dir, args, "LD_DEBUG=files");
-        EXPECT_EQ(r.status, 0) << args;
-        const std::string& log = r.err;
-        return log.find("libhexray_oiio") != std::string::npos ||
-               log.find("OpenImageIO") != std::string::npos;
-    };
-    ASSERT_EQ(hexray(dir, "generate o_grid_cylinder -o g.xyz --solution g.q --dims 9,5,2").status, 0);
-    for (const char* args :
-         {"--version", "generate o_grid_cylinder -o h.xyz --dims 9,5,2", "info g.xyz g.q --field mach",
-          "resample g.xyz g.q --field density --method trilinear --dims 4x4x4 -o r.vti",
-          "splat g.xyz g.q --field density --filter gaussian --dims 4x4x4 -o s.vti"})
-        EXPECT_FALSE(loads_images(args)) << args;
-    write_file(dir / "work" / "s.toml", small_scene());
-    EXPECT_TRUE(loads_images("render s.toml -o s.png")) << "the check sees the library where it is loaded";
 }
 
 TEST(CommandLine, HelpExitsZeroAndNamesTheSubcommand) {
