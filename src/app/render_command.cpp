@@ -175,7 +175,7 @@ int run_render(const RenderOptions& options) {
     if (!options.quiet && !scene.objects.empty() && frame.objects_in_view == 0)
         std::fprintf(stderr, "hexray: warning: no object of %s is in view of the camera\n",
                      options.scene.string().c_str());
-    if (const VolumeStyle* style = legend_style(scene)) draw_legend(image, style->transfer, legend_options(scene, *style));
+    draw_scene_legends(image, scene);
 
     ensure_output_folder(out, !options.output);
     const auto write_start = Clock::now();

@@ -7,6 +7,9 @@
 // index, the plane ("k=0", "i=max"); the others are inclusive node ranges
 // LO:HI on the plane's axes, either end an index or "max", an empty end
 // the axis's end ("k=0,i=0:20", "j=max,i=:max"). Indices count from 0.
+//
+// `legend = true | { position, size, title }` (with `field` only) draws the
+// field's colour bar on a panel of its own, on the left by default.
 
 #include <algorithm>
 #include <charconv>
@@ -20,7 +23,7 @@
 namespace hexray {
 namespace {
 
-constexpr std::string_view kKindKeys[] = {"type", "surface", "field", "transfer", "color", "transform"};
+constexpr std::string_view kKindKeys[] = {"type", "surface", "field", "transfer", "color", "legend", "transform"};
 constexpr glm::dvec3 kDefaultColor{0.8, 0.8, 0.8};
 constexpr std::string_view kSurfaceExpected =
     "\"k=0\", \"i=max\" or \"k=0,i=0:20\": one axis at one node index, optional LO:HI ranges on the others";
@@ -145,6 +148,7 @@ public:
             object.fail("color", "has a negative component", "components ≥ 0");
         transfer_ = read_transfer(object, "transfer", folder);
         placement_ = read_transform(object);
+        read_legend(object);
     }
 
     // The grid and the field derived on it; the surface itself is a plane of
@@ -165,11 +169,24 @@ public:
         if (field_) out.insert("field", *field_);
         if (field_) out.insert("transfer", transfer_.keys);
         else out.insert("color", toml_vec3(color_));
+        if (legend_)
+            out.insert("legend", toml::table{{"position", legend_->position}, {"size", legend_->size},
+                                             {"title", legend_->title}});
         print_transform(keys_, out);
         return out;
     }
 
+    std::optional<ObjectLegend> legend() const override { return legend_; }
+
 private:
+    void read_legend(const TomlTable& object) {
+        ObjectLegend legend;
+        if (!read_legend_key(object, legend.title, legend.position, legend.size)) return;
+        if (!field_) object.fail("legend", "shows a field's colours", "field = \"NAME\" beside it");
+        legend.where = object.location_of("legend");
+        legend_ = std::move(legend);
+    }
+
     TomlTable keys_;
     GridSourceDescription source_;
     std::vector<FaceSpec> faces_;
@@ -177,6 +194,7 @@ private:
     glm::dvec3 color_;
     TransferDescription transfer_;
     Transform placement_;
+    std::optional<ObjectLegend> legend_;
 };
 
 void GridSurfaceDescription::build(std::vector<std::unique_ptr<Renderable>>& objects,
@@ -210,7 +228,9 @@ void GridSurfaceDescription::build(std::vector<std::unique_ptr<Renderable>>& obj
         if (field_)
             for (std::size_t v = 0; v < colors.size(); ++v) colors[v] = transfer.color((*fields[s])[surfaces[s].nodes[v]]);
         triangles += surfaces[s].mesh.triangles.size();
-        objects.push_back(std::make_unique<GridSurface>(surfaces[s], placement_, std::move(colors)));
+        std::optional<SurfaceColours> meaning;
+        if (field_) meaning = SurfaceColours{transfer, *field_};
+        objects.push_back(std::make_unique<GridSurface>(surfaces[s], placement_, std::move(colors), std::move(meaning)));
     }
     if (triangles == 0)
         keys_.fail("surface", "has no face to draw: every quad it picks touches a blanked or invalid node",

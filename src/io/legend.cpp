@@ -163,6 +163,12 @@ void draw_labels(Image& image, const LegendLayout& layout, const std::vector<Leg
                      TextAlignY::baseline);
 }
 
+// The panel's start along a side of `length` pixels, its middle at
+// `centre` of it, kept inside.
+int along_side(double centre, int length, int panel) {
+    return std::clamp(round_int(centre * length - panel / 2.0), 0, std::max(0, length - panel));
+}
+
 int longest_label(const TransferFunction& transfer, int ticks) {
     std::size_t longest = 1;
     for (const Candidate& c : candidate_ticks(transfer, ticks)) longest = std::max(longest, c.label.size());
@@ -201,7 +207,7 @@ LegendLayout legend_layout(int w, int h, const LegendOptions& options, int label
         l.panel.width = std::min(w, std::max(2 * pad + thickness + label_room, 2 * pad + title_w));
         l.panel.height = std::min(h, 2 * pad + title_h + f + l.bar.height);
         l.panel.x = std::max(0, options.position == LegendPosition::right ? w - l.margin - l.panel.width : l.margin);
-        l.panel.y = std::max(0, (h - l.panel.height) / 2);
+        l.panel.y = along_side(options.centre, h, l.panel.height);
         l.bar.x = l.panel.x + pad;
         l.bar.y = l.panel.y + pad + title_h + f / 2;
     } else {
@@ -209,7 +215,7 @@ LegendLayout legend_layout(int w, int h, const LegendOptions& options, int label
         l.bar = {0, 0, std::clamp(round_int(size * w), 1, std::max(1, room)), thickness};
         l.panel.width = std::min(w, std::max(2 * pad + label_w + l.bar.width, 2 * pad + title_w));
         l.panel.height = std::min(h, 2 * pad + title_h + thickness + label_room - label_w + (l.labels ? f : 0));
-        l.panel.x = std::max(0, (w - l.panel.width) / 2);
+        l.panel.x = along_side(options.centre, w, l.panel.width);
         l.panel.y = std::max(0, options.position == LegendPosition::top ? l.margin : h - l.margin - l.panel.height);
         l.bar.x = l.panel.x + (l.panel.width - l.bar.width) / 2;
         l.bar.y = l.panel.y + pad + title_h;

@@ -38,6 +38,9 @@ struct LegendOptions {
     /// The bar's length, a fraction of the image's height (right, left) or
     /// width (top, bottom), in (0, 1].
     double size = 0.5;
+    /// Where along its side the panel's middle sits, a fraction of that
+    /// side's length (0.5: centred); the panel stays inside the image.
+    double centre = 0.5;
     /// The picture's background, which the panel's colours contrast with.
     glm::dvec3 background{0.0};
 };

@@ -36,6 +36,11 @@ std::unique_ptr<ObjectDescription> parse_curvilinear_volume_object(const TomlTab
 std::unique_ptr<ObjectDescription> parse_octree_volume_object(const TomlTable& object,
                                                               const std::filesystem::path& scene_folder);
 
+/// A `legend` key: `true | false` or a table `{ position, size, title }`
+/// (which shows it), read into the placement given (its defaults); false
+/// where it asks for no legend.
+bool read_legend_key(const TomlTable& t, std::string& title, std::string& position, double& size);
+
 /// `type = "grid_surface"`: faces of a structured grid picked by index.
 std::unique_ptr<ObjectDescription> parse_grid_surface_object(const TomlTable& object,
                                                              const std::filesystem::path& scene_folder);

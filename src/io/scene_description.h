@@ -48,6 +48,9 @@ public:
     /// Its keys with every default filled in. A default that only the data
     /// knows (a volume file's first field) is left out.
     virtual toml::table to_toml() const = 0;
+    /// The legend its own `legend` key asks for (`object` is build_scene's
+    /// to fill in: the index of its first renderable).
+    virtual std::optional<ObjectLegend> legend() const { return std::nullopt; }
 };
 
 struct SceneDescription {

@@ -1,5 +1,6 @@
 #include "io/scene_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <stdexcept>
@@ -18,26 +19,44 @@ int bounded_integer(const TomlTable& t, std::string_view key, std::int64_t fallb
     return static_cast<int>(v);
 }
 
-// `legend = true | false`, or a table of its placement (which shows it):
-// `{ position = "right", size = 0.5, title = "" }`.
+// [image]'s `legend` (the first volume's colours), and `legend_title`.
 void read_legend(const TomlTable& t, ImageSettings& s) {
     s.legend_title = t.string("legend_title", s.legend_title);
-    const toml::node* node = t.node("legend");
-    if (!node || !node->is_table()) {
-        s.legend = t.boolean("legend", s.legend);
-        return;
+    s.legend = read_legend_key(t, s.legend_title, s.legend_position, s.legend_size);
+}
+
+// One legend a side: a second panel on a side would cover the first.
+void check_legend_sides(const SceneDescription& scene) {
+    std::vector<std::string> taken;
+    if (scene.image.legend) taken.push_back(scene.image.legend_position);
+    for (const auto& object : scene.objects) {
+        const auto legend = object->legend();
+        if (!legend) continue;
+        if (std::find(taken.begin(), taken.end(), legend->position) != taken.end())
+            throw InputError(legend->where, "legend: position '" + legend->position + "' already has a legend",
+                             "a side of its own: " + std::string(kLegendPositionChoices));
+        taken.push_back(legend->position);
     }
+}
+
+}  // namespace
+
+bool read_legend_key(const TomlTable& t, std::string& title, std::string& position, double& size) {
+    const toml::node* node = t.node("legend");
+    if (!node || !node->is_table()) return t.boolean("legend", false);
     const auto table = t.table("legend");
     table->allow_only({"position", "size", "title"});
-    s.legend = true;
-    s.legend_position = table->string("position", s.legend_position);
-    if (!parse_legend_position(s.legend_position))
-        table->fail("position", "is '" + s.legend_position + "'", std::string(kLegendPositionChoices));
-    s.legend_size = table->number("size", s.legend_size);
-    if (!(s.legend_size > 0.0 && s.legend_size <= 1.0))
-        table->fail("size", "is " + std::to_string(s.legend_size), "a fraction of the image side in (0, 1]");
-    s.legend_title = table->string("title", s.legend_title);
+    position = table->string("position", position);
+    if (!parse_legend_position(position))
+        table->fail("position", "is '" + position + "'", std::string(kLegendPositionChoices));
+    size = table->number("size", size);
+    if (!(size > 0.0 && size <= 1.0))
+        table->fail("size", "is " + std::to_string(size), "a fraction of the image side in (0, 1]");
+    title = table->string("title", title);
+    return true;
 }
+
+namespace {
 
 ImageSettings read_image_settings(const TomlTable& t) {
     t.allow_only({"width", "height", "samples_per_pixel", "background", "transparent_background", "legend",
@@ -280,6 +299,7 @@ SceneDescription parse_scene(const std::filesystem::path& path, const std::vecto
     if (scene.default_lights) scene.lights = default_lights(scene.camera);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
     for_each_table(root, "object", [&](const TomlTable& t) { scene.objects.push_back(parse_object(t, folder)); });
+    check_legend_sides(scene);
     return scene;
 }
 
@@ -292,7 +312,14 @@ Scene build_scene(const SceneDescription& description) {
     scene.render = description.render;
     scene.lights = description.lights;
     scene.default_lights = description.default_lights;
-    for (const auto& object : description.objects) object->build(scene.objects, scene.warnings);
+    for (const auto& object : description.objects) {
+        const std::size_t first = scene.objects.size();
+        object->build(scene.objects, scene.warnings);
+        if (auto legend = object->legend()) {
+            legend->object = first;
+            scene.object_legends.push_back(std::move(*legend));
+        }
+    }
     return scene;
 }
 

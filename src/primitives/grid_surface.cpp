@@ -69,7 +69,7 @@ GridSurfaceGeometry grid_surface_geometry(const CurvilinearGrid& grid, std::span
 }
 
 GridSurface::GridSurface(const GridSurfaceGeometry& geometry, const Transform& placement,
-                         std::vector<glm::dvec3> node_colors)
-    : mesh_(geometry.mesh, placement, glm::dvec3(0.8), std::move(node_colors)) {}
+                         std::vector<glm::dvec3> node_colors, std::optional<SurfaceColours> colours)
+    : mesh_(geometry.mesh, placement, glm::dvec3(0.8), std::move(node_colors)), colours_(std::move(colours)) {}
 
 }  // namespace hexray

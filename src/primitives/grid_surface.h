@@ -13,9 +13,12 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
+#include "composite/transfer_function.h"
 #include "core/transform.h"
 #include "grid/curvilinear_grid.h"
 #include "primitives/renderable.h"
@@ -45,10 +48,19 @@ struct GridSurfaceGeometry {
 GridSurfaceGeometry grid_surface_geometry(const CurvilinearGrid& grid, std::span<const GridFaceRange> faces,
                                           const std::vector<float>* field = nullptr);
 
+/// What a field-coloured surface's colours mean, for its legend: the colour
+/// map over the field's range on the surface.
+struct SurfaceColours {
+    TransferFunction transfer;
+    std::string field;
+};
+
 class GridSurface final : public Renderable {
 public:
-    /// `node_colors`: one per vertex of `geometry` (its `nodes`), placed by `placement`.
-    GridSurface(const GridSurfaceGeometry& geometry, const Transform& placement, std::vector<glm::dvec3> node_colors);
+    /// `node_colors`: one per vertex of `geometry` (its `nodes`), placed by
+    /// `placement`; `colours`: what they mean, where a field gave them.
+    GridSurface(const GridSurfaceGeometry& geometry, const Transform& placement, std::vector<glm::dvec3> node_colors,
+                std::optional<SurfaceColours> colours = std::nullopt);
 
     std::string_view kind() const override { return "grid_surface"; }
     std::vector<ScreenFootprint> prepare(const Camera& camera) override { return mesh_.prepare(camera); }
@@ -64,9 +76,12 @@ public:
     Bounds world_bounds() const override { return mesh_.world_bounds(); }
     std::size_t triangle_count() const { return mesh_.triangle_count(); }
     const TriangleMesh& mesh() const { return mesh_; }
+    /// Null for a surface of one flat colour.
+    const SurfaceColours* colours() const { return colours_ ? &*colours_ : nullptr; }
 
 private:
     TriangleMesh mesh_;
+    std::optional<SurfaceColours> colours_;
 };
 
 }  // namespace hexray

@@ -8,6 +8,7 @@
 #include "composite/integration.h"
 #include "core/camera.h"
 #include "core/camera_framing.h"
+#include "core/error.h"
 #include "core/light.h"
 #include "primitives/renderable.h"
 
@@ -29,6 +30,17 @@ struct ImageSettings {
     std::string legend_title;  // empty: the name of the field the colours show
     std::string legend_position = "right";  // "right", "left", "top", "bottom" (io/legend.h)
     double legend_size = 0.5;  // the bar's length, a fraction of the image side it runs along
+};
+
+/// A colour legend an object asks for with a `legend` key of its own (a
+/// grid surface coloured by a field): the colours of the renderable at
+/// `object` in Scene::objects, on a panel of its own beside [image]'s.
+struct ObjectLegend {
+    std::size_t object = 0;
+    std::string title;               // empty: the name of the field the colours show
+    std::string position = "left";   // as ImageSettings::legend_position; one legend a side
+    double size = 0.5;
+    SourceLocation where;            // the object's `legend` key, for messages
 };
 
 struct RenderSettings {
@@ -56,6 +68,7 @@ struct Scene {
     std::vector<Light> lights;
     bool default_lights = false;  // no [[light]]: a headlight along the view, aimed once the camera is set
     std::vector<std::unique_ptr<Renderable>> objects;
+    std::vector<ObjectLegend> object_legends;  // besides [image]'s legend of the first volume
     std::vector<std::string> warnings;  // what loading found worth saying (a constant derived field, ...)
 };
 

@@ -85,23 +85,24 @@ TEST_P(ShippedScenes, TheLegendCoversNoData) {
     if (data_absent(s)) GTEST_SKIP() << "skipped: " << kBluntFin << " is absent";
     Scene scene = read_scene(scene_path(s), data_overrides(s));
     scene.image.width /= 2, scene.image.height /= 2;
-    const auto layout = scene_legend_layout(scene);
-    if (!layout) GTEST_SKIP() << s.file << " draws no legend";
+    const std::vector<LegendLayout> layouts = scene_legend_layouts(scene);
+    if (layouts.empty()) GTEST_SKIP() << s.file << " draws no legend";
     scene.image.samples_per_pixel = 1;
     frame_camera(scene);
     const Image image = render_frame(scene);
-    const PixelRect& panel = layout->panel;
-    int covered = 0;
-    for (int y = std::max(0, panel.y - layout->margin);
-         y < std::min(image.height(), panel.bottom() + layout->margin); ++y)
-        for (int x = std::max(0, panel.x - layout->margin);
-             x < std::min(image.width(), panel.right() + layout->margin); ++x)
-            covered += image.at(x, y).w > 0.02f;
-    const double panel_pixels =
-        double(panel.width + 2 * layout->margin) * (panel.height + 2 * layout->margin);
-    EXPECT_LT(covered / panel_pixels, 0.005)
-        << s.file << ": " << covered << " data pixels under the legend's panel at (" << panel.x << ", "
-        << panel.y << ") " << panel.width << " x " << panel.height;
+    for (const LegendLayout& layout : layouts) {
+        const PixelRect& panel = layout.panel;
+        int covered = 0;
+        for (int y = std::max(0, panel.y - layout.margin);
+             y < std::min(image.height(), panel.bottom() + layout.margin); ++y)
+            for (int x = std::max(0, panel.x - layout.margin);
+                 x < std::min(image.width(), panel.right() + layout.margin); ++x)
+                covered += image.at(x, y).w > 0.02f;
+        const double panel_pixels = double(panel.width + 2 * layout.margin) * (panel.height + 2 * layout.margin);
+        EXPECT_LT(covered / panel_pixels, 0.005)
+            << s.file << ": " << covered << " data pixels under a legend's panel at (" << panel.x << ", "
+            << panel.y << ") " << panel.width << " x " << panel.height;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScenes, ::testing::ValuesIn(kShippedScenes), [](const auto& info) {

@@ -6,6 +6,7 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "io/scene_description.h"
 #include "io/scene_file.h"
 #include "primitives/grid_surface.h"
 #include "scanline/frame.h"
@@ -86,6 +87,44 @@ TEST(GridSurfaceScene, BadSelectionsAreErrorsAtTheKey) {
                 HasSubstr("key 'surface' in [[object]] #1: block 0: the face's k range 7:7 is not inside"));
     const fs::path both = scene_file(kHead + kWall + "field = \"pressure\"\ncolor = [1.0, 0.0, 0.0]\n");
     EXPECT_THAT(test::input_error_of([&] { read_scene(both); }, "read_scene"), HasSubstr("both 'field' and 'color'"));
+}
+
+// `legend = { ... }` on a field-coloured surface: its own legend, of the
+// renderable the surface's first block became, read back by --print-scene.
+TEST(GridSurfaceScene, AFieldColouredSurfaceAsksForItsOwnLegend) {
+    const fs::path path = scene_file(kHead + kFlow + kWall + "field = \"pressure\"\n"
+                                     "legend = { position = \"bottom\", title = \"wall p\", size = 0.4 }\n");
+    const SceneDescription description = parse_scene(path);
+    const Scene scene = build_scene(description);
+    ASSERT_EQ(scene.object_legends.size(), 1u);
+    const ObjectLegend& legend = scene.object_legends[0];
+    EXPECT_EQ(legend.position, "bottom");
+    EXPECT_EQ(legend.title, "wall p");
+    EXPECT_EQ(legend.size, 0.4);
+    ASSERT_LT(legend.object, scene.objects.size());
+    const auto* wall = dynamic_cast<const GridSurface*>(scene.objects[legend.object].get());
+    ASSERT_NE(wall, nullptr) << "the volume's renderable comes first";
+    ASSERT_NE(wall->colours(), nullptr);
+    EXPECT_EQ(wall->colours()->field, "pressure");
+    EXPECT_THAT(print_scene(description),
+                HasSubstr("legend = { position = 'bottom', size = 0.4, title = 'wall p' }"));
+    const Scene reread = read_scene(scene_file(print_scene(description)));
+    ASSERT_EQ(reread.object_legends.size(), 1u);
+    EXPECT_EQ(reread.object_legends[0].position, "bottom");
+}
+
+TEST(GridSurfaceScene, ALegendNeedsAFieldAndASideOfItsOwn) {
+    const fs::path flat = scene_file(kHead + kWall + "color = [1.0, 0.0, 0.0]\nlegend = true\n");
+    EXPECT_THAT(test::input_error_of([&] { read_scene(flat); }, "read_scene"),
+                HasSubstr("key 'legend' in [[object]] #1: shows a field's colours (expected field = \"NAME\" beside it)"));
+    const fs::path same_side = scene_file("[image]\nlegend = true\n" + kWall + "field = \"pressure\"\n"
+                                          "legend = { position = \"right\" }\n");
+    EXPECT_THAT(test::input_error_of([&] { read_scene(same_side); }, "read_scene"),
+                HasSubstr("legend: position 'right' already has a legend"));
+    const fs::path bad_side = scene_file(kHead + kWall + "field = \"pressure\"\nlegend = { position = \"middle\" }\n");
+    EXPECT_THAT(test::input_error_of([&] { read_scene(bad_side); }, "read_scene"), HasSubstr("is 'middle'"));
+    const Scene none = read_scene(scene_file(kHead + kWall + "field = \"pressure\"\nlegend = false\n"));
+    EXPECT_TRUE(none.object_legends.empty());
 }
 
 }  // namespace
