@@ -19,23 +19,7 @@ std::array<NodeTriangle, 2> split_quad(const std::array<std::size_t, 4>& q) {
     return {{{q[1], q[2], q[3]}, {q[1], q[3], q[0]}}};                         // diagonal q1–q3
 }
 
-const std::array<CornerTriangle, 12>& cell_corner_triangles() {
-    static const std::array<CornerTriangle, 12> table = [] {
-        std::array<CornerTriangle, 12> t{};
-        for (std::size_t f = 0; f < 6; ++f) {
-            std::array<std::size_t, 4> quad{};
-            for (std::size_t v = 0; v < 4; ++v) quad[v] = static_cast<std::size_t>(kHexFaceCorners[f][v]);
-            const auto halves = split_quad(quad);  // the same rule, on corner numbers
-            for (std::size_t h = 0; h < 2; ++h) {
-                CornerTriangle c{static_cast<int>(halves[h][0]), static_cast<int>(halves[h][1]), static_cast<int>(halves[h][2])};
-                std::sort(c.begin(), c.end());
-                t[2 * f + h] = c;
-            }
-        }
-        return t;
-    }();
-    return table;
-}
+const std::array<CornerTriangle, 12>& cell_corner_triangles() { return kCellCornerTriangles; }
 
 const std::array<int, 12>& triangles_across_faces() {
     static const std::array<int, 12> table = [] {
@@ -54,37 +38,8 @@ const std::array<int, 12>& triangles_across_faces() {
     return table;
 }
 
-namespace {
-
-struct EdgeTables {
-    std::array<CornerEdge, kCellEdgeCount> edges{};
-    std::array<std::array<std::uint8_t, 3>, 12> of_triangle{};
-};
-
-const EdgeTables& edge_tables() {
-    static const EdgeTables tables = [] {
-        EdgeTables e;
-        std::size_t count = 0;
-        const auto index_of = [&](int lo, int hi) {
-            for (std::size_t i = 0; i < count; ++i)
-                if (e.edges[i] == CornerEdge{lo, hi}) return static_cast<std::uint8_t>(i);
-            e.edges[count] = {lo, hi};
-            return static_cast<std::uint8_t>(count++);
-        };
-        const auto& triangles = cell_corner_triangles();
-        for (std::size_t t = 0; t < 12; ++t) {
-            const auto [a, b, c] = triangles[t];
-            e.of_triangle[t] = {index_of(a, b), index_of(a, c), index_of(b, c)};
-        }
-        return e;
-    }();
-    return tables;
-}
-
-}  // namespace
-
-const std::array<CornerEdge, kCellEdgeCount>& cell_corner_edges() { return edge_tables().edges; }
-const std::array<std::array<std::uint8_t, 3>, 12>& triangle_edges() { return edge_tables().of_triangle; }
+const std::array<CornerEdge, kCellEdgeCount>& cell_corner_edges() { return kCellCornerEdges; }
+const std::array<std::array<std::uint8_t, 3>, 12>& triangle_edges() { return kTriangleEdges; }
 
 std::array<NodeTriangle, 12> cell_triangles(const CurvilinearGrid& grid, const CellIndex& cell) {
     const auto nodes = cell_corner_nodes(grid, cell);

@@ -353,11 +353,13 @@ bool CurvilinearVolume::crossed_before(const WalkedCell& cell, const ExitHit& a,
 std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const RayTriangleFrame& frame,
                                                                        const WalkedCell& cell, int entry_triangle,
                                                                        double t_entry) const {
-    const auto& triangles = cell_corner_triangles();
-    const auto& edges = cell_corner_edges();
-    const auto& of_triangle = triangle_edges();
+    // The constant tables, so the loops unroll over fixed corners and bits.
+    constexpr const auto& triangles = kCellCornerTriangles;
+    constexpr const auto& edges = kCellCornerEdges;
+    constexpr const auto& of_triangle = kTriangleEdges;
     std::array<EdgeFunction, kCellEdgeCount> e;
     unsigned positive = 0, negative = 0;  // bit i: edge i's perturbed sign
+#pragma GCC unroll 18
     for (std::size_t i = 0; i < kCellEdgeCount; ++i) {
         e[i] = edge_function(cell.corners[static_cast<std::size_t>(edges[i][0])],
                              cell.corners[static_cast<std::size_t>(edges[i][1])]);
@@ -370,6 +372,7 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     // (u = E(b→c), v = E(c→a) = −E(a→c), w = E(a→b)), found without a
     // branch per triangle: which ones the ray crosses is unpredictable.
     unsigned candidates = 0;
+#pragma GCC unroll 12
     for (std::size_t t = 0; t < 12; ++t) {
         const auto [ab, ac, bc] = of_triangle[t];
         const unsigned same = (1u << ab) | (1u << bc), opposite = 1u << ac;
@@ -419,11 +422,13 @@ void CurvilinearVolume::step_across(const RayTriangleFrame& frame, int face, Wal
         cell.id -= static_cast<std::uint32_t>(cells().cell_stride(axis));
         cell.first_node -= cells().node_stride(axis);
     }
-    std::array<ProjectedVertex, 8> corners;
+    // In place: the shared face's corners move to the other side first.
+    const std::size_t kept = up ? 0 : bit;  // the axis bit of the corners carried over
     for (std::size_t c = 0; c < 8; ++c)
-        corners[c] = ((c & bit) != 0) != up ? cell.corners[c ^ bit]
-                                            : project_vertex(frame, grid_->point(cell.first_node + cells().corner_offset(c)));
-    cell.corners = corners;
+        if ((c & bit) == kept) cell.corners[c] = cell.corners[c ^ bit];
+    for (std::size_t c = 0; c < 8; ++c)
+        if ((c & bit) != kept)
+            cell.corners[c] = project_vertex(frame, grid_->point(cell.first_node + cells().corner_offset(c)));
 }
 
 double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle,

@@ -83,5 +83,24 @@ TEST(HexCell, EighteenEdgesServeTheTwelveTriangles) {
     }
 }
 
+TEST(HexCell, TheConstantTrianglesAreSplitQuadsRuleOnCornerNumbers) {
+    // kCellCornerTriangles is computed at compile time by its own copy of
+    // the split; it must be split_quad's, sorted, face by face.
+    for (std::size_t f = 0; f < 6; ++f) {
+        std::array<std::size_t, 4> quad{};
+        for (std::size_t v = 0; v < 4; ++v) quad[v] = static_cast<std::size_t>(kHexFaceCorners[f][v]);
+        const auto halves = split_quad(quad);
+        for (std::size_t h = 0; h < 2; ++h) {
+            CornerTriangle expected{static_cast<int>(halves[h][0]), static_cast<int>(halves[h][1]),
+                                    static_cast<int>(halves[h][2])};
+            std::sort(expected.begin(), expected.end());
+            EXPECT_EQ(kCellCornerTriangles[2 * f + h], expected) << "face " << f << " half " << h;
+        }
+    }
+    EXPECT_EQ(&cell_corner_triangles(), &kCellCornerTriangles);
+    EXPECT_EQ(&cell_corner_edges(), &kCellCornerEdges);
+    EXPECT_EQ(&triangle_edges(), &kTriangleEdges);
+}
+
 }  // namespace
 }  // namespace hexray
