@@ -159,10 +159,19 @@ void AdaptiveRefinement::trace_all(int x0, int y0, int x1, int y1) {
 // The block's untraced pixels take its corners' bilinear blend; on an edge
 // the blend depends only on that edge's two corners, so the blocks either
 // side of it agree.
+// The corners are read once for the block, not once per pixel; each pixel
+// takes blend's expression, so the same value.
 void AdaptiveRefinement::fill(int x0, int y0, int x1, int y1) {
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-            if (const std::size_t i = index(x, y); !is_traced_[i]) (*pixels_)[i] = blend(x0, y0, x1, y1, x, y);
+    const glm::vec4 c00 = traced(x0, y0), c10 = traced(x1, y0), c01 = traced(x0, y1), c11 = traced(x1, y1);
+    for (int y = y0; y <= y1; ++y) {
+        const float fy = fraction(y, y0, y1);
+        for (int x = x0; x <= x1; ++x) {
+            const std::size_t i = index(x, y);
+            if (is_traced_[i]) continue;
+            const float fx = fraction(x, x0, x1);
+            (*pixels_)[i] = lerp(lerp(c00, c10, fx), lerp(c01, c11, fx), fy);
+        }
+    }
 }
 
 }  // namespace hexray

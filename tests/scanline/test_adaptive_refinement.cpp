@@ -73,6 +73,33 @@ TEST(AdaptiveRefinement, APlaneIsInterpolatedFromTheTestedLattice) {
         }
 }
 
+TEST(AdaptiveRefinement, AFilledPixelIsItsBlocksCornerBlendBitForBit) {
+    // fill reads a block's corners once; each pixel must still be exactly
+    // lerp(lerp(c00, c10, fx), lerp(c01, c11, fx), fy) in float, the
+    // blend that is tested, so images do not move with how fill is written.
+    const auto bilinear = [](int x, int y) {
+        const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+        return glm::vec4(0.1f + 0.01f * fx + 0.02f * fy + 0.001f * fx * fy, 0.3f - 0.004f * fx, 0.2f + 0.003f * fy,
+                         0.9f);
+    };
+    const int width = 17, row_begin = 0, row_end = 8;
+    const BandRun run = refine(1e-3f, width, row_begin, row_end, 8, bilinear);
+    ASSERT_LT(run.count, static_cast<std::uint64_t>(width * 8));  // some pixels were interpolated
+    const auto lerp = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + (b - a) * f; };
+    int filled = 0;
+    for (int bx = 0; bx + 8 < width; bx += 8)
+        for (int y = 0; y <= 7; ++y)
+            for (int x = bx; x <= bx + 8; ++x) {
+                if (run.traced.count({x, y})) continue;
+                const glm::vec4 c00 = at(run, width, 0, bx, 0), c10 = at(run, width, 0, bx + 8, 0),
+                                c01 = at(run, width, 0, bx, 7), c11 = at(run, width, 0, bx + 8, 7);
+                const float fx = static_cast<float>(x - bx) / 8.0f, fy = static_cast<float>(y) / 7.0f;
+                EXPECT_EQ(at(run, width, 0, x, y), lerp(lerp(c00, c10, fx), lerp(c01, c11, fx), fy)) << x << ", " << y;
+                ++filled;
+            }
+    EXPECT_GT(filled, 0);
+}
+
 TEST(AdaptiveRefinement, AUniformBlockStaysExactlyUniform) {
     const auto grey = [](int, int) { return glm::vec4(0.3f, 0.7f, 0.1f, 0.9f); };
     const BandRun run = refine(0.005f, 17, 0, 8, 8, grey);
