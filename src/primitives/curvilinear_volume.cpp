@@ -422,13 +422,16 @@ void CurvilinearVolume::step_across(const RayTriangleFrame& frame, int face, Wal
         cell.id -= static_cast<std::uint32_t>(cells().cell_stride(axis));
         cell.first_node -= cells().node_stride(axis);
     }
-    // In place: the shared face's corners move to the other side first.
-    const std::size_t kept = up ? 0 : bit;  // the axis bit of the corners carried over
-    for (std::size_t c = 0; c < 8; ++c)
-        if ((c & bit) == kept) cell.corners[c] = cell.corners[c ^ bit];
-    for (std::size_t c = 0; c < 8; ++c)
-        if ((c & bit) != kept)
-            cell.corners[c] = project_vertex(frame, grid_->point(cell.first_node + cells().corner_offset(c)));
+    // In place, without a branch per corner: the exit face's corners become
+    // the new cell's opposite face (the axis bit flipped), then the exit
+    // face's corners are the new ones.
+    const auto& shared = kHexFaceCorners[static_cast<std::size_t>(face)];
+#pragma GCC unroll 4
+    for (const int c : shared) cell.corners[static_cast<std::size_t>(c) ^ bit] = cell.corners[static_cast<std::size_t>(c)];
+#pragma GCC unroll 4
+    for (const int c : shared)
+        cell.corners[static_cast<std::size_t>(c)] =
+            project_vertex(frame, grid_->point(cell.first_node + cells().corner_offset(static_cast<std::size_t>(c))));
 }
 
 double CurvilinearVolume::walk_cells(const RayTriangleFrame& frame, WalkedCell cell, int entry_triangle,
