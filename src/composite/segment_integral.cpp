@@ -1,6 +1,7 @@
 #include "composite/segment_integral.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -110,15 +111,15 @@ SegmentColor integrate_piece(const LinearPiece& piece, double opacity_unit) {
 namespace {
 
 // Composites the pieces of [v0, v1] (split at control values) front to
-// back; `color_at(f, inside)` is the unlit colour at fraction f of the
-// segment, taken from the piece holding fraction `inside`.
+// back; `color_at(fa, fb, inside)` is the unlit colour at fractions fa and
+// fb of the segment, taken from the piece holding fraction `inside`.
 template <typename ColorAt>
 SegmentColor integrate_split(const TransferFunction& transfer, double v0, double v1, double length,
                              const AffineLight& light, const ColorAt& color_at) {
     const double unit = transfer.opacity_unit();
     if (v0 == v1) {
         const double a = transfer.opacity_on_piece(v0, v0);
-        const glm::dvec3 c = light(color_at(0.0, 0.0));
+        const glm::dvec3 c = light(color_at(0.0, 0.0, 0.0)[0]);
         return integrate_piece({length, a, a, c, c}, unit);
     }
     thread_local std::vector<double> splits;
@@ -131,8 +132,9 @@ SegmentColor integrate_split(const TransferFunction& transfer, double v0, double
         if (wb == wa) continue;
         const double fa = (wa - v0) / (v1 - v0), fb = (wb - v0) / (v1 - v0), mid = 0.5 * (wa + wb);
         const double fm = 0.5 * (fa + fb);
-        const LinearPiece piece{length * (fb - fa), transfer.opacity_on_piece(wa, mid),
-                                transfer.opacity_on_piece(wb, mid), light(color_at(fa, fm)), light(color_at(fb, fm))};
+        const auto [alpha_a, alpha_b] = transfer.opacity_on_piece(wa, wb, mid);
+        const auto [color_a, color_b] = color_at(fa, fb, fm);
+        const LinearPiece piece{length * (fb - fa), alpha_a, alpha_b, light(color_a), light(color_b)};
         sum.add_behind(integrate_piece(piece, unit));
         if (sum.alpha >= 1.0) break;
         wa = wb;
@@ -144,17 +146,18 @@ SegmentColor integrate_split(const TransferFunction& transfer, double v0, double
 
 SegmentColor integrate_segment(const TransferFunction& transfer, double v0, double v1, double length,
                                const AffineLight& light) {
-    return integrate_split(transfer, v0, v1, length, light, [&](double f, double inside) {
-        const double v = v0 + f * (v1 - v0), in = v0 + inside * (v1 - v0);
-        return transfer.color_on_piece(v, in);
+    return integrate_split(transfer, v0, v1, length, light, [&](double fa, double fb, double inside) {
+        const double va = v0 + fa * (v1 - v0), vb = v0 + fb * (v1 - v0), in = v0 + inside * (v1 - v0);
+        return transfer.color_on_piece(va, vb, in);
     });
 }
 
 SegmentColor integrate_segment(const TransferFunction& transfer, double v0, double v1, double c0, double c1,
                                double length, const AffineLight& light) {
     const glm::dvec3 color0 = transfer.color_on_piece(c0, c0), color1 = transfer.color_on_piece(c1, c1);
-    return integrate_split(transfer, v0, v1, length, light,
-                           [&](double f, double) { return color0 + f * (color1 - color0); });
+    return integrate_split(transfer, v0, v1, length, light, [&](double fa, double fb, double) {
+        return std::array<glm::dvec3, 2>{color0 + fa * (color1 - color0), color0 + fb * (color1 - color0)};
+    });
 }
 
 }  // namespace hexray

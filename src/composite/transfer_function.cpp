@@ -41,6 +41,21 @@ Value on_piece(const std::vector<Point>& points, double v, double inside, Value 
     return (*lo).*member + f * ((*hi).*member - (*lo).*member);
 }
 
+// on_piece at two values with one search: the same arithmetic for each.
+template <typename Point, typename Value>
+std::array<Value, 2> on_piece(const std::vector<Point>& points, double a, double b, double inside,
+                              Value Point::*member) {
+    if (inside <= points.front().value) return {points.front().*member, points.front().*member};
+    if (inside >= points.back().value) return {points.back().*member, points.back().*member};
+    const auto hi = std::upper_bound(points.begin(), points.end(), inside,
+                                     [](double x, const Point& p) { return x < p.value; });
+    const auto lo = hi - 1;
+    const double span = hi->value - lo->value;
+    if (span <= 0.0) return {(*hi).*member, (*hi).*member};
+    const double fa = (a - lo->value) / span, fb = (b - lo->value) / span;
+    return {(*lo).*member + fa * ((*hi).*member - (*lo).*member), (*lo).*member + fb * ((*hi).*member - (*lo).*member)};
+}
+
 template <typename Point>
 void values_between(const std::vector<Point>& points, double lo, double hi, std::vector<double>& out) {
     auto it = std::upper_bound(points.begin(), points.end(), lo, [](double x, const Point& p) { return x < p.value; });
@@ -161,6 +176,14 @@ glm::dvec3 TransferFunction::color_on_piece(double value, double inside) const {
 
 double TransferFunction::opacity_on_piece(double value, double inside) const {
     return on_piece(opacity_points_, value, inside, &OpacityPoint::opacity);
+}
+
+std::array<glm::dvec3, 2> TransferFunction::color_on_piece(double a, double b, double inside) const {
+    return on_piece(color_points_, a, b, inside, &ColorPoint::color);
+}
+
+std::array<double, 2> TransferFunction::opacity_on_piece(double a, double b, double inside) const {
+    return on_piece(opacity_points_, a, b, inside, &OpacityPoint::opacity);
 }
 
 void TransferFunction::control_values_between(double lo, double hi, std::vector<double>& out) const {

@@ -7,6 +7,7 @@
 // ray gets 1 − (1 − α)^(l / unit), so a uniform slab composites to the same
 // pixel for any step.
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ public:
     /// on. For pre-integration, which is exact for the map, not the table.
     glm::dvec3 color_on_piece(double value, double inside) const;
     double opacity_on_piece(double value, double inside) const;
+    /// Both at two values on the one piece holding `inside`: what the
+    /// one-value forms give for `a` and for `b`, bit for bit, with one
+    /// search (segment_integral.cpp asks for both ends of every piece).
+    std::array<glm::dvec3, 2> color_on_piece(double a, double b, double inside) const;
+    std::array<double, 2> opacity_on_piece(double a, double b, double inside) const;
     /// The control-point values strictly between lo and hi (both maps),
     /// ascending, with duplicates: where a segment's pieces end.
     void control_values_between(double lo, double hi, std::vector<double>& out) const;

@@ -449,5 +449,30 @@ TEST(TransferFunction, OneFieldsColourDomainIsItsColourMapsSpan) {
     EXPECT_NEAR(tf.opacity(2.5), 0.5, 1e-9);
 }
 
+TEST(TransferFunction, TheTwoValueOnPieceFormsAreTheOneValueFormsBitForBit) {
+    // segment_integral asks for both ends of a piece with one search; each
+    // value must be what the one-value form gives, at steps (the shells'
+    // edges), beyond the ends and inside pieces, so pre-integrated images
+    // do not move.
+    const TransferFunction smooth(kColors, kOpacities);
+    const TransferFunction shells =
+        make_shell_transfer({{3.8, 0.2, {0.0, 1.0, 0.0}, 1.0}, {1.0, 0.5, {1.0, 0.0, 0.0}, 0.5}});
+    for (const TransferFunction* tf : {&smooth, &shells}) {
+        const double lo = tf->domain_min(), hi = tf->domain_max(), span = hi - lo;
+        for (int i = -3; i <= 43; ++i) {
+            const double inside = lo + span * i / 40.0;
+            for (const double a : {inside - 0.013 * span, inside, inside + 0.021 * span})
+                for (const double b : {inside - 0.007 * span, inside + 0.011 * span}) {
+                    const auto opacities = tf->opacity_on_piece(a, b, inside);
+                    EXPECT_EQ(opacities[0], tf->opacity_on_piece(a, inside)) << a << " in " << inside;
+                    EXPECT_EQ(opacities[1], tf->opacity_on_piece(b, inside)) << b << " in " << inside;
+                    const auto colors = tf->color_on_piece(a, b, inside);
+                    EXPECT_EQ(colors[0], tf->color_on_piece(a, inside)) << a << " in " << inside;
+                    EXPECT_EQ(colors[1], tf->color_on_piece(b, inside)) << b << " in " << inside;
+                }
+        }
+    }
+}
+
 }  // namespace
 }  // namespace hexray
