@@ -50,7 +50,8 @@ struct Candidate {
 };
 
 /// Every tick before crowded labels are left out: the ends first (they are
-/// never left out), then the round numbers from low to high.
+/// never left out), then the round numbers from low to high, but those
+/// within a third of a step of an end.
 std::vector<Candidate> candidate_ticks(const TransferFunction& transfer, int ticks) {
     const double lo = transfer.color_domain_min(), hi = transfer.color_domain_max();
     if (ticks <= 0) return {};
@@ -58,11 +59,21 @@ std::vector<Candidate> candidate_ticks(const TransferFunction& transfer, int tic
         const double middle = hi > lo ? lo + 0.5 * (hi - lo) : lo;
         return {{middle, 0.5, format_with(middle, 4)}};
     }
-    std::vector<Candidate> out{{lo, 0.0, format_with(lo, 4)}, {hi, 1.0, format_with(hi, 4)}};
-    const double step = round_step(lo, hi, ticks);
+    // Every label shows its integer part, up to six digits (300 and 50000,
+    // not 3e+02 and 5e+04); the ends to 4 significant digits, the round
+    // numbers to as many as their step needs.
     const double largest = std::max(std::abs(lo), std::abs(hi));
-    const int digits = std::clamp(static_cast<int>(std::floor(std::log10(largest)) - std::floor(std::log10(step))) + 1, 1, 15);
-    for (double v : round_values_between(lo, hi, ticks)) out.push_back({v, fraction_of(v, lo, hi), format_with(v, digits)});
+    const int magnitude = static_cast<int>(std::floor(std::log10(largest)));
+    const int integer_digits = std::min(magnitude + 1, 6);
+    const int end_digits = std::max(4, integer_digits);
+    std::vector<Candidate> out{{lo, 0.0, format_with(lo, end_digits)}, {hi, 1.0, format_with(hi, end_digits)}};
+    const double step = round_step(lo, hi, ticks);
+    const int digits = std::clamp(
+        std::max(magnitude - static_cast<int>(std::floor(std::log10(step))) + 1, integer_digits), 1, 15);
+    // A round number within a third of a step of an end says nothing the end's
+    // label does not (0.65 beside 0.64 reads as a misprint): left out.
+    for (double v : round_values_between(lo, hi, ticks))
+        if (3.0 * std::min(v - lo, hi - v) >= step) out.push_back({v, fraction_of(v, lo, hi), format_with(v, digits)});
     return out;
 }
 
@@ -109,7 +120,7 @@ void draw_tick_marks(Image& image, const LegendLayout& layout, const std::vector
 class TextPainter {
 public:
     TextPainter(Image& image, std::string font, int font_size, const glm::vec4& ink)
-        : image_(image), codec_(image_codec()) {
+        : image_(image), codec_(text_codec()) {
         style_.font = std::move(font);
         style_.size = font_size;
         for (int c = 0; c < 4; ++c) style_.color[c] = ink[c];
