@@ -91,15 +91,18 @@ struct RectilinearMarcher::RayLighting {
         offset = glm::vec3(0.0f);
         const float magnitude = glm::length(g);
         if (!(magnitude > threshold) || magnitude == 0.0f) return;
-        glm::vec3 n = g / magnitude;
-        if (glm::dot(n, to_viewer) < 0.0f) n = -n;
+        // Without branches on the normal's side: a gradient's direction is
+        // noise to the branch predictor, and a mispredicted branch costs more
+        // than the arithmetic. A term left out adds 0 (the same sums).
+        const glm::vec3 unit = g / magnitude;
+        const glm::vec3 n = unit * (glm::dot(unit, to_viewer) < 0.0f ? -1.0f : 1.0f);
         glm::vec3 d(0.0f), s(0.0f);
         for (int i = 0; i < lights; ++i) {
             const float n_dot_l = glm::dot(n, l[i]);
-            if (n_dot_l <= 0.0f) continue;
-            d += radiance[i] * n_dot_l;
             const float n_dot_h = glm::dot(n, h[i]);
-            if (n_dot_h > 0.0f) s += radiance[i] * power(n_dot_h);
+            const bool highlit = n_dot_l > 0.0f && n_dot_h > 0.0f;
+            d += radiance[i] * (n_dot_l > 0.0f ? n_dot_l : 0.0f);
+            s += radiance[i] * ((highlit ? 1.0f : 0.0f) * power(highlit ? n_dot_h : 1.0f));
         }
         scale = ambient + diffuse * d;
         offset = specular * s;
@@ -496,6 +499,10 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
             alpha = e[3] >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e[3], (to - from) / dt));
         }
         ++j;
+        // Unlit, a transparent sample adds 0 to the sums (the same bits):
+        // cheaper than a branch that sample values near the transfer
+        // function's zero-opacity edge make unpredictable. Lit, it saves
+        // the shading.
         if (!(alpha > 0.0f)) continue;
         Float4 premultiplied;
         if constexpr (Lit) {
