@@ -16,7 +16,6 @@
 namespace hexray {
 namespace {
 
-constexpr int kMaxDirectionalLights = 8;
 constexpr std::size_t kMaxIsosurfaces = 8;  // more: the integrator's general path
 // Samples are jumped over only this far (in steps) inside a block's far
 // face, so float rounding of the positions can never jump a sample that lies
@@ -64,56 +63,6 @@ using Float4 = float __attribute__((vector_size(16)));
 }
 
 }  // namespace
-
-// The per-ray part of Phong (composite/shading.h): the viewer, the
-// directional lights' directions and half vectors, the ambient sum.
-struct RectilinearMarcher::RayLighting {
-    bool lit = false;
-    glm::vec3 to_viewer{0.0f}, ambient{0.0f};
-    float diffuse = 0.0f, specular = 0.0f, shininess = 1.0f, threshold = 0.0f;
-    int lights = 0;
-    glm::vec3 l[kMaxDirectionalLights], h[kMaxDirectionalLights], radiance[kMaxDirectionalLights];
-
-    int integer_shininess = 0;  // > 0: shininess is this whole number, raised by squaring
-
-    float power(float x) const {
-        if (integer_shininess == 0) return std::pow(x, shininess);
-        float result = 1.0f;
-        for (int e = integer_shininess; e > 0; e >>= 1, x *= x)
-            if (e & 1) result *= x;
-        return result;
-    }
-
-    // Phong at world gradient g as shade_phong, affine in the albedo c:
-    // lit = c · scale + offset (composite/segment_integral.h's AffineLight).
-    void factors(const glm::vec3& g, glm::vec3& scale, glm::vec3& offset) const {
-        scale = glm::vec3(1.0f);
-        offset = glm::vec3(0.0f);
-        const float magnitude = glm::length(g);
-        if (!(magnitude > threshold) || magnitude == 0.0f) return;
-        // Without branches on the normal's side: a gradient's direction is
-        // noise to the branch predictor, and a mispredicted branch costs more
-        // than the arithmetic. A term left out adds 0 (the same sums).
-        const glm::vec3 unit = g / magnitude;
-        const glm::vec3 n = unit * (glm::dot(unit, to_viewer) < 0.0f ? -1.0f : 1.0f);
-        glm::vec3 d(0.0f), s(0.0f);
-        for (int i = 0; i < lights; ++i) {
-            const float n_dot_l = glm::dot(n, l[i]);
-            const float n_dot_h = glm::dot(n, h[i]);
-            const bool highlit = n_dot_l > 0.0f && n_dot_h > 0.0f;
-            d += radiance[i] * (n_dot_l > 0.0f ? n_dot_l : 0.0f);
-            s += radiance[i] * ((highlit ? 1.0f : 0.0f) * power(highlit ? n_dot_h : 1.0f));
-        }
-        scale = ambient + diffuse * d;
-        offset = specular * s;
-    }
-    // The lit colour of albedo `c` at world gradient g.
-    glm::vec3 shade(const glm::vec3& c, const glm::vec3& g) const {
-        glm::vec3 scale, offset;
-        factors(g, scale, offset);
-        return c * scale + offset;
-    }
-};
 
 // Front-to-back "over" into local sums, put behind the pixel at the end; the
 // pixel is opaque once the two together reach its threshold.
@@ -341,37 +290,8 @@ int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse
     return std::max(j + 1, j + static_cast<int>(exit));
 }
 
-std::optional<RectilinearMarcher::RayLighting> RectilinearMarcher::lighting(const Ray& ray,
-                                                                             std::span<const Light> lights) const {
-    RayLighting r;
-    r.to_viewer = glm::vec3(-glm::normalize(ray.direction));
-    r.lit = style_->shading;
-    if (!r.lit) return r;
-    const Material& m = style_->material;
-    r.diffuse = static_cast<float>(m.diffuse);
-    r.specular = static_cast<float>(m.specular);
-    r.shininess = static_cast<float>(m.shininess);
-    if (m.shininess >= 1.0 && m.shininess <= 1024.0 && m.shininess == std::floor(m.shininess))
-        r.integer_shininess = static_cast<int>(m.shininess);
-    r.threshold = static_cast<float>(style_->gradient_threshold);
-    glm::dvec3 ambient(0.0);
-    for (const Light& light : lights) {
-        const glm::dvec3 radiance = light.intensity * light.color;
-        if (light.type == Light::Type::ambient) {
-            ambient += radiance;
-            continue;
-        }
-        if (light.type != Light::Type::directional || r.lights == kMaxDirectionalLights) return std::nullopt;
-        const glm::dvec3 l = direction_to_light(light, glm::dvec3(0.0));
-        const glm::dvec3 half = l - glm::normalize(ray.direction);
-        const double half_length = glm::length(half);
-        r.l[r.lights] = glm::vec3(l);
-        r.h[r.lights] = half_length > 0.0 ? glm::vec3(half / half_length) : glm::vec3(0.0f);
-        r.radiance[r.lights] = glm::vec3(radiance);
-        ++r.lights;
-    }
-    r.ambient = glm::vec3(m.ambient * ambient);
-    return r;
+std::optional<RayPhong> RectilinearMarcher::lighting(const Ray& ray, std::span<const Light> lights) const {
+    return RayPhong::for_ray(ray.direction, lights, style_->material, style_->gradient_threshold, style_->shading);
 }
 
 // The isosurfaces crossed between the previous sample and this one (t, v),
@@ -411,7 +331,7 @@ struct RectilinearMarcher::SampledRay {
     const Ray& ray;
     const SampledStretch& stretch;
     std::span<const Light> lights;
-    const RayLighting& light;
+    const RayPhong& light;
     const StepTables& tables;
     IndexRay index;
     glm::dvec3 u0, du;  // the same in double, for values taken again near a level
@@ -552,7 +472,7 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
                  crossings};
     PreviousSample mine = previous;  // in registers, written back at the end
     Accumulator acc(pixel.alpha(), pixel.threshold());
-    const bool lit = light->lit && !lit_nodes_.empty(), surfaces = !style_->isosurfaces.empty();
+    const bool lit = light->lit() && !lit_nodes_.empty(), surfaces = !style_->isosurfaces.empty();
     const bool opaque = lit ? (surfaces ? march_sampled<true, true>(r, mine, acc) : march_sampled<true, false>(r, mine, acc))
                             : (surfaces ? march_sampled<false, true>(r, mine, acc)
                                         : march_sampled<false, false>(r, mine, acc));
@@ -570,11 +490,11 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
 // crossings (refined on the field), each composited in depth order; lit by
 // the gradient at its middle, as the generic pre-integration.
 void RectilinearMarcher::add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                                   const RayLighting& light, double ta, double va, double tb, double vb,
+                                   const RayPhong& light, double ta, double va, double tb, double vb,
                                    Accumulator& acc, std::vector<double>* crossings) const {
     if (!(tb > ta)) return;
     AffineLight affine;
-    if (light.lit && !lit_nodes_.empty()) {
+    if (light.lit() && !lit_nodes_.empty()) {
         glm::vec3 scale, offset;
         light.factors(glm::vec3(world_gradient(index_at(ray, 0.5 * (ta + tb)))), scale, offset);
         affine = {glm::dvec3(scale), glm::dvec3(offset)};
@@ -628,7 +548,7 @@ double RectilinearMarcher::joined_front_value(const Ray& ray, const SampledStret
 // values the optical depth scales with the length; the colour's weighting
 // along it is the full step's), lit at its middle.
 void RectilinearMarcher::add_cut_step_of(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                                         const RayLighting& light, const PreintegrationTable& table, double ta,
+                                         const RayPhong& light, const PreintegrationTable& table, double ta,
                                          double v0, double tb, double v1, Accumulator& acc,
                                          std::vector<double>* crossings) const {
     if (!(tb > ta)) return;
@@ -641,7 +561,7 @@ void RectilinearMarcher::add_cut_step_of(const Ray& ray, const SampledStretch& s
     const float alpha =
         e.alpha >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (tb - ta) / stretch.dt));
     glm::vec3 color = glm::vec3(e.r, e.g, e.b) * (alpha / e.alpha);
-    if (light.lit && !lit_nodes_.empty()) {
+    if (light.lit() && !lit_nodes_.empty()) {
         glm::vec3 scale, offset;
         light.factors(cell_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb))))), scale, offset);
         color = color * scale + alpha * offset;
@@ -667,7 +587,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     const IndexRay index{glm::vec3(u0), glm::vec3(du)};
     const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
     const bool skipping = blocks_ && !tables.invisible.empty();
-    const bool lit = light->lit && !lit_nodes_.empty();
+    const bool lit = light->lit() && !lit_nodes_.empty();
     const bool surfaces = !style_->isosurfaces.empty();
     Accumulator acc(pixel.alpha(), pixel.threshold());
     std::uint64_t interpolated = 0, skipped = 0;

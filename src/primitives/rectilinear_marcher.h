@@ -42,6 +42,7 @@
 #include <tbb/collaborative_call_once.h>
 
 #include "composite/preintegration_table.h"
+#include "composite/shading_ray.h"
 #include "composite/step_transfer_table.h"
 #include "composite/volume_source.h"
 #include "core/transform.h"
@@ -114,7 +115,6 @@ private:
         mutable tbb::collaborative_once_flag preintegration_once;
         mutable std::unique_ptr<const PreintegrationTable> preintegration;
     };
-    struct RayLighting;
     struct Accumulator;
     struct Cell;
     struct SampledRay;
@@ -132,7 +132,7 @@ private:
     bool near_level(double v) const;
     bool crosses_any(double a, double b) const;
     int block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell, int radius) const;
-    std::optional<RayLighting> lighting(const Ray& ray, std::span<const Light> lights) const;
+    std::optional<RayPhong> lighting(const Ray& ray, std::span<const Light> lights) const;
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                        const PreviousSample& previous, double t, double v, Accumulator& acc,
                        std::vector<double>* crossings) const;
@@ -141,10 +141,10 @@ private:
     double joined_front_value(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                               const PreviousSample& previous, Accumulator& acc, std::vector<double>* crossings) const;
     void add_cut_step_of(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                         const RayLighting& light, const PreintegrationTable& table, double ta, double v0, double tb,
+                         const RayPhong& light, const PreintegrationTable& table, double ta, double v0, double tb,
                          double v1, Accumulator& acc, std::vector<double>* crossings) const;
     void add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                   const RayLighting& light, double ta, double va, double tb, double vb, Accumulator& acc,
+                   const RayPhong& light, double ta, double va, double tb, double vb, Accumulator& acc,
                    std::vector<double>* crossings) const;
 
     const RectilinearGrid* grid_;
