@@ -58,6 +58,38 @@ public:
         factors(g, scale, offset);
         return c * scale + offset;
     }
+    /// Four floats, one sample each (GCC's and Clang's vector extension).
+    using Lanes = float __attribute__((vector_size(16)));
+    /// shade() of four samples at once, lane by lane the same operations in
+    /// the same order (the same bits): albedos (r, g, b) in, lit colours out,
+    /// at world gradients (gx, gy, gz).
+    [[gnu::always_inline]] inline void shade4(Lanes& r, Lanes& g, Lanes& b, const Lanes& gx, const Lanes& gy,
+                                              const Lanes& gz) const {
+        using Mask = int __attribute__((vector_size(16)));
+        const auto select = [](Mask m, Lanes yes, Lanes no) {
+            return reinterpret_cast<Lanes>((m & reinterpret_cast<Mask>(yes)) | (~m & reinterpret_cast<Mask>(no)));
+        };
+        const Lanes zero{}, one = zero + 1.0f;
+        const Lanes magnitude = sqrt4(gx * gx + gy * gy + gz * gz);
+        const Mask shaded = (magnitude > threshold_) & (magnitude != zero);
+        const Lanes safe = select(shaded, magnitude, one);  // no 0/0 in the lanes left alone
+        Lanes nx = gx / safe, ny = gy / safe, nz = gz / safe;
+        const Lanes side = select(nx * to_viewer_.x + ny * to_viewer_.y + nz * to_viewer_.z < zero, -one, one);
+        nx *= side, ny *= side, nz *= side;
+        Lanes dr = zero, dg = zero, db = zero, sr = zero, sg = zero, sb = zero;
+        for (int i = 0; i < lights_; ++i) {
+            const Lanes n_dot_l = nx * l_[i].x + ny * l_[i].y + nz * l_[i].z;
+            const Lanes n_dot_h = nx * h_[i].x + ny * h_[i].y + nz * h_[i].z;
+            const Mask highlit = (n_dot_l > zero) & (n_dot_h > zero);
+            const Lanes diffuse = select(n_dot_l > zero, n_dot_l, zero);
+            const Lanes highlight = select(highlit, one, zero) * power4(select(highlit, n_dot_h, one));
+            dr += radiance_[i].x * diffuse, dg += radiance_[i].y * diffuse, db += radiance_[i].z * diffuse;
+            sr += radiance_[i].x * highlight, sg += radiance_[i].y * highlight, sb += radiance_[i].z * highlight;
+        }
+        r = select(shaded, r * (ambient_.x + diffuse_ * dr) + specular_ * sr, r * one + zero);
+        g = select(shaded, g * (ambient_.y + diffuse_ * dg) + specular_ * sg, g * one + zero);
+        b = select(shaded, b * (ambient_.z + diffuse_ * db) + specular_ * sb, b * one + zero);
+    }
     /// x^shininess: by squaring where the exponent is a whole number.
     [[gnu::always_inline]] inline float power(float x) const {
         if (integer_shininess_ == 0) return std::pow(x, shininess_);
@@ -68,6 +100,21 @@ public:
     }
 
 private:
+    [[gnu::always_inline]] inline Lanes power4(Lanes x) const {
+        if (integer_shininess_ == 0) return Lanes{power(x[0]), power(x[1]), power(x[2]), power(x[3])};
+        Lanes result = Lanes{} + 1.0f;
+        for (int e = integer_shininess_; e > 0; e >>= 1, x *= x)
+            if (e & 1) result *= x;
+        return result;
+    }
+    static Lanes sqrt4(Lanes x) {
+#if defined(__SSE__)
+        return __builtin_ia32_sqrtps(x);
+#else
+        return Lanes{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+#endif
+    }
+
     bool lit_ = false;
     glm::vec3 to_viewer_{0.0f}, ambient_{0.0f};
     float diffuse_ = 0.0f, specular_ = 0.0f, shininess_ = 1.0f, threshold_ = 0.0f;

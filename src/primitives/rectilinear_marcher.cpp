@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include <tbb/parallel_for.h>
 
@@ -326,6 +327,17 @@ void RectilinearMarcher::add_surface(const Ray& ray, std::span<const Light> ligh
     if (crossings) crossings->push_back(t);
 }
 
+// Lit samples with opacity, waiting to be shaded four at once
+// (RayPhong::shade4), in ray order: each one's albedo, opacity and world
+// gradient, and the march's state just after it.
+struct RectilinearMarcher::ShadeQueue {
+    RayPhong::Lanes r{}, g{}, b{}, alpha{}, gx{}, gy{}, gz{};
+    int j[4];
+    double value[4];
+    std::uint64_t interpolated[4], skipped[4];
+    int size = 0;
+};
+
 // One ray's stretch as the sampled march sees it, set up once.
 struct RectilinearMarcher::SampledRay {
     const Ray& ray;
@@ -368,6 +380,24 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
     int last = -1;  // the last sample taken or jumped to, and its value
     double last_value = 0.0;
     bool opaque = false;
+    ShadeQueue queue;
+    // Shades the queued samples and puts them into the sums; true once
+    // opaque, with the march's state rewound to the sample that made it so
+    // (the samples taken after it, unshaded, are as if never taken).
+    const auto flush = [&]() -> bool {
+        if (queue.size == 0) return false;
+        for (int i = queue.size; i < 4; ++i) queue.gx[i] = queue.gy[i] = queue.gz[i] = 0.0f;  // unlit lanes
+        r.light.shade4(queue.r, queue.g, queue.b, queue.gx, queue.gy, queue.gz);
+        const int size = std::exchange(queue.size, 0);
+        for (int i = 0; i < size; ++i) {
+            acc.add(Float4{queue.r[i], queue.g[i], queue.b[i], 1.0f} * queue.alpha[i]);
+            if (!acc.opaque()) continue;
+            last = queue.j[i], last_value = queue.value[i];
+            interpolated = queue.interpolated[i], skipped = queue.skipped[i];
+            return true;
+        }
+        return false;
+    };
     for (int j = 0; j < n && !opaque;) {
         const Cell c = locate(index.at(j));
         const double t = t_first + j * dt;
@@ -419,11 +449,15 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
             alpha = e[3] >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e[3], (to - from) / dt));
         }
         ++j;
-        // Unlit, a transparent sample adds 0 to the sums (the same bits):
-        // cheaper than a branch that sample values near the transfer
-        // function's zero-opacity edge make unpredictable. Lit, it saves
-        // the shading.
         if (!(alpha > 0.0f)) continue;
+        if constexpr (Lit && !Surfaces) {  // shaded four at once, composited in order
+            const int i = queue.size++;
+            queue.r[i] = e[0], queue.g[i] = e[1], queue.b[i] = e[2], queue.alpha[i] = alpha;
+            queue.gx[i] = lit_sample[1], queue.gy[i] = lit_sample[2], queue.gz[i] = lit_sample[3];
+            queue.j[i] = j - 1, queue.value[i] = v, queue.interpolated[i] = interpolated, queue.skipped[i] = skipped;
+            if (queue.size == 4) opaque = flush();
+            continue;
+        }
         Float4 premultiplied;
         if constexpr (Lit) {
             const glm::vec3 color = r.light.shade(glm::vec3(e[0], e[1], e[2]),
@@ -436,6 +470,7 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
         acc.add(premultiplied);
         opaque = acc.opaque();
     }
+    if (!opaque) opaque = flush();
     mine_out = last >= 0 ? PreviousSample{true, t_first + last * dt, last_value} : mine;
     acc_out = acc;
     r.interpolated += interpolated;

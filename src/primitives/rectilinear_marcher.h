@@ -118,6 +118,7 @@ private:
     struct Accumulator;
     struct Cell;
     struct SampledRay;
+    struct ShadeQueue;
 
     const StepTables& tables_for(double step) const;
     std::unique_ptr<const StepTables> build_tables(double step) const;

@@ -62,6 +62,45 @@ TEST(RayPhong, IsShadePhongOnEverySideOfTheGradient) {
     }
 }
 
+// shade4 is shade() four lanes at a time: the same bits in every lane,
+// whichever mix of lit, unlit (zero or sub-threshold gradient) and
+// back-facing samples share a call, for either way of raising the power.
+TEST(RayPhong, FourAtOnceIsShadeLaneByLane) {
+    const std::vector<Light> lights = {directional({0.2, -1.0, -0.3}, 0.8, {1.0, 0.9, 0.7}),
+                                       directional({-0.9, 0.1, 0.4}, 0.5, {0.3, 0.5, 1.0}), ambient(0.25)};
+    for (const double shininess : {32.0, 7.5}) {
+        Material m;
+        m.specular = 0.6, m.shininess = shininess;
+        const auto phong = RayPhong::for_ray(glm::dvec3(-0.3, -0.5, -1.0), lights, m, 0.05, true);
+        ASSERT_TRUE(phong.has_value());
+        int checked = 0, untouched = 0;
+        for (int call = 0; call < 64; ++call) {
+            RayPhong::Lanes r, g, b, gx, gy, gz;
+            glm::vec3 albedo[4], gradient[4];
+            for (int i = 0; i < 4; ++i) {
+                const float a = 0.37f * static_cast<float>(4 * call + i);
+                albedo[i] = glm::vec3(0.5f + 0.5f * std::sin(a), 0.5f + 0.4f * std::cos(1.3f * a), 0.3f);
+                gradient[i] = glm::vec3(std::sin(a) * std::cos(2.1f * a), std::sin(a) * std::sin(2.1f * a), std::cos(a)) *
+                              (0.02f * static_cast<float>(call % 5));  // 0, below and above the threshold
+                r[i] = albedo[i].x, g[i] = albedo[i].y, b[i] = albedo[i].z;
+                gx[i] = gradient[i].x, gy[i] = gradient[i].y, gz[i] = gradient[i].z;
+            }
+            phong->shade4(r, g, b, gx, gy, gz);
+            for (int i = 0; i < 4; ++i) {
+                const glm::vec3 want = phong->shade(albedo[i], gradient[i]);
+                EXPECT_EQ(r[i], want.x) << call << " lane " << i;
+                EXPECT_EQ(g[i], want.y) << call << " lane " << i;
+                EXPECT_EQ(b[i], want.z) << call << " lane " << i;
+                ++checked;
+                untouched += want == albedo[i];
+            }
+        }
+        EXPECT_EQ(checked, 256);
+        EXPECT_GT(untouched, 64);       // the unlit lanes were in the mix
+        EXPECT_LT(untouched, 256 - 64);  // and the lit ones
+    }
+}
+
 TEST(RayPhong, AtOrBelowTheThresholdASampleKeepsItsColour) {
     const std::vector<Light> lights = {directional({0.0, 0.0, -1.0}, 1.0, glm::dvec3(1.0))};
     const auto phong = RayPhong::for_ray({0.0, 0.0, -1.0}, lights, Material{}, 0.5, true);

@@ -142,6 +142,37 @@ TEST(RectilinearMarcher, LitFramesMatchTheGeneralSamplerWithinTheGradientsDiffer
     EXPECT_LT(max_difference(slow, fast), 2e-2);
 }
 
+// Lighting changes a sample's colour, never its opacity: a lit frame's alpha
+// must be the unlit frame's to the bit, with the same samples interpolated,
+// rays that turn opaque included. The lit march shades its samples four at
+// once after taking them, so this checks that it rewinds to the sample that
+// made a pixel opaque.
+TEST(RectilinearMarcher, LightingLeavesOpacityAndEarlyTerminationAlone) {
+    auto grid = blobs(41);
+    VolumeStyle dense = style(false, false);
+    dense.transfer = TransferFunction({{0.0, {0.2, 0.4, 1.0}}, {1.0, {1.0, 0.2, 0.1}}}, {{0.3, 0.0}, {0.5, 1.0}}, 0.05);
+    MarchCounts counts[2];
+    Image images[2];
+    for (const bool lit : {false, true}) {
+        dense.shading = lit;
+        Scene s = scene(grid, dense, true, true);
+        static_cast<RectilinearVolume&>(*s.objects.front()).marcher()->count_into(&counts[lit]);
+        images[lit] = render_frame(s);
+    }
+    int opaque = 0, differing = 0, colour_changed = 0;
+    for (int y = 0; y < images[0].height(); ++y)
+        for (int x = 0; x < images[0].width(); ++x) {
+            differing += images[0].at(x, y).w != images[1].at(x, y).w;
+            opaque += images[0].at(x, y).w > 0.98f;
+            colour_changed += images[0].at(x, y).x != images[1].at(x, y).x;
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(opaque, 50);           // early termination was exercised
+    EXPECT_GT(colour_changed, 100);  // and the lit frame was lit
+    EXPECT_EQ(counts[1].interpolated, counts[0].interpolated);
+    EXPECT_EQ(counts[1].skipped, counts[0].skipped);
+}
+
 TEST(RectilinearMarcher, SkippingChangesNothingAndJumpsSamples) {
     auto grid = blobs(41);
     MarchCounts counts[2];
