@@ -31,7 +31,11 @@ per core (ms · threads / count).
 
     xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py \\
         [--rounds 3] [--hexray build/hexray] [--threads 2] [--size 512] [--rows iron,iron_shaded,blobs256]
-        [--integration sampled,preintegrated]
+        [--integration sampled,preintegrated] [--baseline path/to/another/hexray]
+
+--baseline times a second hexray build on the same scenes in every round,
+right after this one (before and after a change, interleaved in one run);
+its figures are each integration's "baseline_median" and "baseline_ratio".
 """
 
 import argparse
@@ -256,6 +260,7 @@ def main():
     ap.add_argument("--integration", default="sampled,preintegrated",
                     help="hexray integrations timed against each VTK frame, comma-separated")
     ap.add_argument("--images", help="write each row's last frames here (NAME.png, NAME_vtk.png)")
+    ap.add_argument("--baseline", help="another hexray build, timed beside this one in every round")
     args = ap.parse_args()
     names = args.rows.split(",")
     if any(n.startswith("iron") for n in names) and not os.path.exists(IRON):
@@ -271,6 +276,7 @@ def main():
         scenes = {(n, i): hexray_scene(f"{n}_{i}", ROWS[n], args.size, folder, i) for n in names for i in integrations}
         renderers = {n: VtkRow(n, ROWS[n], args.size) for n in names}
         h = {key: [] for key in scenes}
+        base = {key: [] for key in scenes}
         v = {n: [] for n in names}
         for _ in range(args.rounds):
             loads.append(os.getloadavg()[0])
@@ -278,6 +284,9 @@ def main():
                 for i in integrations:
                     out = os.path.join(args.images or folder, f"{n}_{i}.png")
                     h[(n, i)].append(hexray_ms(os.path.abspath(args.hexray), scenes[(n, i)], args.threads, out, folder))
+                    if args.baseline:
+                        base[(n, i)].append(hexray_ms(os.path.abspath(args.baseline), scenes[(n, i)], args.threads,
+                                                      os.path.join(folder, "baseline.png"), folder))
                 v[n].append(renderers[n].frame_ms(args.frames))
         if args.images:
             for n in names:
@@ -297,6 +306,10 @@ def main():
             hm = statistics.median(h[(n, i)])
             result[n][i] = {"hexray_ms": h[(n, i)], "hexray_median": hm, "ratio": round(hm / vm, 3),
                             "hexray_ns_per_sample_core": per(hm), "hexray_ns_per_cell_core": per_cell(hm)}
+            if args.baseline:
+                bm = statistics.median(base[(n, i)])
+                result[n][i].update({"baseline_ms": base[(n, i)], "baseline_median": bm,
+                                     "baseline_ratio": round(bm / vm, 3), "baseline_ns_per_sample_core": per(bm)})
     print(json.dumps(result))
     return 0
 

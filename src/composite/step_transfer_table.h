@@ -40,7 +40,11 @@ public:
     /// at() as four lanes, each interpolated alike (the same values to the bit).
     Rgba at_rgba(float value) const {
         float p = (value - domain_min_) * scale_;
-        p = p > 0.0f ? (p < last_ ? p : last_) : 0.0f;
+        // Two selects, one after the other (maxss, minss), not nested: a
+        // nested pair compiles to branches, which values either side of the
+        // domain's low end mispredict. The same result for every p, NaN too.
+        p = p > 0.0f ? p : 0.0f;
+        p = p < last_ ? p : last_;
         auto i = static_cast<std::size_t>(p);
         if (i >= entries_.size() - 1) i = entries_.size() - 2;
         const float f = p - static_cast<float>(i);

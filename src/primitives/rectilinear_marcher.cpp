@@ -48,6 +48,24 @@ using Float4 = float __attribute__((vector_size(16)));
     return v;
 }
 
+using Int4 = int __attribute__((vector_size(16)));
+
+// a > b ? a : b and a < b ? a : b lane by lane (maxps, minps).
+[[gnu::always_inline]] inline Float4 max4(Float4 a, Float4 b) {
+#if defined(__SSE__)
+    return __builtin_ia32_maxps(a, b);
+#else
+    return Float4{a[0] > b[0] ? a[0] : b[0], a[1] > b[1] ? a[1] : b[1], a[2] > b[2] ? a[2] : b[2], a[3] > b[3] ? a[3] : b[3]};
+#endif
+}
+[[gnu::always_inline]] inline Float4 min4(Float4 a, Float4 b) {
+#if defined(__SSE__)
+    return __builtin_ia32_minps(a, b);
+#else
+    return Float4{a[0] < b[0] ? a[0] : b[0], a[1] < b[1] ? a[1] : b[1], a[2] < b[2] ? a[2] : b[2], a[3] < b[3] ? a[3] : b[3]};
+#endif
+}
+
 // trilinear8 of four channels at once; sx, sy and sz in floats.
 [[gnu::always_inline]] inline Float4 trilinear4(const float* p, std::size_t sx, std::size_t sy, std::size_t sz,
                                                 float fx, float fy, float fz) {
@@ -104,7 +122,10 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
     stride_z_ = d.nx * d.ny;
     origin_ = grid.bounds_min();
     inverse_spacing_ = 1.0 / grid.uniform_spacing();
-    for (int a = 0; a < 3; ++a) top_[a] = static_cast<float>(n_[a] - 1);
+    for (int a = 0; a < 3; ++a) {
+        top4_[a] = static_cast<float>(n_[a] - 1);
+        cap4_[a] = top4_[a] - 0.5f;
+    }
     float largest = 0.0f;
     for (const float v : field.values) {
         largest = std::max(largest, std::abs(v));
@@ -172,15 +193,15 @@ IndexRay RectilinearMarcher::index_ray(const Ray& ray, double t_first, double dt
     return {glm::vec3(u), glm::vec3(du)};
 }
 
+// Three axes in one register: u clamped onto [0, n − 1] as std::clamp
+// has it (the same value, −0 included), the cell index the integer part
+// capped at n − 2 (capping the clamped position at n − 1.5 first), the
+// fraction the rest, each operation the scalar one lane by lane.
 RectilinearMarcher::Cell RectilinearMarcher::locate(const glm::vec3& u) const {
-    const float x = std::clamp(u.x, 0.0f, top_[0]), y = std::clamp(u.y, 0.0f, top_[1]),
-                z = std::clamp(u.z, 0.0f, top_[2]);
-    Cell c;
-    c.i = std::min(static_cast<int>(x), n_[0] - 2);
-    c.j = std::min(static_cast<int>(y), n_[1] - 2);
-    c.k = std::min(static_cast<int>(z), n_[2] - 2);
-    c.f = glm::vec3(x - static_cast<float>(c.i), y - static_cast<float>(c.j), z - static_cast<float>(c.k));
-    return c;
+    const Float4 x = min4(max4(Float4{}, Float4{u.x, u.y, u.z, 0.0f}), top4_);
+    const Int4 cell = __builtin_convertvector(min4(x, cap4_), Int4);
+    const Float4 f = x - __builtin_convertvector(cell, Float4);
+    return {cell[0], cell[1], cell[2], glm::vec3(f[0], f[1], f[2])};
 }
 
 std::size_t RectilinearMarcher::node_of(const Cell& c) const {
@@ -273,11 +294,11 @@ const RectilinearMarcher::StepTables& RectilinearMarcher::tables_for(double step
 int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell,
                                    int radius) const {
     const glm::vec3 u = ray.at(j);
-    const int at[3] = {cell.i, cell.j, cell.k};
+    const unsigned at[3] = {static_cast<unsigned>(cell.i), static_cast<unsigned>(cell.j), static_cast<unsigned>(cell.k)};
     constexpr int per = static_cast<int>(kCellsPerBlock);
     float steps = std::numeric_limits<float>::infinity();
     for (int a = 0; a < 3; ++a) {
-        const int block = at[a] / per;
+        const int block = static_cast<int>(at[a] / kCellsPerBlock);  // a shift: cells are never negative
         if (ray.du[a] > 0.0f) {
             const int face = std::min((block + radius) * per, n_[a] - 1);
             steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
@@ -286,9 +307,11 @@ int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse
             steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
         }
     }
-    const float exit = std::ceil(steps - kExitMargin);
+    const float exit = steps - kExitMargin;
     if (!(exit < 1e9f)) return j + 1;
-    return std::max(j + 1, j + static_cast<int>(exit));
+    // ceil(exit) without a call (baseline x86-64 has no roundss).
+    const int truncated = static_cast<int>(exit);
+    return std::max(j + 1, j + truncated + (static_cast<float>(truncated) < exit ? 1 : 0));
 }
 
 std::optional<RayPhong> RectilinearMarcher::lighting(const Ray& ray, std::span<const Light> lights) const {
@@ -400,7 +423,7 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
     };
     for (int j = 0; j < n && !opaque;) {
         const Cell c = locate(index.at(j));
-        const double t = t_first + j * dt;
+        [[maybe_unused]] const double t = t_first + j * dt;  // unused (not computed) unless surfaces or a cut
         if (invisible) {
             const std::size_t b = part_x[c.i] + part_y[c.j] + part_z[c.k];
             if (invisible[b]) {
@@ -443,7 +466,9 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
         ++interpolated;
         const Float4 e = table.at_rgba(static_cast<float>(v));
         float alpha = e[3];
-        if (r.middle || j == 0 || j == n - 1) {  // cut at the stretch's ends: its own length
+        // j == 0 or j == n − 1 (also the middle sample, where n = 1) in one
+        // comparison: cut at the stretch's ends, its own length.
+        if (static_cast<unsigned>(j - 1) >= static_cast<unsigned>(n - 2)) {
             const double from = (r.middle || j == 0) ? r.stretch.a : t - 0.5 * dt;
             const double to = (r.middle || j == n - 1) ? r.stretch.b : t + 0.5 * dt;
             alpha = e[3] >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e[3], (to - from) / dt));

@@ -153,7 +153,10 @@ private:
     const VolumeStyle* style_;
     std::optional<ValueRangeBlocks> blocks_;
     int n_[3];
-    float top_[3];                  // n − 1: the last node's index
+    // n − 1 (the last node's index) and n − 1.5 per axis, four lanes (the
+    // last 0) as the marcher's SIMD registers take them.
+    float top4_ __attribute__((vector_size(16))) = {0.0f, 0.0f, 0.0f, 0.0f};
+    float cap4_ __attribute__((vector_size(16))) = {0.0f, 0.0f, 0.0f, 0.0f};
     double level_tolerance_ = 0.0;  // float values this near a level are taken again in double
     PreintegrationTable::Range value_range_{std::numeric_limits<double>::infinity(),
                                             -std::numeric_limits<double>::infinity()};  // the field's
