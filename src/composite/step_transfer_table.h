@@ -40,13 +40,18 @@ public:
     /// at() as four lanes, each interpolated alike (the same values to the bit).
     Rgba at_rgba(float value) const {
         float p = (value - domain_min_) * scale_;
-        // Two selects, one after the other (maxss, minss), not nested: a
-        // nested pair compiles to branches, which values either side of the
+        // p > 0 ? min(p, last) : 0, as maxss then minss: written as selects
+        // the compiler makes branches, which values either side of the
         // domain's low end mispredict. The same result for every p, NaN too.
+#if defined(__SSE__)
+        p = __builtin_ia32_minss(__builtin_ia32_maxss(Rgba{p, 0.0f, 0.0f, 0.0f}, Rgba{}),
+                                 Rgba{last_, 0.0f, 0.0f, 0.0f})[0];
+#else
         p = p > 0.0f ? p : 0.0f;
         p = p < last_ ? p : last_;
+#endif
         auto i = static_cast<std::size_t>(p);
-        if (i >= entries_.size() - 1) i = entries_.size() - 2;
+        i = i < last_pair_ ? i : last_pair_;
         const float f = p - static_cast<float>(i);
         Rgba a, b;
         std::memcpy(&a, &entries_[i], sizeof a);
@@ -64,6 +69,7 @@ public:
 private:
     double step_;
     float domain_min_ = 0.0f, scale_ = 1.0f, last_ = 1.0f;
+    std::size_t last_pair_ = 0;  // size() − 2: the last pair of entries at() interpolates between
     std::vector<Entry> entries_;
     std::vector<std::uint32_t> next_shown_;  // per entry: the first entry from it on with opacity, or size()
     // The entries at() interpolates between for values in [lo, hi].

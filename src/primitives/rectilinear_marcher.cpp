@@ -198,7 +198,11 @@ IndexRay RectilinearMarcher::index_ray(const Ray& ray, double t_first, double dt
 // capped at n − 2 (capping the clamped position at n − 1.5 first), the
 // fraction the rest, each operation the scalar one lane by lane.
 RectilinearMarcher::Cell RectilinearMarcher::locate(const glm::vec3& u) const {
-    const Float4 x = min4(max4(Float4{}, Float4{u.x, u.y, u.z, 0.0f}), top4_);
+    return locate(Lanes{u.x, u.y, u.z, 0.0f});
+}
+
+RectilinearMarcher::Cell RectilinearMarcher::locate(const Lanes& u) const {
+    const Float4 x = min4(max4(Float4{}, u), top4_);
     const Int4 cell = __builtin_convertvector(min4(x, cap4_), Int4);
     const Float4 f = x - __builtin_convertvector(cell, Float4);
     return {cell[0], cell[1], cell[2], glm::vec3(f[0], f[1], f[2])};
@@ -391,6 +395,8 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
     Accumulator acc = acc_out;
     PreviousSample mine = mine_out;
     const IndexRay index = r.index;
+    // index.at(j) in one register: the same products and sums lane by lane.
+    const Float4 u0{index.u0.x, index.u0.y, index.u0.z, 0.0f}, du{index.du.x, index.du.y, index.du.z, 0.0f};
     const int n = r.n;
     const double dt = r.stretch.dt, t_first = r.t_first;
     const float* const nodes = Lit ? lit_nodes_.data() : values_;
@@ -422,7 +428,7 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
         return false;
     };
     for (int j = 0; j < n && !opaque;) {
-        const Cell c = locate(index.at(j));
+        const Cell c = locate(u0 + static_cast<float>(j) * du);
         [[maybe_unused]] const double t = t_first + j * dt;  // unused (not computed) unless surfaces or a cut
         if (invisible) {
             const std::size_t b = part_x[c.i] + part_y[c.j] + part_z[c.k];

@@ -122,7 +122,9 @@ private:
 
     const StepTables& tables_for(double step) const;
     std::unique_ptr<const StepTables> build_tables(double step) const;
+    using Lanes = float __attribute__((vector_size(16)));  // (x, y, z, 0) in one SIMD register
     [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
+    [[gnu::always_inline]] inline Cell locate(const Lanes& u) const;
     [[gnu::always_inline]] inline std::size_t node_of(const Cell& c) const;
     [[gnu::always_inline]] inline glm::vec3 cell_gradient(const Cell& c) const;
     template <bool Lit, bool Surfaces>
