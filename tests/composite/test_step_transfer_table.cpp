@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "composite/step_transfer_table.h"
@@ -42,6 +43,25 @@ TEST(StepTransferTable, ColourIsTheTransferFunctionsColour) {
         EXPECT_NEAR(e.g, c.y, 1e-4) << v;
         EXPECT_NEAR(e.b, c.z, 1e-4) << v;
     }
+}
+
+// Beyond the domain the lookup is the end entry's, exactly (the clamp is
+// maxss/minss, not a branch); a NaN value reads the first entry, as the
+// branches it replaced had it.
+TEST(StepTransferTable, BeyondTheDomainIsTheEndEntryAndNaNTheFirst) {
+    const StepTransferTable table(ramps(), 0.5);
+    const auto same = [](const StepTransferTable::Entry& a, const StepTransferTable::Entry& b) {
+        return a.r == b.r && a.g == b.g && a.b == b.b && a.alpha == b.alpha;
+    };
+    const StepTransferTable::Entry low = table.at(0.0f), high = table.at(1.0f);
+    for (const float v : {-1e30f, -3.0f, -1e-6f, -0.0f})
+        EXPECT_TRUE(same(table.at(v), low)) << v;
+    for (const float v : {1.0f + 1e-6f, 2.0f, 1e30f, std::numeric_limits<float>::infinity()})
+        EXPECT_TRUE(same(table.at(v), high)) << v;
+    EXPECT_TRUE(same(table.at(std::numeric_limits<float>::quiet_NaN()), low));
+    EXPECT_FALSE(same(low, high));
+    EXPECT_NEAR(high.r, 0.3, 1e-6);  // the top entry itself, not one short of it
+    EXPECT_NEAR(high.g, 1.0, 1e-6);
 }
 
 TEST(StepTransferTable, MaxAlphaIsZeroOnlyWhereEveryValueMapsToZero) {
