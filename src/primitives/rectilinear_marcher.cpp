@@ -312,7 +312,9 @@ int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse
         }
     }
     const float exit = steps - kExitMargin;
-    if (!(exit < 1e9f)) return j + 1;
+    // Beyond int's range either way (a step along an axis of ~0 length):
+    // the next sample (a face behind by rounding gives a huge negative).
+    if (!(exit < 1e9f) || !(exit > -1e9f)) return j + 1;
     // ceil(exit) without a call (baseline x86-64 has no roundss).
     const int truncated = static_cast<int>(exit);
     return std::max(j + 1, j + truncated + (static_cast<float>(truncated) < exit ? 1 : 0));
