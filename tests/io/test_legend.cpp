@@ -248,6 +248,31 @@ TEST(Legend, CrowdedLabelsAreLeftOutButNeverTheEnds) {
     }
 }
 
+// Round numbers within a third of a step of an end say nothing new.
+// scenes/ogrid.toml's pressure, 0.64 to 0.76 in steps of 0.05: 0.65 and 0.75
+// would sit a fifth of a step from the ends' labels.
+TEST(Legend, RoundNumbersBesideAnEndAreLeftOut) {
+    const TransferFunction transfer({{0.64, {0.0, 0.0, 1.0}}, {0.76, {1.0, 0.0, 0.0}}}, {{0.64, 0.5}, {0.76, 0.5}});
+    const LegendLayout layout = legend_layout(512, 512, LegendOptions{}, transfer);
+    EXPECT_EQ(labels_of(legend_ticks(layout, transfer, 5)), (std::vector<std::string>{"0.64", "0.76", "0.7"}));
+    // scenes/shells.toml's radius, 1.85 to 3.65 in steps of 0.5: 2 and 3.5 are 0.3 of a step from the ends.
+    const TransferFunction radius({{1.85, {0.0, 0.0, 1.0}}, {3.65, {1.0, 0.0, 0.0}}}, {{1.85, 0.5}, {3.65, 0.5}});
+    EXPECT_EQ(labels_of(legend_ticks(legend_layout(512, 512, LegendOptions{}, radius), radius, 5)),
+              (std::vector<std::string>{"1.85", "3.65", "2.5", "3"}));
+}
+
+// Round numbers of a step of 100 read as 100, 200, 300 (the combustor's
+// Momentum_magnitude, 0 to 382.3), not 1e+02; labels keep their integer
+// part up to six digits (50000, not 5e+04).
+TEST(Legend, RoundHundredsArePlainNumbers) {
+    const TransferFunction momentum({{0.0, {0.0, 0.0, 1.0}}, {382.347, {1.0, 0.0, 0.0}}}, {{0.0, 0.5}, {382.347, 0.5}});
+    EXPECT_EQ(labels_of(legend_ticks(legend_layout(512, 512, LegendOptions{}, momentum), momentum, 5)),
+              (std::vector<std::string>{"0", "382.3", "100", "200", "300"}));
+    const TransferFunction big({{0.0, {0.0, 0.0, 1.0}}, {50000.0, {1.0, 0.0, 0.0}}}, {{0.0, 0.5}, {50000.0, 0.5}});
+    EXPECT_EQ(labels_of(legend_ticks(legend_layout(512, 512, LegendOptions{}, big), big, 5)),
+              (std::vector<std::string>{"0", "50000", "10000", "20000", "30000", "40000"}));
+}
+
 TEST(Legend, OneTickLabelsTheMiddleAndZeroNone) {
     const LegendLayout layout = legend_layout(300, 200, LegendOptions{}, rainbow());
     const std::vector<LegendTick> one = legend_ticks(layout, rainbow(), 1);
