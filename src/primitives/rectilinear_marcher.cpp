@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include <tbb/parallel_for.h>
 
@@ -16,7 +17,6 @@
 namespace hexray {
 namespace {
 
-constexpr int kMaxDirectionalLights = 8;
 constexpr std::size_t kMaxIsosurfaces = 8;  // more: the integrator's general path
 // Samples are jumped over only this far (in steps) inside a block's far
 // face, so float rounding of the positions can never jump a sample that lies
@@ -48,6 +48,24 @@ using Float4 = float __attribute__((vector_size(16)));
     return v;
 }
 
+using Int4 = int __attribute__((vector_size(16)));
+
+// a > b ? a : b and a < b ? a : b lane by lane (maxps, minps).
+[[gnu::always_inline]] inline Float4 max4(Float4 a, Float4 b) {
+#if defined(__SSE__)
+    return __builtin_ia32_maxps(a, b);
+#else
+    return Float4{a[0] > b[0] ? a[0] : b[0], a[1] > b[1] ? a[1] : b[1], a[2] > b[2] ? a[2] : b[2], a[3] > b[3] ? a[3] : b[3]};
+#endif
+}
+[[gnu::always_inline]] inline Float4 min4(Float4 a, Float4 b) {
+#if defined(__SSE__)
+    return __builtin_ia32_minps(a, b);
+#else
+    return Float4{a[0] < b[0] ? a[0] : b[0], a[1] < b[1] ? a[1] : b[1], a[2] < b[2] ? a[2] : b[2], a[3] < b[3] ? a[3] : b[3]};
+#endif
+}
+
 // trilinear8 of four channels at once; sx, sy and sz in floats.
 [[gnu::always_inline]] inline Float4 trilinear4(const float* p, std::size_t sx, std::size_t sy, std::size_t sz,
                                                 float fx, float fy, float fz) {
@@ -64,53 +82,6 @@ using Float4 = float __attribute__((vector_size(16)));
 }
 
 }  // namespace
-
-// The per-ray part of Phong (composite/shading.h): the viewer, the
-// directional lights' directions and half vectors, the ambient sum.
-struct RectilinearMarcher::RayLighting {
-    bool lit = false;
-    glm::vec3 to_viewer{0.0f}, ambient{0.0f};
-    float diffuse = 0.0f, specular = 0.0f, shininess = 1.0f, threshold = 0.0f;
-    int lights = 0;
-    glm::vec3 l[kMaxDirectionalLights], h[kMaxDirectionalLights], radiance[kMaxDirectionalLights];
-
-    int integer_shininess = 0;  // > 0: shininess is this whole number, raised by squaring
-
-    float power(float x) const {
-        if (integer_shininess == 0) return std::pow(x, shininess);
-        float result = 1.0f;
-        for (int e = integer_shininess; e > 0; e >>= 1, x *= x)
-            if (e & 1) result *= x;
-        return result;
-    }
-
-    // Phong at world gradient g as shade_phong, affine in the albedo c:
-    // lit = c · scale + offset (composite/segment_integral.h's AffineLight).
-    void factors(const glm::vec3& g, glm::vec3& scale, glm::vec3& offset) const {
-        scale = glm::vec3(1.0f);
-        offset = glm::vec3(0.0f);
-        const float magnitude = glm::length(g);
-        if (!(magnitude > threshold) || magnitude == 0.0f) return;
-        glm::vec3 n = g / magnitude;
-        if (glm::dot(n, to_viewer) < 0.0f) n = -n;
-        glm::vec3 d(0.0f), s(0.0f);
-        for (int i = 0; i < lights; ++i) {
-            const float n_dot_l = glm::dot(n, l[i]);
-            if (n_dot_l <= 0.0f) continue;
-            d += radiance[i] * n_dot_l;
-            const float n_dot_h = glm::dot(n, h[i]);
-            if (n_dot_h > 0.0f) s += radiance[i] * power(n_dot_h);
-        }
-        scale = ambient + diffuse * d;
-        offset = specular * s;
-    }
-    // The lit colour of albedo `c` at world gradient g.
-    glm::vec3 shade(const glm::vec3& c, const glm::vec3& g) const {
-        glm::vec3 scale, offset;
-        factors(g, scale, offset);
-        return c * scale + offset;
-    }
-};
 
 // Front-to-back "over" into local sums, put behind the pixel at the end; the
 // pixel is opaque once the two together reach its threshold.
@@ -151,7 +122,10 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
     stride_z_ = d.nx * d.ny;
     origin_ = grid.bounds_min();
     inverse_spacing_ = 1.0 / grid.uniform_spacing();
-    for (int a = 0; a < 3; ++a) top_[a] = static_cast<float>(n_[a] - 1);
+    for (int a = 0; a < 3; ++a) {
+        top4_[a] = static_cast<float>(n_[a] - 1);
+        cap4_[a] = top4_[a] - 0.5f;
+    }
     float largest = 0.0f;
     for (const float v : field.values) {
         largest = std::max(largest, std::abs(v));
@@ -219,15 +193,19 @@ IndexRay RectilinearMarcher::index_ray(const Ray& ray, double t_first, double dt
     return {glm::vec3(u), glm::vec3(du)};
 }
 
+// Three axes in one register: u clamped onto [0, n − 1] as std::clamp
+// has it (the same value, −0 included), the cell index the integer part
+// capped at n − 2 (capping the clamped position at n − 1.5 first), the
+// fraction the rest, each operation the scalar one lane by lane.
 RectilinearMarcher::Cell RectilinearMarcher::locate(const glm::vec3& u) const {
-    const float x = std::clamp(u.x, 0.0f, top_[0]), y = std::clamp(u.y, 0.0f, top_[1]),
-                z = std::clamp(u.z, 0.0f, top_[2]);
-    Cell c;
-    c.i = std::min(static_cast<int>(x), n_[0] - 2);
-    c.j = std::min(static_cast<int>(y), n_[1] - 2);
-    c.k = std::min(static_cast<int>(z), n_[2] - 2);
-    c.f = glm::vec3(x - static_cast<float>(c.i), y - static_cast<float>(c.j), z - static_cast<float>(c.k));
-    return c;
+    return locate(Lanes{u.x, u.y, u.z, 0.0f});
+}
+
+RectilinearMarcher::Cell RectilinearMarcher::locate(const Lanes& u) const {
+    const Float4 x = min4(max4(Float4{}, u), top4_);
+    const Int4 cell = __builtin_convertvector(min4(x, cap4_), Int4);
+    const Float4 f = x - __builtin_convertvector(cell, Float4);
+    return {cell[0], cell[1], cell[2], glm::vec3(f[0], f[1], f[2])};
 }
 
 std::size_t RectilinearMarcher::node_of(const Cell& c) const {
@@ -320,11 +298,11 @@ const RectilinearMarcher::StepTables& RectilinearMarcher::tables_for(double step
 int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell,
                                    int radius) const {
     const glm::vec3 u = ray.at(j);
-    const int at[3] = {cell.i, cell.j, cell.k};
+    const unsigned at[3] = {static_cast<unsigned>(cell.i), static_cast<unsigned>(cell.j), static_cast<unsigned>(cell.k)};
     constexpr int per = static_cast<int>(kCellsPerBlock);
     float steps = std::numeric_limits<float>::infinity();
     for (int a = 0; a < 3; ++a) {
-        const int block = at[a] / per;
+        const int block = static_cast<int>(at[a] / kCellsPerBlock);  // a shift: cells are never negative
         if (ray.du[a] > 0.0f) {
             const int face = std::min((block + radius) * per, n_[a] - 1);
             steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
@@ -333,42 +311,17 @@ int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse
             steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
         }
     }
-    const float exit = std::ceil(steps - kExitMargin);
-    if (!(exit < 1e9f)) return j + 1;
-    return std::max(j + 1, j + static_cast<int>(exit));
+    const float exit = steps - kExitMargin;
+    // Beyond int's range either way (a step along an axis of ~0 length):
+    // the next sample (a face behind by rounding gives a huge negative).
+    if (!(exit < 1e9f) || !(exit > -1e9f)) return j + 1;
+    // ceil(exit) without a call (baseline x86-64 has no roundss).
+    const int truncated = static_cast<int>(exit);
+    return std::max(j + 1, j + truncated + (static_cast<float>(truncated) < exit ? 1 : 0));
 }
 
-std::optional<RectilinearMarcher::RayLighting> RectilinearMarcher::lighting(const Ray& ray,
-                                                                             std::span<const Light> lights) const {
-    RayLighting r;
-    r.to_viewer = glm::vec3(-glm::normalize(ray.direction));
-    r.lit = style_->shading;
-    if (!r.lit) return r;
-    const Material& m = style_->material;
-    r.diffuse = static_cast<float>(m.diffuse);
-    r.specular = static_cast<float>(m.specular);
-    r.shininess = static_cast<float>(m.shininess);
-    if (m.shininess >= 1.0 && m.shininess <= 1024.0 && m.shininess == std::floor(m.shininess))
-        r.integer_shininess = static_cast<int>(m.shininess);
-    r.threshold = static_cast<float>(style_->gradient_threshold);
-    glm::dvec3 ambient(0.0);
-    for (const Light& light : lights) {
-        const glm::dvec3 radiance = light.intensity * light.color;
-        if (light.type == Light::Type::ambient) {
-            ambient += radiance;
-            continue;
-        }
-        if (light.type != Light::Type::directional || r.lights == kMaxDirectionalLights) return std::nullopt;
-        const glm::dvec3 l = direction_to_light(light, glm::dvec3(0.0));
-        const glm::dvec3 half = l - glm::normalize(ray.direction);
-        const double half_length = glm::length(half);
-        r.l[r.lights] = glm::vec3(l);
-        r.h[r.lights] = half_length > 0.0 ? glm::vec3(half / half_length) : glm::vec3(0.0f);
-        r.radiance[r.lights] = glm::vec3(radiance);
-        ++r.lights;
-    }
-    r.ambient = glm::vec3(m.ambient * ambient);
-    return r;
+std::optional<RayPhong> RectilinearMarcher::lighting(const Ray& ray, std::span<const Light> lights) const {
+    return RayPhong::for_ray(ray.direction, lights, style_->material, style_->gradient_threshold, style_->shading);
 }
 
 // The isosurfaces crossed between the previous sample and this one (t, v),
@@ -403,12 +356,23 @@ void RectilinearMarcher::add_surface(const Ray& ray, std::span<const Light> ligh
     if (crossings) crossings->push_back(t);
 }
 
+// Lit samples with opacity, waiting to be shaded four at once
+// (RayPhong::shade4), in ray order: each one's albedo, opacity and world
+// gradient, and the march's state just after it.
+struct RectilinearMarcher::ShadeQueue {
+    RayPhong::Lanes r{}, g{}, b{}, alpha{}, gx{}, gy{}, gz{};
+    int j[4];
+    double value[4];
+    std::uint64_t interpolated[4], skipped[4];
+    int size = 0;
+};
+
 // One ray's stretch as the sampled march sees it, set up once.
 struct RectilinearMarcher::SampledRay {
     const Ray& ray;
     const SampledStretch& stretch;
     std::span<const Light> lights;
-    const RayLighting& light;
+    const RayPhong& light;
     const StepTables& tables;
     IndexRay index;
     glm::dvec3 u0, du;  // the same in double, for values taken again near a level
@@ -433,6 +397,8 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
     Accumulator acc = acc_out;
     PreviousSample mine = mine_out;
     const IndexRay index = r.index;
+    // index.at(j) in one register: the same products and sums lane by lane.
+    const Float4 u0{index.u0.x, index.u0.y, index.u0.z, 0.0f}, du{index.du.x, index.du.y, index.du.z, 0.0f};
     const int n = r.n;
     const double dt = r.stretch.dt, t_first = r.t_first;
     const float* const nodes = Lit ? lit_nodes_.data() : values_;
@@ -445,9 +411,27 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
     int last = -1;  // the last sample taken or jumped to, and its value
     double last_value = 0.0;
     bool opaque = false;
+    ShadeQueue queue;
+    // Shades the queued samples and puts them into the sums; true once
+    // opaque, with the march's state rewound to the sample that made it so
+    // (the samples taken after it, unshaded, are as if never taken).
+    const auto flush = [&]() -> bool {
+        if (queue.size == 0) return false;
+        for (int i = queue.size; i < 4; ++i) queue.gx[i] = queue.gy[i] = queue.gz[i] = 0.0f;  // unlit lanes
+        r.light.shade4(queue.r, queue.g, queue.b, queue.gx, queue.gy, queue.gz);
+        const int size = std::exchange(queue.size, 0);
+        for (int i = 0; i < size; ++i) {
+            acc.add(Float4{queue.r[i], queue.g[i], queue.b[i], 1.0f} * queue.alpha[i]);
+            if (!acc.opaque()) continue;
+            last = queue.j[i], last_value = queue.value[i];
+            interpolated = queue.interpolated[i], skipped = queue.skipped[i];
+            return true;
+        }
+        return false;
+    };
     for (int j = 0; j < n && !opaque;) {
-        const Cell c = locate(index.at(j));
-        const double t = t_first + j * dt;
+        const Cell c = locate(u0 + static_cast<float>(j) * du);
+        [[maybe_unused]] const double t = t_first + j * dt;  // unused (not computed) unless surfaces or a cut
         if (invisible) {
             const std::size_t b = part_x[c.i] + part_y[c.j] + part_z[c.k];
             if (invisible[b]) {
@@ -490,13 +474,23 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
         ++interpolated;
         const Float4 e = table.at_rgba(static_cast<float>(v));
         float alpha = e[3];
-        if (r.middle || j == 0 || j == n - 1) {  // cut at the stretch's ends: its own length
+        // j == 0 or j == n − 1 (also the middle sample, where n = 1) in one
+        // comparison: cut at the stretch's ends, its own length.
+        if (static_cast<unsigned>(j - 1) >= static_cast<unsigned>(n - 2)) {
             const double from = (r.middle || j == 0) ? r.stretch.a : t - 0.5 * dt;
             const double to = (r.middle || j == n - 1) ? r.stretch.b : t + 0.5 * dt;
             alpha = e[3] >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e[3], (to - from) / dt));
         }
         ++j;
         if (!(alpha > 0.0f)) continue;
+        if constexpr (Lit && !Surfaces) {  // shaded four at once, composited in order
+            const int i = queue.size++;
+            queue.r[i] = e[0], queue.g[i] = e[1], queue.b[i] = e[2], queue.alpha[i] = alpha;
+            queue.gx[i] = lit_sample[1], queue.gy[i] = lit_sample[2], queue.gz[i] = lit_sample[3];
+            queue.j[i] = j - 1, queue.value[i] = v, queue.interpolated[i] = interpolated, queue.skipped[i] = skipped;
+            if (queue.size == 4) opaque = flush();
+            continue;
+        }
         Float4 premultiplied;
         if constexpr (Lit) {
             const glm::vec3 color = r.light.shade(glm::vec3(e[0], e[1], e[2]),
@@ -509,6 +503,7 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
         acc.add(premultiplied);
         opaque = acc.opaque();
     }
+    if (!opaque) opaque = flush();
     mine_out = last >= 0 ? PreviousSample{true, t_first + last * dt, last_value} : mine;
     acc_out = acc;
     r.interpolated += interpolated;
@@ -545,7 +540,7 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
                  crossings};
     PreviousSample mine = previous;  // in registers, written back at the end
     Accumulator acc(pixel.alpha(), pixel.threshold());
-    const bool lit = light->lit && !lit_nodes_.empty(), surfaces = !style_->isosurfaces.empty();
+    const bool lit = light->lit() && !lit_nodes_.empty(), surfaces = !style_->isosurfaces.empty();
     const bool opaque = lit ? (surfaces ? march_sampled<true, true>(r, mine, acc) : march_sampled<true, false>(r, mine, acc))
                             : (surfaces ? march_sampled<false, true>(r, mine, acc)
                                         : march_sampled<false, false>(r, mine, acc));
@@ -563,11 +558,11 @@ std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledS
 // crossings (refined on the field), each composited in depth order; lit by
 // the gradient at its middle, as the generic pre-integration.
 void RectilinearMarcher::add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                                   const RayLighting& light, double ta, double va, double tb, double vb,
+                                   const RayPhong& light, double ta, double va, double tb, double vb,
                                    Accumulator& acc, std::vector<double>* crossings) const {
     if (!(tb > ta)) return;
     AffineLight affine;
-    if (light.lit && !lit_nodes_.empty()) {
+    if (light.lit() && !lit_nodes_.empty()) {
         glm::vec3 scale, offset;
         light.factors(glm::vec3(world_gradient(index_at(ray, 0.5 * (ta + tb)))), scale, offset);
         affine = {glm::dvec3(scale), glm::dvec3(offset)};
@@ -621,7 +616,7 @@ double RectilinearMarcher::joined_front_value(const Ray& ray, const SampledStret
 // values the optical depth scales with the length; the colour's weighting
 // along it is the full step's), lit at its middle.
 void RectilinearMarcher::add_cut_step_of(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                                         const RayLighting& light, const PreintegrationTable& table, double ta,
+                                         const RayPhong& light, const PreintegrationTable& table, double ta,
                                          double v0, double tb, double v1, Accumulator& acc,
                                          std::vector<double>* crossings) const {
     if (!(tb > ta)) return;
@@ -634,7 +629,7 @@ void RectilinearMarcher::add_cut_step_of(const Ray& ray, const SampledStretch& s
     const float alpha =
         e.alpha >= 1.0f ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - e.alpha, (tb - ta) / stretch.dt));
     glm::vec3 color = glm::vec3(e.r, e.g, e.b) * (alpha / e.alpha);
-    if (light.lit && !lit_nodes_.empty()) {
+    if (light.lit() && !lit_nodes_.empty()) {
         glm::vec3 scale, offset;
         light.factors(cell_gradient(locate(glm::vec3(index_at(ray, 0.5 * (ta + tb))))), scale, offset);
         color = color * scale + alpha * offset;
@@ -660,7 +655,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     const IndexRay index{glm::vec3(u0), glm::vec3(du)};
     const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
     const bool skipping = blocks_ && !tables.invisible.empty();
-    const bool lit = light->lit && !lit_nodes_.empty();
+    const bool lit = light->lit() && !lit_nodes_.empty();
     const bool surfaces = !style_->isosurfaces.empty();
     Accumulator acc(pixel.alpha(), pixel.threshold());
     std::uint64_t interpolated = 0, skipped = 0;

@@ -42,6 +42,7 @@
 #include <tbb/collaborative_call_once.h>
 
 #include "composite/preintegration_table.h"
+#include "composite/shading_ray.h"
 #include "composite/step_transfer_table.h"
 #include "composite/volume_source.h"
 #include "core/transform.h"
@@ -114,14 +115,16 @@ private:
         mutable tbb::collaborative_once_flag preintegration_once;
         mutable std::unique_ptr<const PreintegrationTable> preintegration;
     };
-    struct RayLighting;
     struct Accumulator;
     struct Cell;
     struct SampledRay;
+    struct ShadeQueue;
 
     const StepTables& tables_for(double step) const;
     std::unique_ptr<const StepTables> build_tables(double step) const;
+    using Lanes = float __attribute__((vector_size(16)));  // (x, y, z, 0) in one SIMD register
     [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
+    [[gnu::always_inline]] inline Cell locate(const Lanes& u) const;
     [[gnu::always_inline]] inline std::size_t node_of(const Cell& c) const;
     [[gnu::always_inline]] inline glm::vec3 cell_gradient(const Cell& c) const;
     template <bool Lit, bool Surfaces>
@@ -132,7 +135,7 @@ private:
     bool near_level(double v) const;
     bool crosses_any(double a, double b) const;
     int block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell, int radius) const;
-    std::optional<RayLighting> lighting(const Ray& ray, std::span<const Light> lights) const;
+    std::optional<RayPhong> lighting(const Ray& ray, std::span<const Light> lights) const;
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                        const PreviousSample& previous, double t, double v, Accumulator& acc,
                        std::vector<double>* crossings) const;
@@ -141,10 +144,10 @@ private:
     double joined_front_value(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                               const PreviousSample& previous, Accumulator& acc, std::vector<double>* crossings) const;
     void add_cut_step_of(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                         const RayLighting& light, const PreintegrationTable& table, double ta, double v0, double tb,
+                         const RayPhong& light, const PreintegrationTable& table, double ta, double v0, double tb,
                          double v1, Accumulator& acc, std::vector<double>* crossings) const;
     void add_exact(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
-                   const RayLighting& light, double ta, double va, double tb, double vb, Accumulator& acc,
+                   const RayPhong& light, double ta, double va, double tb, double vb, Accumulator& acc,
                    std::vector<double>* crossings) const;
 
     const RectilinearGrid* grid_;
@@ -152,7 +155,10 @@ private:
     const VolumeStyle* style_;
     std::optional<ValueRangeBlocks> blocks_;
     int n_[3];
-    float top_[3];                  // n − 1: the last node's index
+    // n − 1 (the last node's index) and n − 1.5 per axis, four lanes (the
+    // last 0) as the marcher's SIMD registers take them.
+    float top4_ __attribute__((vector_size(16))) = {0.0f, 0.0f, 0.0f, 0.0f};
+    float cap4_ __attribute__((vector_size(16))) = {0.0f, 0.0f, 0.0f, 0.0f};
     double level_tolerance_ = 0.0;  // float values this near a level are taken again in double
     PreintegrationTable::Range value_range_{std::numeric_limits<double>::infinity(),
                                             -std::numeric_limits<double>::infinity()};  // the field's
