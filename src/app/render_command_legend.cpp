@@ -35,8 +35,9 @@ bool apart(const PixelRect& a, const PixelRect& b, int margin) {
 }
 
 // Each legend has a side of its own, so only a bar along the top or bottom
-// can meet one along the left or right (at a corner): its panel moves to
-// the middle of the room between theirs and shortens until it clears them.
+// can meet one along the left or right (at a corner): where it does, its
+// panel moves to the middle of the room between theirs and shortens until
+// it clears them.
 void clear_side_panels(std::vector<SceneLegend>& legends, int w, int h) {
     std::vector<LegendLayout> sides;
     double room_x0 = 0.0, room_x1 = w;
@@ -47,18 +48,17 @@ void clear_side_panels(std::vector<SceneLegend>& legends, int w, int h) {
         room_x0 = std::max(room_x0, free.x0);
         room_x1 = std::min(room_x1, free.x1);
     }
-    if (sides.empty()) return;
     for (SceneLegend& l : legends) {
         if (runs_up(l.options)) continue;
-        l.options.centre = 0.5 * (room_x0 + room_x1) / w;
-        for (int shortened = 0; shortened < 16; ++shortened) {
+        const auto clear = [&] {
             const LegendLayout layout = legend_layout(w, h, l.options, *l.transfer);
-            const bool clear = std::all_of(sides.begin(), sides.end(), [&](const LegendLayout& side) {
+            return std::all_of(sides.begin(), sides.end(), [&](const LegendLayout& side) {
                 return apart(layout.panel, side.panel, std::max(layout.margin, side.margin));
             });
-            if (clear) break;
-            l.options.size *= 0.9;
-        }
+        };
+        if (clear()) continue;
+        l.options.centre = 0.5 * (room_x0 + room_x1) / w;
+        for (int shortened = 0; shortened < 16 && !clear(); ++shortened) l.options.size *= 0.9;
     }
 }
 

@@ -51,6 +51,15 @@ TEST(RenderCommandLegend, TheVolumesAndTheSurfacesLegendsEachOnTheirSide) {
     EXPECT_FALSE(layouts[1].vertical);
 }
 
+TEST(RenderCommandLegend, ABarThatClearsTheSidePanelsStaysCentredAndWhole) {
+    std::string text = kScene;
+    text.replace(text.find("size = 1.0"), 10, "size = 0.2");
+    const std::vector<SceneLegend> legends = scene_legends(scene_of(text));
+    ASSERT_EQ(legends.size(), 2u);
+    EXPECT_EQ(legends[1].options.centre, 0.5);
+    EXPECT_EQ(legends[1].options.size, 0.2);
+}
+
 TEST(RenderCommandLegend, BothAreDrawnAndTheFramedDataStaysOutOfBoth) {
     Scene scene = scene_of(kScene);
     const std::vector<LegendLayout> layouts = scene_legend_layouts(scene);
