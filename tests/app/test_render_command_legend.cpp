@@ -54,6 +54,7 @@ TEST(RenderCommandLegend, TheVolumesAndTheSurfacesLegendsEachOnTheirSide) {
 TEST(RenderCommandLegend, ABarThatClearsTheSidePanelsStaysCentredAndWhole) {
     std::string text = kScene;
     text.replace(text.find("size = 1.0"), 10, "size = 0.2");
+    text.replace(text.find("width = 256"), 11, "width = 512");
     const std::vector<SceneLegend> legends = scene_legends(scene_of(text));
     ASSERT_EQ(legends.size(), 2u);
     EXPECT_EQ(legends[1].options.centre, 0.5);
