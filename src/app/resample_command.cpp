@@ -25,6 +25,8 @@
 #include "grid/curvilinear_sampler.h"
 #include "io/atomic_file.h"
 #include "io/curvilinear_input.h"
+#include "io/streamed_vtk_xml.h"
+#include "io/volume/volume_arrays.h"
 #include "io/volume_file.h"
 #include "resample/block_choice.h"
 #include "resample/resample_grid.h"
@@ -157,23 +159,28 @@ OutputBox output_box(const ResampleOptions& o, const std::vector<CurvilinearBloc
     return make_output_box({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, dims, "--box");
 }
 
-void print_stats(const ResampleOptions& o, const std::filesystem::path& out, const RectilinearGrid& grid,
+// What the --stats line and the empty-output warning need of the output.
+struct ResampledNodes {
+    GridDims dims;
+    long long valid = 0;
+    long long count() const { return static_cast<long long>(dims.nx * dims.ny * dims.nz); }
+};
+
+void print_stats(const ResampleOptions& o, const std::filesystem::path& out, const ResampledNodes& nodes,
                  const LocationCounts& counts, const ResampleTimes& t) {
     // The threads the loop could use: the arena's, capped by --threads.
     const long long cores = std::min<long long>(
         tbb::this_task_arena::max_concurrency(),
         static_cast<long long>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
     const double sample_s = ms_between(t.setup, t.sampled) / 1000.0;
-    long long valid = 0;
-    for (std::uint8_t v : grid.validity()) valid += v;
     StatsJson json;
     json.add("grid", o.grid.string());
     json.add("output", out.string());
     json.add("method", o.method);
-    json.add("dims", std::to_string(grid.dims().nx) + "x" + std::to_string(grid.dims().ny) + "x" +
-                         std::to_string(grid.dims().nz));
-    json.add("points", static_cast<long long>(grid.node_count()));
-    json.add("valid_points", valid);
+    json.add("dims", std::to_string(nodes.dims.nx) + "x" + std::to_string(nodes.dims.ny) + "x" +
+                         std::to_string(nodes.dims.nz));
+    json.add("points", nodes.count());
+    json.add("valid_points", nodes.valid);
     json.add("threads", cores);
     json.add("read_ms", ms_between(t.start, t.read));
     json.add("setup_ms", ms_between(t.read, t.setup));
@@ -181,7 +188,7 @@ void print_stats(const ResampleOptions& o, const std::filesystem::path& out, con
     json.add("write_ms", ms_between(t.sampled, t.end));
     json.add("total_ms", ms_between(t.start, t.end));
     json.add("points_per_second_per_core",
-             sample_s > 0.0 ? static_cast<double>(grid.node_count()) / sample_s / static_cast<double>(cores) : 0.0);
+             sample_s > 0.0 ? static_cast<double>(nodes.count()) / sample_s / static_cast<double>(cores) : 0.0);
     json.add("page_faults", page_faults_so_far());  // they cost more than the sampling on some machines
     json.add("walk", static_cast<long long>(counts.walk));
     json.add("fallback", static_cast<long long>(counts.fallback));
@@ -189,32 +196,90 @@ void print_stats(const ResampleOptions& o, const std::filesystem::path& out, con
     std::printf("%s\n", json.str().c_str());
 }
 
+std::string lower_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 VolumeWriteOptions resample_write_options(const std::filesystem::path& out) {
     VolumeWriteOptions write;
     write.always_write_mask = true;  // readers of a resample always find `valid`
     // VTK XML as raw appended data (as VTK's own writers can): no base64
     // pass over the bytes, a third fewer of them; ParaView reads it alike.
-    std::string ext = out.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(out);
     if (ext == ".vti" || ext == ".vtr") write.encoding = VolumeEncoding::Appended;
     return write;
 }
 
-RectilinearGrid sample_with_progress(const OutputBox& box, const std::string& field, const CurvilinearSampler& sampler,
-                                     bool quiet) {
-    ProgressBar bar("resampling", !quiet && ProgressBar::stderr_is_terminal());
-    std::mutex bar_mutex;  // taken once a plane, never inside a plane's loop
-    RectilinearGrid grid = resample_grid(
-        box, field,
-        [&sampler](const SampleRow& row, LocatorHint& hint, std::span<float> values, std::span<std::uint8_t> valid) {
-            sampler.sample_row(row, hint, values, valid);
-        },
-        [&](std::size_t done, std::size_t total) {
-            const std::lock_guard<std::mutex> lock(bar_mutex);
-            bar.update(static_cast<int>(done), static_cast<int>(total));
-        });
-    bar.finish();
-    return grid;
+// The progress bar's callback, once a plane; the bar's lock is never taken
+// inside a plane's loop.
+class ResampleProgressBar {
+public:
+    explicit ResampleProgressBar(bool quiet) : bar_("resampling", !quiet && ProgressBar::stderr_is_terminal()) {}
+    ~ResampleProgressBar() { bar_.finish(); }
+    PlaneProgress callback() {
+        return [this](std::size_t done, std::size_t total) {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            bar_.update(static_cast<int>(done), static_cast<int>(total));
+        };
+    }
+
+private:
+    ProgressBar bar_;
+    std::mutex mutex_;
+};
+
+RowSample rows_of(const CurvilinearSampler& sampler) {
+    return [&sampler](const SampleRow& row, LocatorHint& hint, std::span<float> values, std::span<std::uint8_t> valid) {
+        sampler.sample_row(row, hint, values, valid);
+    };
+}
+
+// .vti and .vtr take the planes as they are sampled (io/streamed_vtk_xml.h):
+// the output is never in memory whole, and writing it overlaps the
+// sampling; the other formats want the grid whole.
+bool streams_planes(const std::filesystem::path& out) {
+    const std::string ext = lower_extension(out);
+    return ext == ".vti" || ext == ".vtr";
+}
+
+ResampledNodes resample_streamed(const OutputBox& box, const std::string& field, const CurvilinearSampler& sampler,
+                                 const std::filesystem::path& out, bool quiet, ResampleTimes& t) {
+    const GridDims dims = box.dims;
+    const std::size_t plane_nodes = dims.nx * dims.ny;
+    const std::uint64_t nodes = box.node_count();
+    const VtkXmlKind kind = lower_extension(out) == ".vti" ? VtkXmlKind::ImageData : VtkXmlKind::RectilinearGrid;
+    const std::array<VtkXmlArraySpec, 2> arrays{{{field, ValueType::Float32, nodes * sizeof(float)},
+                                                 {std::string(kValidityArrayName), ValueType::UInt8, nodes}}};
+    const VtkXmlRawLayout layout = vtk_xml_raw_layout(out, RectilinearGrid(box.planes(0), box.planes(1), box.planes(2)),
+                                                      kind, arrays, resample_write_options(out));
+    ResampledNodes result{dims, 0};
+    ResampleProgressBar bar(quiet);
+    write_file_atomically(out, [&](const std::filesystem::path& tmp) {
+        StreamedVtkXmlFile file(tmp, out, layout);
+        const auto to_file = [&](const ResampledPlane& plane) {
+            file.write(0, plane.k * plane_nodes * sizeof(float), std::as_bytes(plane.values));
+            file.write(1, plane.k * plane_nodes, std::as_bytes(plane.valid));
+        };
+        result.valid = static_cast<long long>(resample_planes_to(box, rows_of(sampler), to_file, bar.callback()));
+        t.sampled = Clock::now();
+        file.close();
+    });
+    return result;
+}
+
+ResampledNodes resample_in_memory(const OutputBox& box, const std::string& field, const CurvilinearSampler& sampler,
+                                  const std::filesystem::path& out, bool quiet, ResampleTimes& t) {
+    const RectilinearGrid grid = [&] {
+        ResampleProgressBar bar(quiet);
+        return resample_grid(box, field, rows_of(sampler), bar.callback());
+    }();
+    t.sampled = Clock::now();
+    ResampledNodes result{grid.dims(), 0};
+    for (std::uint8_t v : grid.validity()) result.valid += v;
+    write_volume(out, grid, resample_write_options(out));
+    return result;
 }
 
 }  // namespace
@@ -243,18 +308,15 @@ int run_resample(const ResampleOptions& o) {
     const CurvilinearSampler sampler(blocks, o.field, *method);
     const OutputBox box = output_box(o, blocks, sampler);
     t.setup = Clock::now();
-    const RectilinearGrid grid = sample_with_progress(box, o.field, sampler, o.quiet);
-    t.sampled = Clock::now();
-    write_volume(out, grid, resample_write_options(out));
+    const ResampledNodes nodes = streams_planes(out) ? resample_streamed(box, o.field, sampler, out, o.quiet, t)
+                                                     : resample_in_memory(box, o.field, sampler, out, o.quiet, t);
     t.end = Clock::now();
 
-    const bool all_empty =
-        std::none_of(grid.validity().begin(), grid.validity().end(), [](std::uint8_t v) { return v != 0; });
-    if (all_empty && !o.quiet)
+    if (nodes.valid == 0 && !o.quiet)
         std::fprintf(stderr, "hexray: warning: no output node lies in a cell of the grid: %s is all empty\n",
                      out.string().c_str());
     if (!o.quiet && !o.stats) std::printf("wrote %s\n", out.string().c_str());
-    if (o.stats) print_stats(o, out, grid, sampler.location_counts(), t);
+    if (o.stats) print_stats(o, out, nodes, sampler.location_counts(), t);
     return 0;
 }
 

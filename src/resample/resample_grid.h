@@ -11,6 +11,7 @@
 // lock in the inner loop.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <span>
@@ -47,6 +48,27 @@ RectilinearGrid resample_grid(const OutputBox& box, const std::string& field_nam
 /// The same, a row at a time: the rows in the serpentine order below.
 RectilinearGrid resample_grid(const OutputBox& box, const std::string& field_name, const RowSample& sample,
                               const PlaneProgress& progress = {});
+
+/// One finished output plane k: its nodes' values (NaN where empty) and
+/// validity, i fastest, then j.
+struct ResampledPlane {
+    std::size_t k = 0;
+    std::span<const float> values;
+    std::span<const std::uint8_t> valid;
+};
+
+/// Receives each finished plane, from the thread that finished it, planes
+/// in any order; must be thread-safe.
+using ResampledPlaneSink = std::function<void(const ResampledPlane& plane)>;
+
+/// The row-at-a-time resample_grid, but each plane is handed to `sink` as
+/// it is finished instead of kept, so the output is never in memory whole
+/// and its writing overlaps the sampling (a streamed file,
+/// io/streamed_vtk_xml.h): each thread fills one plane's buffer at a time.
+/// The same values and validity as resample_grid bit for bit. Returns the
+/// number of valid nodes.
+std::size_t resample_planes_to(const OutputBox& box, const RowSample& sample, const ResampledPlaneSink& sink,
+                               const PlaneProgress& progress = {});
 
 /// The rows of planes [k0, k1) in resample_grid's order: calls
 /// visit(j, k, forward) for every row once, i ascending along it where

@@ -63,7 +63,9 @@ TEST(ResampleCommand, WritesEachFormatAndPrintsStats) {
     EXPECT_FALSE(vti.all_valid());  // the box's corners and the cylinder
     EXPECT_EQ(static_cast<long long>(std::count(vti.validity().begin(), vti.validity().end(), 1)),
               stats["valid_points"].get<long long>());
-    for (const std::string ext : {".vtk", ".nrrd", ".viper"}) {
+    // .vti and .vtr are written plane by plane as they are sampled, the
+    // others from the whole grid: the same values and mask.
+    for (const std::string ext : {".vtr", ".vtk", ".nrrd", ".viper"}) {
         const auto w = folder.hexray("resample og.xyz og.q --field density --method trilinear --dims 21x21x3 -o out" +
                                      ext + " --quiet");
         ASSERT_EQ(w.status, 0) << ext << ": " << w.err;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <set>
 #include <tuple>
@@ -89,6 +91,51 @@ TEST(ResampleGrid, EachSlabCarriesOneHintFromNeighbourToNeighbour) {
     EXPECT_EQ(progress_calls.load(), 40);
     EXPECT_EQ(last_progress.load(), 40u);
     EXPECT_TRUE(grid.all_valid());
+}
+
+TEST(ResampleGrid, PlanesToASinkAreTheGridsPlanesBitForBit) {
+    const GridDims dims{11, 7, 23};
+    const OutputBox box = make_output_box({-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}, dims, "test");
+    // Inside the unit ball a linear field, NaN in one octant, nothing outside.
+    const RowSample rows = [](const SampleRow& row, LocatorHint&, std::span<float> values, std::span<std::uint8_t> valid) {
+        for (std::size_t i = 0; i < row.count; ++i) {
+            const glm::dvec3 p(row.x0 + static_cast<double>(i) * row.dx, row.y, row.z);
+            if (glm::dot(p, p) > 1.0 || (p.x > 0.0 && p.y > 0.0 && p.z > 0.0)) continue;
+            values[i] = static_cast<float>(linear(p));
+            valid[i] = 1;
+        }
+    };
+    const RectilinearGrid grid = resample_grid(box, "f", rows);
+    const std::size_t plane_nodes = dims.nx * dims.ny;
+    std::vector<float> values(grid.node_count(), 0.0f);
+    std::vector<std::uint8_t> valid(grid.node_count(), 7);
+    std::mutex mutex;
+    std::multiset<std::size_t> planes;
+    std::atomic<int> progress_calls{0};
+    const std::size_t valid_nodes = resample_planes_to(
+        box, rows,
+        [&](const ResampledPlane& plane) {
+            const std::lock_guard<std::mutex> lock(mutex);
+            planes.insert(plane.k);
+            ASSERT_EQ(plane.values.size(), plane_nodes);
+            ASSERT_EQ(plane.valid.size(), plane_nodes);
+            std::copy(plane.values.begin(), plane.values.end(), values.begin() + static_cast<std::ptrdiff_t>(plane.k * plane_nodes));
+            std::copy(plane.valid.begin(), plane.valid.end(), valid.begin() + static_cast<std::ptrdiff_t>(plane.k * plane_nodes));
+        },
+        [&](std::size_t, std::size_t total) {
+            EXPECT_EQ(total, dims.nz);
+            ++progress_calls;
+        });
+    EXPECT_EQ(planes.size(), dims.nz);
+    for (std::size_t k = 0; k < dims.nz; ++k) EXPECT_EQ(planes.count(k), 1u) << k;
+    EXPECT_EQ(progress_calls.load(), static_cast<int>(dims.nz));
+    EXPECT_EQ(valid, grid.validity());
+    EXPECT_EQ(valid_nodes, static_cast<std::size_t>(std::count(valid.begin(), valid.end(), 1)));
+    EXPECT_GT(valid_nodes, 200u);
+    EXPECT_LT(valid_nodes, grid.node_count() / 2);
+    // Bit for bit, the empty nodes' NaN too (a reused plane buffer starts afresh).
+    const std::vector<float>& expected = grid.field("f").values;
+    EXPECT_EQ(std::memcmp(values.data(), expected.data(), values.size() * sizeof(float)), 0);
 }
 
 TEST(ResampleGrid, SerpentineVisitsEveryNodeOnceEachANeighbourOfTheLast) {
