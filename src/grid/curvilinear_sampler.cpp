@@ -19,6 +19,16 @@ std::size_t this_threads_shard() {
     return shard;
 }
 
+// weighted_sum(trilinear_weights(l), values), inlined for sample_row's
+// inner loop (the two calls were a tenth of its time): the same products
+// in the same order, so the same bits.
+inline double isoparametric_value(const glm::dvec3& l, const CornerValues& values) {
+    const double x[2] = {1.0 - l.x, l.x}, y[2] = {1.0 - l.y, l.y}, z[2] = {1.0 - l.z, l.z};
+    double s = 0.0;
+    for (std::size_t c = 0; c < 8; ++c) s += x[c & 1] * y[(c >> 1) & 1] * z[(c >> 2) & 1] * values[c];
+    return s;
+}
+
 // Nearest corner or R §4.2's inverse distance, from the cell's corners alone.
 double corner_interpolation(Interpolation method, const CellCorners& corners, const CornerValues& values,
                             const glm::dvec3& p) {
@@ -342,7 +352,7 @@ void CurvilinearSampler::sample_row(const SampleRow& row, LocatorHint& hint, std
                         cached_cell = hint.walk.cell;
                         corner_values = b.cells.values(cached_cell, *b.fields[field]);
                     }
-                    v = weighted_sum(trilinear_weights(hint.previous.local), corner_values);
+                    v = isoparametric_value(hint.previous.local, corner_values);
                 } else {
                     v = value_at(hint.previous, p, field);
                 }
