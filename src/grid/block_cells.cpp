@@ -5,6 +5,11 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "core/error.h"
 #include "grid/hex_containment.h"
@@ -64,29 +69,57 @@ BlockCells::BlockCells(const CurvilinearGrid& grid, const std::vector<const Name
     cell_size_.assign(cells, 0.0f);
     // The one place a field meets the grid's validity: a node whose value (of
     // any field sampled) is NaN or infinite is empty, like a blanked one, so
-    // the cells touching it are holes, never sampled.
-    const auto node_usable = [&](std::size_t node) {
-        return grid.is_valid(node) &&
-               std::all_of(fields.begin(), fields.end(), [&](const NamedField* f) { return std::isfinite(f->values[node]); });
+    // the cells touching it are holes, never sampled. Once a node, not once
+    // for each of the up to eight cells it is a corner of.
+    std::vector<std::uint8_t> node_usable(grid.node_count());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, node_usable.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& nodes) {
+                          for (std::size_t n = nodes.begin(); n < nodes.end(); ++n)
+                              node_usable[n] = grid.is_valid(n) && std::all_of(fields.begin(), fields.end(), [&](const NamedField* f) {
+                                                   return std::isfinite(f->values[n]);
+                                               });
+                      });
+    // The cells plane by plane in parallel, each plane's bounds and usable
+    // count reduced after (minima, maxima and a count: the same in any order).
+    struct Plane {
+        glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+        std::size_t usable = 0;
     };
-    lo_ = glm::dvec3(std::numeric_limits<double>::infinity());
-    hi_ = -lo_;
-    for (std::uint32_t c = 0; c < cells; ++c) {
-        const CellIndex ci = cell_index(c);
-        first_node_[c] = static_cast<std::uint32_t>(grid.node_index(ci.i, ci.j, ci.k));
-        if (!inside_range(range_, ci)) continue;
-        bool usable = true;
-        for (std::size_t k = 0; k < 8 && usable; ++k) usable = node_usable(first_node_[c] + corner_offset_[k]);
-        if (!usable) continue;
-        const CellCorners p = corners(c);
-        flags_[c] = static_cast<std::uint8_t>(kUsable | (has_zero_length_edge(p) ? kCollapsed : 0));
-        cell_size_[c] = static_cast<float>(cell_size(p));
-        for (const auto& q : p) {
-            lo_ = glm::min(lo_, q);
-            hi_ = glm::max(hi_, q);
-        }
-        ++usable_count_;
-    }
+    const auto cell_plane = [&](std::size_t k, Plane& plane) {
+        for (std::size_t j = 0; j < cells_along_[1]; ++j)
+            for (std::size_t i = 0; i < cells_along_[0]; ++i) {
+                const CellIndex ci{i, j, k};
+                const auto c = static_cast<std::uint32_t>(i + cell_stride_[1] * j + cell_stride_[2] * k);
+                first_node_[c] = static_cast<std::uint32_t>(grid.node_index(i, j, k));
+                if (!inside_range(range_, ci)) continue;
+                bool usable = true;
+                for (std::size_t n = 0; n < 8 && usable; ++n) usable = node_usable[first_node_[c] + corner_offset_[n]] != 0;
+                if (!usable) continue;
+                const CellCorners p = corners(c);
+                flags_[c] = static_cast<std::uint8_t>(kUsable | (has_zero_length_edge(p) ? kCollapsed : 0));
+                cell_size_[c] = static_cast<float>(cell_size(p));
+                for (const auto& q : p) {
+                    plane.lo = glm::min(plane.lo, q);
+                    plane.hi = glm::max(plane.hi, q);
+                }
+                ++plane.usable;
+            }
+    };
+    const Plane all = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, cells_along_[2]), Plane{},
+        [&](const tbb::blocked_range<std::size_t>& planes, Plane sum) {
+            for (std::size_t k = planes.begin(); k < planes.end(); ++k) cell_plane(k, sum);
+            return sum;
+        },
+        [](Plane a, const Plane& b) {
+            a.lo = glm::min(a.lo, b.lo);
+            a.hi = glm::max(a.hi, b.hi);
+            a.usable += b.usable;
+            return a;
+        });
+    lo_ = all.lo;
+    hi_ = all.hi;
+    usable_count_ = all.usable;
 }
 
 CellIndex BlockCells::cell_index(std::uint32_t cell) const {

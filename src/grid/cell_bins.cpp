@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 namespace hexray {
 namespace {
@@ -76,16 +81,19 @@ CellBins::CellBins(const BlockCells& cells) {
     // Each usable cell's widened box once (eight corners and a size each),
     // and its bin range once per choice of bins: the passes below reuse them.
     std::vector<std::uint32_t> usable;
-    std::vector<Box> boxes;
     usable.reserve(cells.usable_cell_count());
-    boxes.reserve(cells.usable_cell_count());
-    boxes_.assign(cell_count, {0.0f, 0.0f, 0.0f, -1.0f, -1.0f, -1.0f});  // unusable: empty
     for (std::uint32_t c = 0; c < cell_count; ++c)
-        if (cells.usable(c)) {
-            usable.push_back(c);
-            boxes.push_back(widened_box(cells, c));
-            boxes_[c] = outward_floats(boxes.back());
+        if (cells.usable(c)) usable.push_back(c);
+    std::vector<Box> boxes(usable.size());
+    boxes_.assign(cell_count, {0.0f, 0.0f, 0.0f, -1.0f, -1.0f, -1.0f});  // unusable: empty
+    // Each cell's box on its own: in parallel, in pieces large enough to pay.
+    constexpr std::size_t kGrain = 4096;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, usable.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& us) {
+        for (std::size_t u = us.begin(); u < us.end(); ++u) {
+            boxes[u] = widened_box(cells, usable[u]);
+            boxes_[usable[u]] = outward_floats(boxes[u]);
         }
+    });
     std::vector<std::array<std::array<std::size_t, 3>, 2>> ranges(usable.size());
     // Cells as large as the block (a tangled grid, a hostile file) would be
     // filed in every bin: fewer, larger bins keep the entries linear in the
@@ -93,12 +101,17 @@ CellBins::CellBins(const BlockCells& cells) {
     const std::size_t most_entries = 64 * cells.usable_cell_count() + (std::size_t{1} << 20);
     for (std::size_t target = cells.usable_cell_count();; target = std::max<std::size_t>(1, target / 8)) {
         choose_bins(target);
-        std::size_t entries = 0;
-        for (std::size_t u = 0; u < usable.size(); ++u) {
-            ranges[u] = {bin_of(boxes[u].lo), bin_of(boxes[u].hi)};
-            const auto& [lo, hi] = ranges[u];
-            entries += (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
-        }
+        const std::size_t entries = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, usable.size(), kGrain), std::size_t{0},
+            [&](const tbb::blocked_range<std::size_t>& us, std::size_t sum) {
+                for (std::size_t u = us.begin(); u < us.end(); ++u) {
+                    ranges[u] = {bin_of(boxes[u].lo), bin_of(boxes[u].hi)};
+                    const auto& [lo, hi] = ranges[u];
+                    sum += (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+                }
+                return sum;
+            },
+            std::plus<>());
         if (entries <= most_entries || target == 1) break;
     }
     const std::size_t bins = n_[0] * n_[1] * n_[2];
