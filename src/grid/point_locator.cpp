@@ -180,7 +180,13 @@ bool PointLocator::advance_within(const glm::dvec3& p, CellWalk& walk) const {
                 walk.cell = cell;
                 walk.index = index;
                 walk.current = map;
-                walk.hint = hint;
+                // Member by member: the whole struct's copy was a `rep movs`,
+                // a fifth of this function's time.
+                walk.hint.local = hint.local;
+                walk.hint.world = hint.world;
+                walk.hint.inverse_jacobian[0] = hint.inverse_jacobian[0];
+                walk.hint.inverse_jacobian[1] = hint.inverse_jacobian[1];
+                walk.hint.inverse_jacobian[2] = hint.inverse_jacobian[2];
                 return true;
             }
             if (within_cell(local)) return false;  // near a face: owner()'s rule decides
