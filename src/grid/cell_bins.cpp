@@ -1,6 +1,8 @@
 #include "grid/cell_bins.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <functional>
@@ -28,10 +30,20 @@ Box widened_box(const BlockCells& cells, std::uint32_t cell) {
     return {b.lo - margin, b.hi + margin};
 }
 
+// std::nextafter(f, up ? +inf : -inf) for a float that is not NaN and not
+// already the infinity it moves towards, by its bits (nextafter is a libm
+// call, and was a tenth of the bins' build): one step in the last place,
+// away from zero where f's sign is the direction, towards it otherwise.
+float next_float(float f, bool up) {
+    if (f == 0.0f) return up ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+    const auto bits = std::bit_cast<std::uint32_t>(f);
+    return std::bit_cast<float>((f > 0.0f) == up ? bits + 1 : bits - 1);
+}
+
 // The float nearest d on the side of `towards` (never across d).
 float rounded_towards(double d, float towards) {
     const auto f = static_cast<float>(d);
-    if (towards < 0.0f ? static_cast<double>(f) > d : static_cast<double>(f) < d) return std::nextafter(f, towards);
+    if (towards < 0.0f ? static_cast<double>(f) > d : static_cast<double>(f) < d) return next_float(f, towards > 0.0f);
     return f;
 }
 

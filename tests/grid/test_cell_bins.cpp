@@ -36,6 +36,34 @@ TEST(CellBins, EveryCellHoldingAPointIsACandidateInAscendingOrder) {
     EXPECT_TRUE(bins.candidates({6.0, 0.0, 0.0}).empty()) << "outside the block's bounds";
 }
 
+TEST(CellBins, SomeBoxHoldsEveryPointACellsOwnBoxHolds) {
+    // An O-grid's coordinates are far from floats: the boxes kept in floats
+    // must be rounded outwards (down at lo, up at hi, on either side of 0)
+    // to hold the points exactly on the double boxes' faces.
+    const auto g = make_curvilinear({"o_grid_cylinder", GridDims{33, 9, 4}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const CellBins bins(cells);
+    std::size_t on_faces = 0;
+    for (std::uint32_t c = 0; c < cells.cell_count(); ++c) {
+        if (!cells.usable(c)) continue;
+        const CellCorners corners = cells.corners(c);
+        glm::dvec3 lo = corners[0], hi = corners[0];
+        for (const auto& q : corners) {
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+        const double margin = kCellBoxMargin * cells.size(c);
+        for (const glm::dvec3& p : {lo - margin, hi + margin, glm::dvec3(lo.x - margin, hi.y + margin, lo.z - margin)}) {
+            ASSERT_TRUE(cells.box_holds(c, p));
+            EXPECT_TRUE(bins.some_box_holds(p)) << "cell " << c << " at " << p.x << " " << p.y << " " << p.z;
+            ++on_faces;
+        }
+    }
+    EXPECT_GT(on_faces, 3 * 200u);
+    EXPECT_FALSE(bins.some_box_holds({0.0, 0.0, 0.0})) << "inside the cylinder, in no cell's box";
+    EXPECT_FALSE(bins.some_box_holds({6.0, 0.0, 0.0})) << "outside the block's bounds";
+}
+
 TEST(CellBins, CellsSpanningTheBlockKeepTheEntriesLinear) {
     // Nodes thrown at random into a cube: every cell's box is most of the
     // cube, so a bin per cell would file every cell in nearly every bin.
