@@ -14,7 +14,9 @@ namespace hexray {
 void check_output_folder(const std::filesystem::path& path);
 
 /// Calls `write(tmp)` with a fresh path in the target's folder, then renames
-/// `tmp` to `path`. If `write` throws, the temporary file is removed and the
+/// `tmp` to `path` (where `path` is an existing regular file: swaps the two
+/// in one step and removes the old one, which ext4 does without first
+/// writing the new file's data out, as it does for a rename over a file). If `write` throws, the temporary file is removed and the
 /// exception propagates; `path` is left untouched. Throws InputError when the
 /// folder does not exist, is not a folder or takes no new file, or the
 /// rename fails.
