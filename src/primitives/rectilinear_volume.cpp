@@ -126,6 +126,13 @@ std::optional<double> RectilinearVolume::value_at(const glm::dvec3& world, std::
     return sampler_.value(field, placement_.inverse_point(world), interpolation_);
 }
 
+bool RectilinearVolume::in_box(const glm::dvec3& world) const {
+    const glm::dvec3 p = placement_.inverse_point(world), lo = grid_->bounds_min(), hi = grid_->bounds_max();
+    for (int a = 0; a < 3; ++a)
+        if (lo[a] < hi[a] && !(p[a] >= lo[a] && p[a] <= hi[a])) return false;
+    return true;
+}
+
 bool RectilinearVolume::is_empty_space(const glm::dvec3& world, std::uint32_t, double& representative) const {
     if (!blocks_) return false;
     const CellLocation c = sampler_.locate(placement_.inverse_point(world));

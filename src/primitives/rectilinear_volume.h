@@ -53,9 +53,11 @@ public:
 
     std::optional<double> value_at(const glm::dvec3& world, std::uint32_t element, FieldRole role,
                                    VolumeRayState* state) const override;
-    /// Central differences of the interpolated field.
+    /// Central differences of the interpolated field, one-sided at the
+    /// grid's faces (the sampler clamps a point outside onto the face, so a
+    /// neighbour out there would shrink the gradient's component across it).
     glm::dvec3 gradient_at(const glm::dvec3& world, std::uint32_t element) const override {
-        return central_differences(*this, world, element);
+        return central_differences(*this, world, element, [this](const glm::dvec3& p) { return in_box(p); });
     }
     bool is_empty_space(const glm::dvec3& world, std::uint32_t element, double& representative) const override;
     /// The marcher's, where there is one: a uniform grid, every node valid,
@@ -72,6 +74,9 @@ public:
 
 private:
     std::vector<std::uint8_t> classify_blocks() const;
+    /// Whether a world point lies in the grid's box (faces included), on
+    /// every axis the grid spans.
+    bool in_box(const glm::dvec3& world) const;
 
     std::shared_ptr<const RectilinearGrid> grid_;
     RectilinearSampler sampler_;

@@ -48,17 +48,26 @@ protected:
     /// `gradient_step`: the world distance for central differences.
     VolumePrimitive(VolumeStyle style, bool has_color_field, double gradient_step);
 
+    /// Every point is the volume's (value_at says where it has no value).
+    struct AnyPoint {
+        bool operator()(const glm::dvec3&) const { return true; }
+    };
     /// Central differences of value_at, `gradient_step` apart; one-sided
-    /// where a neighbour is empty, zero where both are.
-    template <typename Volume>
-    glm::dvec3 central_differences(const Volume& self, const glm::dvec3& world, std::uint32_t element) const {
+    /// where a neighbour is empty or outside the volume (`holds(p)` false:
+    /// for a volume whose value_at clamps such a point onto its boundary, a
+    /// difference with it would shrink the gradient across the boundary),
+    /// zero where both are.
+    template <typename Volume, typename Holds = AnyPoint>
+    glm::dvec3 central_differences(const Volume& self, const glm::dvec3& world, std::uint32_t element,
+                                   Holds holds = {}) const {
         const auto at = [&](const glm::dvec3& p) { return self.Volume::value_at(p, element, FieldRole::opacity, nullptr); };
+        const auto neighbour = [&](const glm::dvec3& p) { return holds(p) ? at(p) : std::optional<double>{}; };
         glm::dvec3 g(0.0);
         for (int a = 0; a < 3; ++a) {
             glm::dvec3 offset(0.0);
             offset[a] = gradient_step_;
-            const auto plus = at(world + offset);
-            const auto minus = at(world - offset);
+            const auto plus = neighbour(world + offset);
+            const auto minus = neighbour(world - offset);
             const auto centre = (!plus || !minus) ? at(world) : std::nullopt;
             if (plus && minus) g[a] = (*plus - *minus) / (2.0 * gradient_step_);
             else if (plus && centre) g[a] = (*plus - *centre) / gradient_step_;
