@@ -142,6 +142,54 @@ TEST(RectilinearMarcher, LitFramesMatchTheGeneralSamplerWithinTheGradientsDiffer
     EXPECT_LT(max_difference(slow, fast), 2e-2);
 }
 
+// A linear field: both paths' gradients are exact (node central differences,
+// one-sided at the grid's faces, interpolated; central differences of the
+// interpolated field, one-sided at the faces), so lit frames may differ only
+// by float rounding, wherever the light is. The general sampler once took a
+// neighbour outside the box, clamped onto the face, and shrank the gradient
+// across it: 0.03 here with the light behind the viewer outside, 7e-4 inside.
+std::shared_ptr<RectilinearGrid> linear(std::size_t n) {
+    const double h = 2.0 / static_cast<double>(n - 1);
+    auto grid = std::make_shared<RectilinearGrid>(RectilinearGrid::uniform({n, n, n}, glm::dvec3(-1.0), glm::dvec3(h)));
+    std::vector<float> values(grid->node_count());
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t i = 0; i < n; ++i) {
+                const glm::dvec3 p = grid->node_position(i, j, k);
+                values[grid->node_index(i, j, k)] = static_cast<float>(0.55 + 0.25 * p.x + 0.15 * p.y - 0.05 * p.z);
+            }
+    grid->add_field("value", std::move(values));
+    return grid;
+}
+
+TEST(RectilinearMarcher, LitFramesOfALinearFieldMatchTheGeneralSamplerWhereverTheLightIs) {
+    auto grid = linear(17);
+    struct View {
+        glm::dvec3 eye, look_at;
+    };
+    const View views[] = {{{2.2, 1.4, 3.1}, {0.0, 0.0, 0.0}}, {{0.1, -0.2, 0.3}, {0.8, 0.5, -0.6}}};  // outside, inside
+    const Transform turned(glm::dmat4(glm::dvec4(1.2, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, -1.0, 0.0),
+                                      glm::dvec4(0.0, 1.1, 0.0, 0.0), glm::dvec4(0.1, 0.0, 0.2, 1.0)));
+    for (const bool turn : {false, true})
+        for (const View& view : views)
+            for (const double side : {1.0, -1.0}) {  // the light travels along the view (from the viewer's side), or against it
+                const glm::dvec3 along = side * glm::normalize(view.look_at - view.eye) + glm::dvec3(0.1, -0.15, 0.05);
+                Image images[2];
+                for (const bool fast : {false, true}) {
+                    Scene s = scene(grid, style(true, false), fast, fast, turn ? turned : Transform());
+                    s.camera.eye = view.eye;
+                    s.camera.look_at = view.look_at;
+                    s.lights.front().direction = along;
+                    images[fast] = render_frame(s);
+                }
+                double coverage = 0.0;
+                // Float samples and shading against double: a few ulps (2e-7 seen).
+                EXPECT_LT(max_difference(images[0], images[1], &coverage), 1e-5)
+                    << "eye " << view.eye.x << " light side " << side << " turned " << turn;
+                EXPECT_GT(coverage, 20.0);
+            }
+}
+
 // Lighting changes a sample's colour, never its opacity: a lit frame's alpha
 // must be the unlit frame's to the bit, with the same samples interpolated,
 // rays that turn opaque included. The lit march shades its samples four at
