@@ -147,7 +147,7 @@ TEST(RectilinearMarcher, LitFramesMatchTheGeneralSamplerWithinTheGradientsDiffer
 // interpolated field, one-sided at the faces), so lit frames may differ only
 // by float rounding, wherever the light is. The general sampler once took a
 // neighbour outside the box, clamped onto the face, and shrank the gradient
-// across it: 0.03 here with the light behind the viewer outside, 7e-4 inside.
+// across it: 0.03 (0.07 placed) with the camera outside, 6e-4 to 7e-4 inside.
 std::shared_ptr<RectilinearGrid> linear(std::size_t n) {
     const double h = 2.0 / static_cast<double>(n - 1);
     auto grid = std::make_shared<RectilinearGrid>(RectilinearGrid::uniform({n, n, n}, glm::dvec3(-1.0), glm::dvec3(h)));
