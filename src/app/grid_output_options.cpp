@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/file_extension.h"
+
 namespace hexray {
 
 void add_grid_output_options(CLI::App& command, GridOutputOptions& o) {
@@ -12,6 +14,18 @@ void add_grid_output_options(CLI::App& command, GridOutputOptions& o) {
     command.add_option("--gas-constant", o.gas.gas_constant, "Gas constant R (default 1)");
     command.add_flag("--stats", o.stats, "Print timings and counts as one JSON line on stdout");
     command.add_flag("-q,--quiet", o.quiet, "No progress bar and no messages");
+}
+
+VolumeWriteOptions grid_write_options(const std::filesystem::path& output) {
+    VolumeWriteOptions write;
+    write.always_write_mask = true;
+    if (streams_planes(output)) write.encoding = VolumeEncoding::Appended;
+    return write;
+}
+
+bool streams_planes(const std::filesystem::path& output) {
+    const std::string ext = lower_extension(output);
+    return ext == ".vti" || ext == ".vtr";
 }
 
 }  // namespace hexray

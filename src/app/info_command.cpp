@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/file_extension.h"
 #include "app/memory_budget.h"
 #include "core/error.h"
 #include "io/structured_grid_file.h"
@@ -26,7 +27,6 @@ Json float32_number(double value) {
     return Json(std::strtod(text, nullptr));
 }
 
-std::string lower_extension(const std::filesystem::path& path);
 
 Json coordinate(double value, const Plot3dFormat& format) {
     const bool stored_as_float = !format.ascii && format.precision == Plot3dPrecision::float32;
@@ -178,12 +178,6 @@ Json rectilinear_block_json(const RectilinearReport& r) {
                 {"edge_length", edges_json(r.edges)},
                 {"edge_length_by_axis", by_axis},
                 {"fields", fields}};
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
 }
 
 }  // namespace

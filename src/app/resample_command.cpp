@@ -15,8 +15,10 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include "core/file_extension.h"
 #include "app/page_faults.h"
 #include "app/grid_output_options.h"
+#include "app/plane_progress_bar.h"
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
 #include "app/thread_limit.h"
@@ -120,8 +122,7 @@ NodeRanges parse_carve(std::string_view text) {
 
 std::filesystem::path resample_output_path(const std::filesystem::path& output) {
     if (!output.has_extension()) return std::filesystem::path(output).concat(".vti");
-    std::string ext = output.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(output);
     for (const std::string& known : writable_volume_extensions())
         if (ext == known) return output;
     throw InputError(SourceLocation(output), "cannot write a volume as '" + ext + "'", joined_extensions());
@@ -196,52 +197,10 @@ void print_stats(const ResampleOptions& o, const std::filesystem::path& out, con
     std::printf("%s\n", json.str().c_str());
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
-VolumeWriteOptions resample_write_options(const std::filesystem::path& out) {
-    VolumeWriteOptions write;
-    write.always_write_mask = true;  // readers of a resample always find `valid`
-    // VTK XML as raw appended data (as VTK's own writers can): no base64
-    // pass over the bytes, a third fewer of them; ParaView reads it alike.
-    const std::string ext = lower_extension(out);
-    if (ext == ".vti" || ext == ".vtr") write.encoding = VolumeEncoding::Appended;
-    return write;
-}
-
-// The progress bar's callback, once a plane; the bar's lock is never taken
-// inside a plane's loop.
-class ResampleProgressBar {
-public:
-    explicit ResampleProgressBar(bool quiet) : bar_("resampling", !quiet && ProgressBar::stderr_is_terminal()) {}
-    ~ResampleProgressBar() { bar_.finish(); }
-    PlaneProgress callback() {
-        return [this](std::size_t done, std::size_t total) {
-            const std::lock_guard<std::mutex> lock(mutex_);
-            bar_.update(static_cast<int>(done), static_cast<int>(total));
-        };
-    }
-
-private:
-    ProgressBar bar_;
-    std::mutex mutex_;
-};
-
 RowSample rows_of(const CurvilinearSampler& sampler) {
     return [&sampler](const SampleRow& row, LocatorHint& hint, std::span<float> values, std::span<std::uint8_t> valid) {
         sampler.sample_row(row, hint, values, valid);
     };
-}
-
-// .vti and .vtr take the planes as they are sampled (io/streamed_vtk_xml.h):
-// the output is never in memory whole, and writing it overlaps the
-// sampling; the other formats want the grid whole.
-bool streams_planes(const std::filesystem::path& out) {
-    const std::string ext = lower_extension(out);
-    return ext == ".vti" || ext == ".vtr";
 }
 
 ResampledNodes resample_streamed(const OutputBox& box, const std::string& field, const CurvilinearSampler& sampler,
@@ -253,9 +212,9 @@ ResampledNodes resample_streamed(const OutputBox& box, const std::string& field,
     const std::array<VtkXmlArraySpec, 2> arrays{{{field, ValueType::Float32, nodes * sizeof(float)},
                                                  {std::string(kValidityArrayName), ValueType::UInt8, nodes}}};
     const VtkXmlRawLayout layout = vtk_xml_raw_layout(out, RectilinearGrid(box.planes(0), box.planes(1), box.planes(2)),
-                                                      kind, arrays, resample_write_options(out));
+                                                      kind, arrays, grid_write_options(out));
     ResampledNodes result{dims, 0};
-    ResampleProgressBar bar(quiet);
+    PlaneProgressBar bar("resampling", quiet);
     write_file_atomically(out, [&](const std::filesystem::path& tmp) {
         StreamedVtkXmlFile file(tmp, out, layout);
         const auto to_file = [&](const ResampledPlane& plane) {
@@ -272,13 +231,13 @@ ResampledNodes resample_streamed(const OutputBox& box, const std::string& field,
 ResampledNodes resample_in_memory(const OutputBox& box, const std::string& field, const CurvilinearSampler& sampler,
                                   const std::filesystem::path& out, bool quiet, ResampleTimes& t) {
     const RectilinearGrid grid = [&] {
-        ResampleProgressBar bar(quiet);
+        PlaneProgressBar bar("resampling", quiet);
         return resample_grid(box, field, rows_of(sampler), bar.callback());
     }();
     t.sampled = Clock::now();
     ResampledNodes result{grid.dims(), 0};
     for (std::uint8_t v : grid.validity()) result.valid += v;
-    write_volume(out, grid, resample_write_options(out));
+    write_volume(out, grid, grid_write_options(out));
     return result;
 }
 

@@ -14,8 +14,10 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "core/file_extension.h"
 #include "app/page_faults.h"
 #include "app/grid_output_options.h"
+#include "app/plane_progress_bar.h"
 #include "app/huge_page_heap.h"
 #include "app/progress_bar.h"
 #include "app/thread_limit.h"
@@ -43,12 +45,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
 }
 
 // Rectilinear volumes whose nodes become points (.vtk is read as a
@@ -248,39 +244,6 @@ void print_stats(const SplatOptions& o, const SplatRun& run, const SplatTimes& t
     std::printf("%s\n", json.str().c_str());
 }
 
-VolumeWriteOptions splat_write_options(const std::filesystem::path& out) {
-    VolumeWriteOptions write;
-    write.always_write_mask = true;  // readers of a splat always find `valid`
-    const std::string ext = lower_extension(out);
-    if (ext == ".vti" || ext == ".vtr") write.encoding = VolumeEncoding::Appended;  // as `hexray resample`
-    return write;
-}
-
-// The progress bar's callback, once a plane; the bar's lock is never taken
-// inside a plane's loop.
-class SplatProgressBar {
-public:
-    explicit SplatProgressBar(bool quiet) : bar_("splatting", !quiet && ProgressBar::stderr_is_terminal()) {}
-    ~SplatProgressBar() { bar_.finish(); }
-    SplatProgress callback() {
-        return [this](std::size_t done, std::size_t total) {
-            const std::lock_guard<std::mutex> lock(mutex_);
-            bar_.update(static_cast<int>(done), static_cast<int>(total));
-        };
-    }
-
-private:
-    ProgressBar bar_;
-    std::mutex mutex_;
-};
-
-// .vti and .vtr take the planes as they are splatted (io/streamed_vtk_xml.h),
-// so the grid is never in memory whole; the other formats want it whole.
-bool streams_planes(const std::filesystem::path& out) {
-    const std::string ext = lower_extension(out);
-    return ext == ".vti" || ext == ".vtr";
-}
-
 void splat_streamed(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
                     const std::string& field, bool quiet, SplatRun& run, SplatTimes& t) {
     const std::size_t nx = planes[0].size(), plane_nodes = nx * planes[1].size();
@@ -289,8 +252,8 @@ void splat_streamed(const SplatPoints& points, const std::array<std::vector<doub
     const std::array<VtkXmlArraySpec, 2> arrays{{{field, ValueType::Float32, nodes * sizeof(float)},
                                                  {std::string(kValidityArrayName), ValueType::UInt8, nodes}}};
     const VtkXmlRawLayout layout = vtk_xml_raw_layout(run.out, RectilinearGrid(planes[0], planes[1], planes[2]), kind, arrays,
-                                                      splat_write_options(run.out));
-    SplatProgressBar bar(quiet);
+                                                      grid_write_options(run.out));
+    PlaneProgressBar bar("splatting", quiet);
     write_file_atomically(run.out, [&](const std::filesystem::path& tmp) {
         StreamedVtkXmlFile file(tmp, run.out, layout);
         const auto to_file = [&](const SplatPlane& plane) {
@@ -308,12 +271,12 @@ void splat_streamed(const SplatPoints& points, const std::array<std::vector<doub
 void splat_in_memory(const SplatPoints& points, std::array<std::vector<double>, 3> planes, const std::string& field,
                      bool quiet, SplatRun& run, SplatTimes& t) {
     SplatResult result = [&] {
-        SplatProgressBar bar(quiet);
+        PlaneProgressBar bar("splatting", quiet);
         return splat_points(points, std::move(planes), run.settings, field, bar.callback());
     }();
     t.mark_splatted();
     for (std::uint8_t v : result.grid.validity()) run.filled += v;
-    write_volume(run.out, result.grid, splat_write_options(run.out));
+    write_volume(run.out, result.grid, grid_write_options(run.out));
 }
 
 // Everything the command line alone can get wrong, before any reading.

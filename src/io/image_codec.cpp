@@ -1,11 +1,9 @@
 #include "io/image_codec.h"
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 
+#include "core/file_extension.h"
 #include "io/module_loader.h"
 
 namespace hexray {
@@ -28,11 +26,7 @@ const ImageCodec& oiio_codec() {
     return *codec;
 }
 
-bool names_png(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext == ".png";
-}
+bool names_png(const std::string& path) { return lower_extension(path) == ".png"; }
 
 }  // namespace
 

@@ -4,18 +4,13 @@
 #include <cctype>
 #include <string>
 
+#include "core/file_extension.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/image_codec.h"
 
 namespace hexray {
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
 
 ImageStorage storage_type(const std::filesystem::path& path) {
     const std::string ext = lower_extension(path);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 
+#include "core/file_extension.h"
 #include "io/plot3d/ascii_reader.h"
 
 namespace hexray {
@@ -21,12 +22,6 @@ bool file_looks_like_text(const std::filesystem::path& path) {
     char start[16] = {};
     in.read(start, sizeof start);
     return plot3d::looks_like_text(std::string_view(start, static_cast<std::size_t>(in.gcount())));
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
 }
 
 std::uint64_t solution_file_nodes(const std::filesystem::path& solution) {

@@ -2,16 +2,11 @@
 
 #include <cctype>
 
+#include "core/file_extension.h"
 #include "core/error.h"
 
 namespace hexray {
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
 
 }  // namespace
 
