@@ -44,7 +44,11 @@ void sample_slabs(const OutputBox& box, const RowSample& sample, const PlaneProg
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dims.nz), [&](const tbb::blocked_range<std::size_t>& slab) {
         LocatorHint hint;  // this slab's own: each walk starts where the previous point was found
         for (std::size_t k = slab.begin(); k < slab.end(); ++k) {
-            const auto [values, valid] = plane(k);
+            // Named, not a structured binding: clang 14 (the fuzz build's)
+            // cannot capture a binding in the lambda below.
+            const auto spans = plane(k);
+            const auto values = spans.first;
+            const auto valid = spans.second;
             for_each_row_serpentine(dims, k, k + 1, [&](std::size_t j, std::size_t kk, bool forward) {
                 // OutputBox::node's arithmetic, so nodes and the grid's planes agree bit for bit.
                 const SampleRow row{box.min.x, step.x, box.min.y + static_cast<double>(j) * step.y,
