@@ -7,6 +7,8 @@
 #include "composite/shading.h"
 #include "composite/volume_style.h"
 
+#include "support/light_builders.h"
+
 namespace hexray {
 namespace {
 
@@ -17,29 +19,9 @@ void expect_near(const glm::dvec3& got, const glm::dvec3& want, double tolerance
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], tolerance) << "channel " << c;
 }
 
-Light ambient(double intensity, glm::dvec3 color = glm::dvec3(1.0)) {
-    Light l;
-    l.type = Light::Type::ambient;
-    l.intensity = intensity;
-    l.color = color;
-    return l;
-}
-Light directional(glm::dvec3 travel, double intensity = 1.0, glm::dvec3 color = glm::dvec3(1.0)) {
-    Light l;
-    l.type = Light::Type::directional;
-    l.direction = travel;
-    l.intensity = intensity;
-    l.color = color;
-    return l;
-}
-Light point(glm::dvec3 position, double intensity = 1.0, glm::dvec3 color = glm::dvec3(1.0)) {
-    Light l;
-    l.type = Light::Type::point;
-    l.position = position;
-    l.intensity = intensity;
-    l.color = color;
-    return l;
-}
+using test::ambient;
+using test::directional;
+using test::point;
 
 const glm::dvec3 kAlbedo(0.8, 0.5, 0.25);
 const glm::dvec3 kUp(0.0, 0.0, 1.0);

@@ -11,25 +11,13 @@
 #include "composite/shading_ray.h"
 #include "composite/volume_style.h"
 
+#include "support/light_builders.h"
+
 namespace hexray {
 namespace {
 
-Light directional(glm::dvec3 travel, double intensity, glm::dvec3 color) {
-    Light l;
-    l.type = Light::Type::directional;
-    l.direction = travel;
-    l.intensity = intensity;
-    l.color = color;
-    return l;
-}
-
-Light ambient(double intensity) {
-    Light l;
-    l.type = Light::Type::ambient;
-    l.intensity = intensity;
-    l.color = glm::dvec3(1.0);
-    return l;
-}
+using test::ambient;
+using test::directional;
 
 // Gradients all round the unit sphere (and scaled off unit length), against
 // two lights and an ambient one: each gradient faces, or faces away from,

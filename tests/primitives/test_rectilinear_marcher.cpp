@@ -16,20 +16,25 @@
 namespace hexray {
 namespace {
 
-std::shared_ptr<RectilinearGrid> blobs(std::size_t n) {
+// An n³ grid over [-1, 1]³ whose "value" field is `value` at each node.
+template <class Value>
+std::shared_ptr<RectilinearGrid> cube_grid(std::size_t n, Value&& value) {
     const double h = 2.0 / static_cast<double>(n - 1);
     auto grid = std::make_shared<RectilinearGrid>(RectilinearGrid::uniform({n, n, n}, glm::dvec3(-1.0), glm::dvec3(h)));
     std::vector<float> values(grid->node_count());
     for (std::size_t k = 0; k < n; ++k)
         for (std::size_t j = 0; j < n; ++j)
-            for (std::size_t i = 0; i < n; ++i) {
-                const glm::dvec3 p = grid->node_position(i, j, k);
-                const glm::dvec3 a = p - glm::dvec3(0.3, -0.2, 0.1), b = p + glm::dvec3(0.4, 0.3, 0.2);
-                values[grid->node_index(i, j, k)] =
-                    static_cast<float>(std::exp(-3.0 * glm::dot(a, a)) + 0.7 * std::exp(-6.0 * glm::dot(b, b)));
-            }
+            for (std::size_t i = 0; i < n; ++i)
+                values[grid->node_index(i, j, k)] = static_cast<float>(value(grid->node_position(i, j, k)));
     grid->add_field("value", std::move(values));
     return grid;
+}
+
+std::shared_ptr<RectilinearGrid> blobs(std::size_t n) {
+    return cube_grid(n, [](const glm::dvec3& p) {
+        const glm::dvec3 a = p - glm::dvec3(0.3, -0.2, 0.1), b = p + glm::dvec3(0.4, 0.3, 0.2);
+        return std::exp(-3.0 * glm::dot(a, a)) + 0.7 * std::exp(-6.0 * glm::dot(b, b));
+    });
 }
 
 VolumeStyle style(bool shading, bool isosurface) {
@@ -149,17 +154,7 @@ TEST(RectilinearMarcher, LitFramesMatchTheGeneralSamplerWithinTheGradientsDiffer
 // neighbour outside the box, clamped onto the face, and shrank the gradient
 // across it: 0.03 (0.07 placed) with the camera outside, 6e-4 to 7e-4 inside.
 std::shared_ptr<RectilinearGrid> linear(std::size_t n) {
-    const double h = 2.0 / static_cast<double>(n - 1);
-    auto grid = std::make_shared<RectilinearGrid>(RectilinearGrid::uniform({n, n, n}, glm::dvec3(-1.0), glm::dvec3(h)));
-    std::vector<float> values(grid->node_count());
-    for (std::size_t k = 0; k < n; ++k)
-        for (std::size_t j = 0; j < n; ++j)
-            for (std::size_t i = 0; i < n; ++i) {
-                const glm::dvec3 p = grid->node_position(i, j, k);
-                values[grid->node_index(i, j, k)] = static_cast<float>(0.55 + 0.25 * p.x + 0.15 * p.y - 0.05 * p.z);
-            }
-    grid->add_field("value", std::move(values));
-    return grid;
+    return cube_grid(n, [](const glm::dvec3& p) { return 0.55 + 0.25 * p.x + 0.15 * p.y - 0.05 * p.z; });
 }
 
 TEST(RectilinearMarcher, LitFramesOfALinearFieldMatchTheGeneralSamplerWhereverTheLightIs) {
