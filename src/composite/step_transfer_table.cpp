@@ -31,7 +31,7 @@ StepTransferTable::StepTransferTable(const TransferFunction& transfer, double st
     domain_min_ = static_cast<float>(lo);
     scale_ = static_cast<float>(static_cast<double>(n - 1) / (hi - lo));
     last_ = static_cast<float>(n - 1);
-    last_pair_ = n - 2;
+    last_pair_ = static_cast<int>(n - 2);
     next_shown_.resize(n);
     auto next = static_cast<std::uint32_t>(n);
     for (std::size_t i = n; i-- > 0;) {

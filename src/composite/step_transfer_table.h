@@ -50,7 +50,9 @@ public:
         p = p > 0.0f ? p : 0.0f;
         p = p < last_ ? p : last_;
 #endif
-        auto i = static_cast<std::size_t>(p);
+        // p lies in [0, last_], well inside int: a signed conversion needs
+        // no test for values beyond int64's range, as one to size_t does.
+        int i = static_cast<int>(p);
         i = i < last_pair_ ? i : last_pair_;
         const float f = p - static_cast<float>(i);
         Rgba a, b;
@@ -69,7 +71,7 @@ public:
 private:
     double step_;
     float domain_min_ = 0.0f, scale_ = 1.0f, last_ = 1.0f;
-    std::size_t last_pair_ = 0;  // size() − 2: the last pair of entries at() interpolates between
+    int last_pair_ = 0;  // size() − 2: the last pair of entries at() interpolates between
     std::vector<Entry> entries_;
     std::vector<std::uint32_t> next_shown_;  // per entry: the first entry from it on with opacity, or size()
     // The entries at() interpolates between for values in [lo, hi].

@@ -66,6 +66,11 @@ using Int4 = int __attribute__((vector_size(16)));
 #endif
 }
 
+// mask ? yes : no lane by lane, mask lanes all ones or all zeros (a comparison's).
+[[gnu::always_inline]] inline Float4 select4(Int4 mask, Float4 yes, Float4 no) {
+    return reinterpret_cast<Float4>((mask & reinterpret_cast<Int4>(yes)) | (~mask & reinterpret_cast<Int4>(no)));
+}
+
 // trilinear8 of four channels at once; sx, sy and sz in floats.
 [[gnu::always_inline]] inline Float4 trilinear4(const float* p, std::size_t sx, std::size_t sy, std::size_t sz,
                                                 float fx, float fy, float fz) {
@@ -101,10 +106,20 @@ struct RectilinearMarcher::Accumulator {
     float alpha() const { return sum[3]; }
 };
 
+// A sample's cell, its lowest corner (i, j, k, 0) and the fractions
+// (fx, fy, fz, 0) within it, as the SIMD registers locate() leaves them.
 struct RectilinearMarcher::Cell {
-    int i, j, k;
-    glm::vec3 f;
+    Int4 at;
+    Float4 f;
+    int i() const { return at[0]; }
+    int j() const { return at[1]; }
+    int k() const { return at[2]; }
 };
+
+std::size_t RectilinearMarcher::cells_per_block(const GridDims& dims) {
+    // Blocks of 2 cells along an axis of n nodes: ceil((n − 1) / 2) = n / 2.
+    return (dims.nx / 2) * (dims.ny / 2) * (dims.nz / 2) <= kMaxFineBlocks ? 2 : 4;
+}
 
 bool RectilinearMarcher::supports(const RectilinearGrid& grid) {
     const GridDims d = grid.dims();
@@ -115,8 +130,10 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
                                        const Transform& placement, const VolumeStyle& style,
                                        bool skip_empty_space)
     : grid_(&grid), values_(field.values.data()), style_(&style), placement_(placement) {
-    if (skip_empty_space) blocks_.emplace(grid, field, kCellsPerBlock);
     const GridDims d = grid.dims();
+    const std::size_t per = cells_per_block(d);
+    block_shift_ = per == 2 ? 1 : 2;
+    if (skip_empty_space) blocks_.emplace(grid, field, per);
     n_[0] = static_cast<int>(d.nx), n_[1] = static_cast<int>(d.ny), n_[2] = static_cast<int>(d.nz);
     stride_y_ = d.nx;
     stride_z_ = d.nx * d.ny;
@@ -167,7 +184,7 @@ void RectilinearMarcher::index_blocks(const ValueRangeBlocks& blocks) {
         const auto cells = static_cast<std::size_t>(n_[a] - 1);
         block_part_[a].resize(cells);
         for (std::size_t c = 0; c < cells; ++c)
-            block_part_[a][c] = static_cast<std::uint32_t>(c / kCellsPerBlock * weight[a]);
+            block_part_[a][c] = static_cast<std::uint32_t>((c >> block_shift_) * weight[a]);
     }
 }
 
@@ -204,19 +221,18 @@ RectilinearMarcher::Cell RectilinearMarcher::locate(const glm::vec3& u) const {
 RectilinearMarcher::Cell RectilinearMarcher::locate(const Lanes& u) const {
     const Float4 x = min4(max4(Float4{}, u), top4_);
     const Int4 cell = __builtin_convertvector(min4(x, cap4_), Int4);
-    const Float4 f = x - __builtin_convertvector(cell, Float4);
-    return {cell[0], cell[1], cell[2], glm::vec3(f[0], f[1], f[2])};
+    return {cell, x - __builtin_convertvector(cell, Float4)};
 }
 
 std::size_t RectilinearMarcher::node_of(const Cell& c) const {
-    return static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
-           stride_z_ * static_cast<std::size_t>(c.k);
+    return static_cast<std::size_t>(c.i()) + stride_y_ * static_cast<std::size_t>(c.j()) +
+           stride_z_ * static_cast<std::size_t>(c.k());
 }
 
 // The node gradients interpolated at the cell's point, in world units.
 glm::vec3 RectilinearMarcher::cell_gradient(const Cell& c) const {
-    const Float4 s = trilinear4(lit_nodes_.data() + 4 * node_of(c), 4, 4 * stride_y_, 4 * stride_z_, c.f.x, c.f.y,
-                                c.f.z);
+    const Float4 s = trilinear4(lit_nodes_.data() + 4 * node_of(c), 4, 4 * stride_y_, 4 * stride_z_, c.f[0], c.f[1],
+                                c.f[2]);
     return {s[1], s[2], s[3]};
 }
 
@@ -239,7 +255,7 @@ glm::dvec3 RectilinearMarcher::world_gradient(const glm::dvec3& u) const {
     const float* p = lit_nodes_.data() + 4 * node_of(c);
     glm::dvec3 g;
     for (int a = 0; a < 3; ++a)
-        g[a] = trilinear8<double>(p + 1 + a, 4, 4 * stride_y_, 4 * stride_z_, c.f.x, c.f.y, c.f.z);
+        g[a] = trilinear8<double>(p + 1 + a, 4, 4 * stride_y_, 4 * stride_z_, c.f[0], c.f[1], c.f[2]);
     return g;
 }
 
@@ -294,24 +310,21 @@ const RectilinearMarcher::StepTables& RectilinearMarcher::tables_for(double step
 }
 
 // The first sample after j that may lie outside the cube of hidden blocks
-// within `radius` − 1 of the block holding `cell`.
-int RectilinearMarcher::block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell,
-                                   int radius) const {
-    const glm::vec3 u = ray.at(j);
-    const unsigned at[3] = {static_cast<unsigned>(cell.i), static_cast<unsigned>(cell.j), static_cast<unsigned>(cell.k)};
-    constexpr int per = static_cast<int>(kCellsPerBlock);
-    float steps = std::numeric_limits<float>::infinity();
-    for (int a = 0; a < 3; ++a) {
-        const int block = static_cast<int>(at[a] / kCellsPerBlock);  // a shift: cells are never negative
-        if (ray.du[a] > 0.0f) {
-            const int face = std::min((block + radius) * per, n_[a] - 1);
-            steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
-        } else if (ray.du[a] < 0.0f) {
-            const int face = std::max((block - radius + 1) * per, 0);
-            steps = std::min(steps, (static_cast<float>(face) - u[a]) * inverse_du[a]);
-        }
-    }
-    const float exit = steps - kExitMargin;
+// within `radius` − 1 of the block holding `cell`, u being sample j's
+// position. The three axes at once, each lane the scalar rule: the block's
+// face ahead along the axis, min((block + radius)·per, n − 1) where du > 0
+// and max((block − radius + 1)·per, 0) where du < 0, whole numbers in float
+// (exact); the steps to it (face − u) / du, as a product with 1 / du; the
+// least over the axes that move (du = 0 or a product of NaN: none).
+int RectilinearMarcher::block_exit(const Lanes& u, const Lanes& du, const Lanes& inverse_du, const IntLanes& cell,
+                                   int j, int radius) const {
+    const Float4 block = __builtin_convertvector(cell >> block_shift_, Float4);  // cells are never negative
+    const float per = static_cast<float>(1 << block_shift_), r = static_cast<float>(radius);
+    const Float4 ahead = min4((block + r) * per, top4_), behind = max4((block - r + 1.0f) * per, Float4{});
+    const Int4 forward = du > 0.0f, moving = forward | (du < 0.0f);
+    const Float4 steps = (select4(forward, ahead, behind) - u) * inverse_du;
+    const Float4 counted = select4(moving & (steps == steps), steps, Float4{} + std::numeric_limits<float>::infinity());
+    const float exit = std::min(std::min(counted[0], counted[1]), counted[2]) - kExitMargin;
     // Beyond int's range either way (a step along an axis of ~0 length):
     // the next sample (a face behind by rounding gives a huge negative).
     if (!(exit < 1e9f) || !(exit > -1e9f)) return j + 1;
@@ -399,6 +412,7 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
     const IndexRay index = r.index;
     // index.at(j) in one register: the same products and sums lane by lane.
     const Float4 u0{index.u0.x, index.u0.y, index.u0.z, 0.0f}, du{index.du.x, index.du.y, index.du.z, 0.0f};
+    const Float4 inverse_du{r.inverse_du.x, r.inverse_du.y, r.inverse_du.z, 0.0f};
     const int n = r.n;
     const double dt = r.stretch.dt, t_first = r.t_first;
     const float* const nodes = Lit ? lit_nodes_.data() : values_;
@@ -430,17 +444,18 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
         return false;
     };
     for (int j = 0; j < n && !opaque;) {
-        const Cell c = locate(u0 + static_cast<float>(j) * du);
+        const Float4 u = u0 + static_cast<float>(j) * du;
+        const Cell c = locate(u);
         [[maybe_unused]] const double t = t_first + j * dt;  // unused (not computed) unless surfaces or a cut
         if (invisible) {
-            const std::size_t b = part_x[c.i] + part_y[c.j] + part_z[c.k];
+            const std::size_t b = part_x[c.i()] + part_y[c.j()] + part_z[c.k()];
             if (invisible[b]) {
                 // Every value in the block lies on the same side of each
                 // level as its minimum: it stands for the skipped samples.
                 const double representative = blocks_->range(b).min;
                 if (Surfaces && mine.valid && crosses_any(mine.value, representative))
                     add_crossings(r.ray, r.stretch, r.lights, mine, t, representative, acc, r.crossings);
-                const int next = std::min(block_exit(index, r.inverse_du, j, c, invisible[b]), n);
+                const int next = std::min(block_exit(u, du, inverse_du, c.at, j, invisible[b]), n);
                 if (Surfaces) mine = {true, t_first + (next - 1) * dt, representative};
                 last = next - 1, last_value = representative;
                 skipped += static_cast<std::uint64_t>(next - j);
@@ -449,15 +464,14 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
                 continue;
             }
         }
-        const float* const p = nodes + sx * (static_cast<std::size_t>(c.i) + stride_y_ * static_cast<std::size_t>(c.j) +
-                                             stride_z_ * static_cast<std::size_t>(c.k));
+        const float* const p = nodes + sx * node_of(c);
         [[maybe_unused]] Float4 lit_sample;
         float sample;
         if constexpr (Lit) {
-            lit_sample = trilinear4(p, sx, sy, sz, c.f.x, c.f.y, c.f.z);
+            lit_sample = trilinear4(p, sx, sy, sz, c.f[0], c.f[1], c.f[2]);
             sample = lit_sample[0];
         } else {
-            sample = trilinear8<float>(p, sx, sy, sz, c.f.x, c.f.y, c.f.z);
+            sample = trilinear8<float>(p, sx, sy, sz, c.f[0], c.f[1], c.f[2]);
         }
         double v = sample;
         if constexpr (Surfaces) {
@@ -653,7 +667,8 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     const glm::dvec3 u0 = index_at(ray, t_first);
     const glm::dvec3 du = placement_.inverse_vector(ray.direction) * inverse_spacing_ * stretch.dt;
     const IndexRay index{glm::vec3(u0), glm::vec3(du)};
-    const glm::vec3 inverse_du(1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z);
+    const Float4 lanes_u0{index.u0.x, index.u0.y, index.u0.z, 0.0f}, lanes_du{index.du.x, index.du.y, index.du.z, 0.0f};
+    const Float4 inverse_du{1.0f / index.du.x, 1.0f / index.du.y, 1.0f / index.du.z, 0.0f};
     const bool skipping = blocks_ && !tables.invisible.empty();
     const bool lit = light->lit() && !lit_nodes_.empty();
     const bool surfaces = !style_->isosurfaces.empty();
@@ -664,7 +679,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     const double vb = value(index_at(ray, stretch.b));
     const auto sample = [&](const Cell& c, int j) {
         ++interpolated;
-        double v = trilinear8<float>(values_ + node_of(c), 1, stride_y_, stride_z_, c.f.x, c.f.y, c.f.z);
+        double v = trilinear8<float>(values_ + node_of(c), 1, stride_y_, stride_z_, c.f[0], c.f[1], c.f[2]);
         if (surfaces && near_level(v)) v = value(u0 + static_cast<double>(j) * du);
         return v;
     };
@@ -711,14 +726,15 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
             g_front = g_back;
             g_known = g_back_known;
             if (skipping) {
-                const std::size_t b = block_part_[0][static_cast<std::size_t>(back.i)] +
-                                      block_part_[1][static_cast<std::size_t>(back.j)] +
-                                      block_part_[2][static_cast<std::size_t>(back.k)];
+                const std::size_t b = block_part_[0][static_cast<std::size_t>(back.i())] +
+                                      block_part_[1][static_cast<std::size_t>(back.j())] +
+                                      block_part_[2][static_cast<std::size_t>(back.k())];
                 // Samples j + 1 up to the exit lie in one cube of hidden
                 // blocks, holding no visible value and no level: the steps
                 // between them add nothing; the last one's value is taken.
                 if (tables.invisible[b]) {
-                    const int exit = std::min(block_exit(index, inverse_du, j + 1, back, tables.invisible[b]), n);
+                    const Float4 u = lanes_u0 + static_cast<float>(j + 1) * lanes_du;  // index.at(j + 1)
+                    const int exit = std::min(block_exit(u, lanes_du, inverse_du, back.at, j + 1, tables.invisible[b]), n);
                     if (exit - 1 > next) {
                         skipped += static_cast<std::uint64_t>(exit - 1 - next);
                         next = exit - 1;

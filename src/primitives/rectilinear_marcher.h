@@ -69,9 +69,13 @@ public:
     /// grid of at least two planes per axis, every node valid.
     static bool supports(const RectilinearGrid& grid);
 
-    /// Blocks of this many cells a side are skipped whole: finer than the
-    /// general sampler's, since a jump costs little more than a sample here.
-    static constexpr std::size_t kCellsPerBlock = 4;
+    /// Cells a side of the blocks skipped whole: 2 where that makes at most
+    /// kMaxFineBlocks blocks, else 4. Finer than the general sampler's, since
+    /// a jump costs little more than a sample here; the finer, the fewer
+    /// samples are taken in blocks that show somewhere but not here, and the
+    /// more blocks to classify once per step length (in the frame's time).
+    static std::size_t cells_per_block(const GridDims& dims);
+    static constexpr std::size_t kMaxFineBlocks = std::size_t{1} << 18;  // a 128³-cell grid's
 
     /// The grid, field and style must outlive the marcher. Builds the node
     /// gradients where `style` lights samples or draws isosurfaces, and the
@@ -122,7 +126,8 @@ private:
 
     const StepTables& tables_for(double step) const;
     std::unique_ptr<const StepTables> build_tables(double step) const;
-    using Lanes = float __attribute__((vector_size(16)));  // (x, y, z, 0) in one SIMD register
+    using Lanes = float __attribute__((vector_size(16)));   // (x, y, z, 0) in one SIMD register
+    using IntLanes = int __attribute__((vector_size(16)));  // the same, whole numbers
     [[gnu::always_inline]] inline Cell locate(const glm::vec3& u) const;
     [[gnu::always_inline]] inline Cell locate(const Lanes& u) const;
     [[gnu::always_inline]] inline std::size_t node_of(const Cell& c) const;
@@ -134,7 +139,8 @@ private:
     void build_lit_nodes(const NamedField& field);
     bool near_level(double v) const;
     bool crosses_any(double a, double b) const;
-    int block_exit(const IndexRay& ray, const glm::vec3& inverse_du, int j, const Cell& cell, int radius) const;
+    [[gnu::always_inline]] inline int block_exit(const Lanes& u, const Lanes& du, const Lanes& inverse_du,
+                                                 const IntLanes& cell, int j, int radius) const;
     std::optional<RayPhong> lighting(const Ray& ray, std::span<const Light> lights) const;
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                        const PreviousSample& previous, double t, double v, Accumulator& acc,
@@ -155,6 +161,7 @@ private:
     const VolumeStyle* style_;
     std::optional<ValueRangeBlocks> blocks_;
     int n_[3];
+    int block_shift_ = 2;  // log2 of cells_per_block(dims)
     // n − 1 (the last node's index) and n − 1.5 per axis, four lanes (the
     // last 0) as the marcher's SIMD registers take them.
     float top4_ __attribute__((vector_size(16))) = {0.0f, 0.0f, 0.0f, 0.0f};
