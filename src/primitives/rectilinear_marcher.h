@@ -141,7 +141,9 @@ private:
     bool crosses_any(double a, double b) const;
     [[gnu::always_inline]] inline int block_exit(const Lanes& u, const Lanes& du, const Lanes& inverse_du,
                                                  const IntLanes& cell, int j, int radius) const;
-    std::optional<RayPhong> lighting(const Ray& ray, std::span<const Light> lights) const;
+    /// The ray's Phong, in `lit` where the volume is lit; null where a light
+    /// is neither ambient nor directional.
+    const RayPhong* lighting(const Ray& ray, std::span<const Light> lights, std::optional<RayPhong>& lit) const;
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                        const PreviousSample& previous, double t, double v, Accumulator& acc,
                        std::vector<double>* crossings) const;
@@ -176,6 +178,7 @@ private:
     std::vector<float> lit_nodes_;
     glm::dvec3 origin_, inverse_spacing_;
     Transform placement_;
+    RayPhong unlit_;  // every unlit ray's
     MarchCounts* counts_ = nullptr;
 
     mutable std::mutex tables_mutex_;
