@@ -360,11 +360,14 @@ int RectilinearMarcher::block_exit(const Lanes& u, const Lanes& du, const Lanes&
     return std::max(j + 1, j + truncated + (static_cast<float>(truncated) < exit ? 1 : 0));
 }
 
+std::optional<RayPhong> RectilinearMarcher::lit_phong(const Ray& ray, std::span<const Light> lights) const {
+    if (!style_->shading) return std::nullopt;
+    return RayPhong::for_ray(ray.direction, lights, style_->material, style_->gradient_threshold, true);
+}
+
 // Unlit, every ray shares one (an unlit RayPhong depends on no ray or light).
-const RayPhong* RectilinearMarcher::lighting(const Ray& ray, std::span<const Light> lights,
-                                             std::optional<RayPhong>& lit) const {
+const RayPhong* RectilinearMarcher::lighting(const std::optional<RayPhong>& lit) const {
     if (!style_->shading) return &unlit_;
-    lit = RayPhong::for_ray(ray.direction, lights, style_->material, style_->gradient_threshold, true);
     return lit ? &*lit : nullptr;
 }
 
@@ -559,8 +562,8 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
 std::optional<bool> RectilinearMarcher::composite(const Ray& ray, const SampledStretch& stretch,
                                                   std::span<const Light> lights, PreviousSample& previous,
                                                   Pixel& pixel, std::vector<double>* crossings) const {
-    std::optional<RayPhong> lit_storage;
-    const RayPhong* const light = lighting(ray, lights, lit_storage);
+    const std::optional<RayPhong> phong = lit_phong(ray, lights);
+    const RayPhong* const light = lighting(phong);
     if (!light || style_->isosurfaces.size() > kMaxIsosurfaces) return std::nullopt;
     const StepTables& tables = tables_for(stretch.dt);
     const double first = std::ceil((stretch.a - stretch.t0) / stretch.dt);
@@ -687,8 +690,8 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
                                                                 std::span<const Light> lights,
                                                                 PreviousSample& previous, Pixel& pixel,
                                                                 std::vector<double>* crossings) const {
-    std::optional<RayPhong> lit_storage;
-    const RayPhong* const light = lighting(ray, lights, lit_storage);
+    const std::optional<RayPhong> phong = lit_phong(ray, lights);
+    const RayPhong* const light = lighting(phong);
     if (!light || style_->isosurfaces.size() > kMaxIsosurfaces) return std::nullopt;
     const StepTables& tables = tables_for(stretch.dt);
     const PreintegrationTable& table = preintegration_table(stretch.dt);

@@ -141,9 +141,12 @@ private:
     bool crosses_any(double a, double b) const;
     [[gnu::always_inline]] inline int block_exit(const Lanes& u, const Lanes& du, const Lanes& inverse_du,
                                                  const IntLanes& cell, int j, int radius) const;
-    /// The ray's Phong, in `lit` where the volume is lit; null where a light
-    /// is neither ambient nor directional.
-    const RayPhong* lighting(const Ray& ray, std::span<const Light> lights, std::optional<RayPhong>& lit) const;
+    /// The ray's Phong where the volume is lit (nullopt where a light is
+    /// neither ambient nor directional), else nullopt at no cost.
+    std::optional<RayPhong> lit_phong(const Ray& ray, std::span<const Light> lights) const;
+    /// The RayPhong a ray marches with, given its lit_phong: null where the
+    /// lights are not supported.
+    const RayPhong* lighting(const std::optional<RayPhong>& lit) const;
     void add_crossings(const Ray& ray, const SampledStretch& stretch, std::span<const Light> lights,
                        const PreviousSample& previous, double t, double v, Accumulator& acc,
                        std::vector<double>* crossings) const;

@@ -55,7 +55,9 @@ RectilinearVolume::RectilinearVolume(std::shared_ptr<const RectilinearGrid> grid
       interpolation_(settings.interpolation),
       placement_(placement),
       step_(settings.step > 0.0 ? settings.step : default_volume_step(*grid_, placement)),
-      sharp_features_(settings.sharp_features) {
+      sharp_features_(settings.sharp_features),
+      box_lo_(grid_->bounds_min()),
+      box_hi_(grid_->bounds_max()) {
     if (settings.skip_empty_space) {
         blocks_.emplace(*grid_, *field_);
         block_invisible_ = classify_blocks();
@@ -98,21 +100,21 @@ std::vector<std::uint8_t> RectilinearVolume::classify_blocks() const {
 std::vector<ScreenFootprint> RectilinearVolume::prepare(const Camera& camera) {
     FootprintBuilder builder(camera);  // clipped at the eye plane: behind the eye or out of view, none
     for (int c = 0; c < 8; ++c)
-        builder.add(footprint_point(camera, placement_.point(box_corner(grid_->bounds_min(), grid_->bounds_max(), c))));
+        builder.add(footprint_point(camera, placement_.point(box_corner(box_lo_, box_hi_, c))));
     return {builder.finish()};
 }
 
 Bounds RectilinearVolume::world_bounds() const {
     Bounds b;
-    for (int c = 0; c < 8; ++c) b.add(placement_.point(box_corner(grid_->bounds_min(), grid_->bounds_max(), c)));
+    for (int c = 0; c < 8; ++c) b.add(placement_.point(box_corner(box_lo_, box_hi_, c)));
     return b;
 }
 
 void RectilinearVolume::intersect(const Ray& ray, std::span<const ElementId>, std::uint32_t self,
                                   IntersectionList& list) const {
     // An affine map keeps the ray parameter: t in grid space is t in the world.
-    const auto hit = ray_box(placement_.inverse_point(ray.origin), placement_.inverse_vector(ray.direction),
-                             grid_->bounds_min(), grid_->bounds_max());
+    const auto hit = ray_box(placement_.inverse_point(ray.origin), placement_.inverse_vector(ray.direction), box_lo_,
+                             box_hi_);
     if (!hit) return;
     const double t_entry = std::max(hit->first, ray.t_min), t_exit = std::min(hit->second, ray.t_max);
     if (!(t_entry < t_exit)) return;
@@ -127,7 +129,7 @@ std::optional<double> RectilinearVolume::value_at(const glm::dvec3& world, std::
 }
 
 bool RectilinearVolume::in_box(const glm::dvec3& world) const {
-    const glm::dvec3 p = placement_.inverse_point(world), lo = grid_->bounds_min(), hi = grid_->bounds_max();
+    const glm::dvec3 p = placement_.inverse_point(world), lo = box_lo_, hi = box_hi_;
     for (int a = 0; a < 3; ++a)
         if (lo[a] < hi[a] && !(p[a] >= lo[a] && p[a] <= hi[a])) return false;
     return true;

@@ -86,6 +86,7 @@ private:
     Transform placement_;
     double step_;
     std::optional<bool> sharp_features_;
+    glm::dvec3 box_lo_, box_hi_;  // the grid's bounds, asked of every ray
     std::optional<ValueRangeBlocks> blocks_;
     std::vector<std::uint8_t> block_invisible_;
     std::unique_ptr<RectilinearMarcher> marcher_;
