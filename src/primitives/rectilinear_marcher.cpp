@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -139,11 +140,6 @@ struct RectilinearMarcher::Cell {
     int k() const { return at[2]; }
 };
 
-std::size_t RectilinearMarcher::cells_per_block(const GridDims& dims) {
-    // Blocks of 2 cells along an axis of n nodes: ceil((n − 1) / 2) = n / 2.
-    return (dims.nx / 2) * (dims.ny / 2) * (dims.nz / 2) <= kMaxFineBlocks ? 2 : 4;
-}
-
 bool RectilinearMarcher::supports(const RectilinearGrid& grid) {
     const GridDims d = grid.dims();
     return grid.is_uniform() && grid.all_valid() && d.nx >= 2 && d.ny >= 2 && d.nz >= 2;
@@ -157,10 +153,8 @@ RectilinearMarcher::RectilinearMarcher(const RectilinearGrid& grid, const NamedF
       style_(&style),
       placement_(placement),
       unlit_(*RayPhong::for_ray(glm::dvec3(0.0, 0.0, -1.0), {}, style.material, style.gradient_threshold, false)) {
+    if (skip_empty_space) blocks_.emplace(grid, field, kCellsPerBlock);
     const GridDims d = grid.dims();
-    const std::size_t per = cells_per_block(d);
-    block_shift_ = per == 2 ? 1 : 2;
-    if (skip_empty_space) blocks_.emplace(grid, field, per);
     n_[0] = static_cast<int>(d.nx), n_[1] = static_cast<int>(d.ny), n_[2] = static_cast<int>(d.nz);
     stride_y_ = d.nx;
     stride_z_ = d.nx * d.ny;
@@ -211,7 +205,7 @@ void RectilinearMarcher::index_blocks(const ValueRangeBlocks& blocks) {
         const auto cells = static_cast<std::size_t>(n_[a] - 1);
         block_part_[a].resize(cells);
         for (std::size_t c = 0; c < cells; ++c)
-            block_part_[a][c] = static_cast<std::uint32_t>((c >> block_shift_) * weight[a]);
+            block_part_[a][c] = static_cast<std::uint32_t>(c / kCellsPerBlock * weight[a]);
     }
 }
 
@@ -345,8 +339,9 @@ const RectilinearMarcher::StepTables& RectilinearMarcher::tables_for(double step
 // least over the axes that move (du = 0 or a product of NaN: none).
 int RectilinearMarcher::block_exit(const Lanes& u, const Lanes& du, const Lanes& inverse_du, const IntLanes& cell,
                                    int j, int radius) const {
-    const Float4 block = __builtin_convertvector(cell >> block_shift_, Float4);  // cells are never negative
-    const float per = static_cast<float>(1 << block_shift_), r = static_cast<float>(radius);
+    constexpr int kShift = std::countr_zero(kCellsPerBlock);
+    const Float4 block = __builtin_convertvector(cell >> kShift, Float4);  // cells are never negative
+    const float per = static_cast<float>(kCellsPerBlock), r = static_cast<float>(radius);
     const Float4 ahead = min4((block + r) * per, top4_), behind = max4((block - r + 1.0f) * per, Float4{});
     const Int4 forward = du > 0.0f, moving = forward | (du < 0.0f);
     const Float4 steps = (select4(forward, ahead, behind) - u) * inverse_du;

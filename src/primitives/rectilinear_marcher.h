@@ -69,13 +69,13 @@ public:
     /// grid of at least two planes per axis, every node valid.
     static bool supports(const RectilinearGrid& grid);
 
-    /// Cells a side of the blocks skipped whole: 2 where that makes at most
-    /// kMaxFineBlocks blocks, else 4. Finer than the general sampler's, since
-    /// a jump costs little more than a sample here; the finer, the fewer
-    /// samples are taken in blocks that show somewhere but not here, and the
-    /// more blocks to classify once per step length (in the frame's time).
-    static std::size_t cells_per_block(const GridDims& dims);
-    static constexpr std::size_t kMaxFineBlocks = std::size_t{1} << 18;  // a 128³-cell grid's
+    /// Blocks of this many cells a side are skipped whole: finer than the
+    /// general sampler's, since a jump costs little more than a few samples
+    /// here. Not finer: a jump's position depends on the one before (a chain
+    /// of latencies the processor cannot overlap), so at 2 cells a side the
+    /// extra jumps cost more time than the samples they save (ironProt's
+    /// frame 10–20% slower, though it runs 9% fewer instructions).
+    static constexpr std::size_t kCellsPerBlock = 4;
 
     /// The grid, field and style must outlive the marcher. Builds the node
     /// gradients where `style` lights samples or draws isosurfaces, and the
@@ -166,7 +166,6 @@ private:
     const VolumeStyle* style_;
     std::optional<ValueRangeBlocks> blocks_;
     int n_[3];
-    int block_shift_ = 2;  // log2 of cells_per_block(dims)
     // n − 1 (the last node's index) and n − 1.5 per axis, four lanes (the
     // last 0) as the marcher's SIMD registers take them.
     float top4_ __attribute__((vector_size(16))) = {0.0f, 0.0f, 0.0f, 0.0f};
