@@ -484,7 +484,14 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
                 const double representative = blocks_->range(b).min;
                 if (Surfaces && mine.valid && crosses_any(mine.value, representative))
                     add_crossings(r.ray, r.stretch, r.lights, mine, t, representative, acc, r.crossings);
-                const int next = std::min(block_exit(u, du, inverse_du, c.at, j, invisible[b]), n);
+                // A hidden block beside a shown one (radius 1): its few
+                // samples are stepped over one by one, each a block look-up
+                // whose next position is known ahead; a jump's position
+                // waits for the jump's arithmetic, which costs more time
+                // than the handful of look-ups it saves. The same samples
+                // are skipped either way.
+                const int next = invisible[b] == 1 ? j + 1
+                                                   : std::min(block_exit(u, du, inverse_du, c.at, j, invisible[b]), n);
                 if (Surfaces) mine = {true, t_first + (next - 1) * dt, representative};
                 last = next - 1, last_value = representative;
                 skipped += static_cast<std::uint64_t>(next - j);
