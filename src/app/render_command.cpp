@@ -8,6 +8,7 @@
 
 #include <tbb/info.h>
 
+#include "app/huge_page_heap.h"
 #include "app/memory_budget.h"
 #include "app/progress_bar.h"
 #include "app/render_command_legend.h"
@@ -137,6 +138,11 @@ int run_render(const RenderOptions& options) {
     }
     if (options.scene.empty()) throw InputError("render: a scene file is required (hexray render SCENE.toml)");
     const auto start = Clock::now();
+    // The volume's arrays, the frame's image and the bands' buffers are
+    // large and fresh: in huge pages their first touches cost a few faults,
+    // not one per 4 KiB (20 µs each here: a 512² float image's 1024 pages
+    // were a fifth of a 90 ms frame).
+    prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     const auto thread_limit = limit_threads(options.threads);
     if (options.output && !is_supported_image_extension(*options.output))
         throw InputError(SourceLocation(*options.output),
