@@ -87,4 +87,7 @@ PY
 [[ ${RECTILINEAR:-1} == 0 ]] && exit 0
 # Issue 13's rectilinear rows against vtkFixedPointVolumeRayCastMapper: one
 # more JSON line (bench/vtk_rectilinear.py).
-xvfb-run -a -s "-screen 0 1024x768x24" /usr/bin/python3 bench/vtk_rectilinear.py --rounds "$rounds" --hexray "$hexray"
+# The same SIZE, THREADS and BASELINE (the line ran at 512², without the
+# baseline, whatever they were).
+xvfb-run -a -s "-screen 0 1100x1100x24" /usr/bin/python3 bench/vtk_rectilinear.py --rounds "$rounds" --hexray "$hexray" \
+    --size "$size" --threads "$threads" ${baseline:+--baseline "$baseline"}
