@@ -72,29 +72,6 @@ using Int4 = int __attribute__((vector_size(16)));
     return reinterpret_cast<Float4>((mask & reinterpret_cast<Int4>(yes)) | (~mask & reinterpret_cast<Int4>(no)));
 }
 
-using Float2 = float __attribute__((vector_size(8)));
-
-[[gnu::always_inline]] inline Float2 load2(const float* p) {
-    Float2 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-
-// trilinear8<float> of a cell of one float a node (neighbours along x one
-// apart), f = (fx, fy, fz, ·): the four x-pairs in two registers, each lerp
-// a lane of one SIMD operation, lane by lane the same operations in the same
-// order (the same value to the bit).
-[[gnu::always_inline]] inline float trilinear_pairs(const float* p, std::size_t sy, std::size_t sz, const Float4& f) {
-    const Float4 low = __builtin_shufflevector(load2(p), load2(p + sy), 0, 1, 2, 3);         // p000 p100 p010 p110
-    const Float4 high = __builtin_shufflevector(load2(p + sz), load2(p + sy + sz), 0, 1, 2, 3);  // p001 p101 p011 p111
-    const Float4 front = __builtin_shufflevector(low, high, 0, 2, 4, 6);                      // p000 p010 p001 p011
-    const Float4 back = __builtin_shufflevector(low, high, 1, 3, 5, 7);                       // p100 p110 p101 p111
-    const Float4 c = front + f[0] * (back - front);                                           // c00 c10 c01 c11
-    const Float4 c_y0 = __builtin_shufflevector(c, c, 0, 2, 0, 2), c_y1 = __builtin_shufflevector(c, c, 1, 3, 1, 3);
-    const Float4 cz = c_y0 + f[1] * (c_y1 - c_y0);  // c0 c1
-    return cz[0] + f[2] * (cz[1] - cz[0]);
-}
-
 // trilinear8 of four channels at once; sx, sy and sz in floats.
 [[gnu::always_inline]] inline Float4 trilinear4(const float* p, std::size_t sx, std::size_t sy, std::size_t sz,
                                                 float fx, float fy, float fz) {
@@ -507,7 +484,7 @@ bool RectilinearMarcher::march_sampled(SampledRay& r, PreviousSample& mine_out, 
             lit_sample = trilinear4(p, sx, sy, sz, c.f[0], c.f[1], c.f[2]);
             sample = lit_sample[0];
         } else {
-            sample = trilinear_pairs(p, sy, sz, c.f);
+            sample = trilinear8<float>(p, sx, sy, sz, c.f[0], c.f[1], c.f[2]);
         }
         double v = sample;
         if constexpr (Surfaces) {
@@ -717,7 +694,7 @@ std::optional<bool> RectilinearMarcher::composite_preintegrated(const Ray& ray, 
     const double vb = value(index_at(ray, stretch.b));
     const auto sample = [&](const Cell& c, int j) {
         ++interpolated;
-        double v = trilinear_pairs(values_ + node_of(c), stride_y_, stride_z_, c.f);
+        double v = trilinear8<float>(values_ + node_of(c), 1, stride_y_, stride_z_, c.f[0], c.f[1], c.f[2]);
         if (surfaces && near_level(v)) v = value(u0 + static_cast<double>(j) * du);
         return v;
     };
