@@ -357,14 +357,29 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     constexpr const auto& triangles = kCellCornerTriangles;
     constexpr const auto& edges = kCellCornerEdges;
     constexpr const auto& of_triangle = kTriangleEdges;
-    std::array<EdgeFunction, kCellEdgeCount> e;
+    // edge_function's value and sign, with the signs gathered as bit masks
+    // without a branch per edge: only an edge function that is exactly zero
+    // (or NaN) takes perturbed_sign's branches, and that is rare.
+    std::array<double, kCellEdgeCount> e;
+#pragma GCC unroll 18
+    for (std::size_t i = 0; i < kCellEdgeCount; ++i) {
+        const ProjectedVertex &p = cell.corners[static_cast<std::size_t>(edges[i][0])],
+                              &q = cell.corners[static_cast<std::size_t>(edges[i][1])];
+        e[i] = q.x * p.y - q.y * p.x;
+    }
     unsigned positive = 0, negative = 0;  // bit i: edge i's perturbed sign
 #pragma GCC unroll 18
     for (std::size_t i = 0; i < kCellEdgeCount; ++i) {
-        e[i] = edge_function(cell.corners[static_cast<std::size_t>(edges[i][0])],
-                             cell.corners[static_cast<std::size_t>(edges[i][1])]);
-        positive |= static_cast<unsigned>(e[i].sign > 0) << i;
-        negative |= static_cast<unsigned>(e[i].sign < 0) << i;
+        positive |= static_cast<unsigned>(e[i] > 0.0) << i;
+        negative |= static_cast<unsigned>(e[i] < 0.0) << i;
+    }
+    constexpr unsigned kAllEdges = (1u << kCellEdgeCount) - 1;
+    for (unsigned zero = ~(positive | negative) & kAllEdges; zero != 0; zero &= zero - 1) {
+        const auto i = static_cast<std::size_t>(std::countr_zero(zero));
+        const int sign = detail::perturbed_sign(e[i], cell.corners[static_cast<std::size_t>(edges[i][0])],
+                                                cell.corners[static_cast<std::size_t>(edges[i][1])]);
+        positive |= static_cast<unsigned>(sign > 0) << i;
+        negative |= static_cast<unsigned>(sign < 0) << i;
     }
     unsigned skipped = zero_area_[cell.id];  // zero area: decided exactly, once
     if (entry_triangle >= 0) skipped |= 1u << entry_triangle;
@@ -386,12 +401,11 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     for (; candidates != 0; candidates &= candidates - 1) {
         const auto t = static_cast<std::size_t>(std::countr_zero(candidates));
         const auto [ab, ac, bc] = of_triangle[t];
-        const int sign = e[bc].sign;
+        const int sign = (positive >> bc) & 1u ? 1 : -1;  // a candidate's signs are all non-zero
         const CornerTriangle& c = triangles[t];
         const auto hit = hit_from_edges(frame, cell.corners[static_cast<std::size_t>(c[0])],
                                         cell.corners[static_cast<std::size_t>(c[1])],
-                                        cell.corners[static_cast<std::size_t>(c[2])], e[bc].value, -e[ac].value,
-                                        e[ab].value, sign);
+                                        cell.corners[static_cast<std::size_t>(c[2])], e[bc], -e[ac], e[ab], sign);
         if (hit) crossed[count++] = ExitHit{hit->t, static_cast<int>(t)};
     }
     if (count == 0) return std::nullopt;
