@@ -20,26 +20,53 @@ constexpr int kMaxParts = 256;
 constexpr double kNegligibleDepth = 40.0;
 
 // The optical depth from the piece's front to s: ∫₀ˢ −ln(1 − α(x)) dx / unit,
-// for 1 − α(x) = u0 + du·x.
+// for 1 − α(x) = u0 + du·x: (g(u0 + du·s) − g(u0)) / (−du·unit) with
+// g(u) = u ln u − u, a logarithm per point. Where u moves by at most
+// kSeriesChange of u0 across the piece (every thin piece of a fine grid),
+// the same depth is s·(−ln u0 − ψ(x)) / unit with x = du·s / u0 and
+// ψ(x) = Σₙ₌₁ (−1)ⁿ⁺¹ xⁿ / (n(n + 1)) (the mean of −ln u over [0, s], from
+// (1 + x) ln(1 + x) − x's series): one logarithm for the piece, and no
+// difference of two nearly equal g's. Ten terms: the rest is below
+// |x|¹¹/132 ≤ 3e-16, under 1e-14 of the depth (the mean extinction is at
+// least about |x|/2 where u0 is near 1, at least −ln u0 elsewhere).
 class OpticalDepth {
 public:
     OpticalDepth(double u0, double u1, double length, double unit) : u0_(u0) {
         // Nearly constant: −ln of the mean, exact to O((Δu/u)²) ≈ 1e-14.
         constant_ = std::abs(u1 - u0) <= 1e-7 * std::max(u0, u1);
         du_ = (u1 - u0) / length;
-        g0_ = g(u0);
-        // One division here, none per point: depth is asked at every node.
-        scale_ = constant_ ? -std::log(0.5 * (u0 + u1)) / unit : -1.0 / (du_ * unit);
+        series_ = !constant_ && std::abs(u1 - u0) <= kSeriesChange * u0;
+        if (constant_) {
+            scale_ = -std::log(0.5 * (u0 + u1)) / unit;
+        } else if (series_) {
+            minus_log_u0_ = -std::log(u0);
+            x_per_s_ = du_ / u0;
+            scale_ = 1.0 / unit;
+        } else {
+            g0_ = g(u0);
+            // One division here, none per point: depth is asked at every node.
+            scale_ = -1.0 / (du_ * unit);
+        }
     }
     double operator()(double s) const {
         if (constant_) return scale_ * s;
+        if (series_) return s * (minus_log_u0_ - mean_log_excess(x_per_s_ * s)) * scale_;
         return (g(u0_ + du_ * s) - g0_) * scale_;
     }
 
 private:
+    static constexpr double kSeriesChange = 1.0 / 16.0;
     static double g(double u) { return u > 0.0 ? u * std::log(u) - u : 0.0; }  // ∫ ln u du
-    double u0_, du_ = 0.0, g0_ = 0.0, scale_ = 0.0;
-    bool constant_ = false;
+    // ψ(x) = (1/x)∫₀ˣ ln(1 + y) dy, by Horner.
+    static double mean_log_excess(double x) {
+        constexpr double c[10] = {1.0 / 2,  -1.0 / 6,  1.0 / 12, -1.0 / 20, 1.0 / 30,
+                                  -1.0 / 42, 1.0 / 56, -1.0 / 72, 1.0 / 90, -1.0 / 110};
+        double sum = c[9];
+        for (int n = 8; n >= 0; --n) sum = c[n] + x * sum;
+        return x * sum;
+    }
+    double u0_, du_ = 0.0, g0_ = 0.0, scale_ = 0.0, minus_log_u0_ = 0.0, x_per_s_ = 0.0;
+    bool constant_ = false, series_ = false;
 };
 
 // The 4-point rule, for thin pieces: over optical depth d its error is of

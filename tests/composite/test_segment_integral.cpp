@@ -136,18 +136,28 @@ TEST(SegmentIntegral, OpacityOneIsContinuousInTheValue) {
 }
 
 // integrate_piece's formula C = c0 − c1·T(L) + (c1 − c0)·∫T/L with ∫T by
-// Simpson's rule over 20000 parts (error ~1e-17) and the closed-form depth.
+// Simpson's rule over 20000 parts (error ~1e-17) and the depth summed
+// part by part in long double, each part's ∫ −ln u by the 3-point
+// Gauss–Legendre rule (−ln u is smooth where u > 0: error far below 1e-18
+// of the depth), so no difference of nearly equal values loses digits
+// however little u moves.
 SegmentColor piece_reference(const LinearPiece& p, double unit) {
-    const double u0 = 1.0 - p.alpha0, du = (p.alpha0 - p.alpha1) / p.length;
-    const auto g = [](double u) { return u * std::log(u) - u; };
-    const auto depth = [&](double s) { return -(g(u0 + du * s) - g(u0)) / du / unit; };
+    const long double u0 = 1.0L - p.alpha0, du = (static_cast<long double>(p.alpha0) - p.alpha1) / p.length;
     const int n = 20000;
-    double sum = 0.0;
+    const long double h = static_cast<long double>(p.length) / n;
+    const long double node = std::sqrt(0.6L), w_end = 5.0L / 9.0L, w_mid = 8.0L / 9.0L;
+    const auto extinction = [&](long double s) { return -std::log(u0 + du * s) / unit; };
+    long double depth = 0.0L, sum = 0.0L;
     for (int i = 0; i <= n; ++i) {
-        const double w = i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0);
-        sum += w * std::exp(-depth(p.length * i / n));
+        const long double w = i == 0 || i == n ? 1.0L : (i % 2 ? 4.0L : 2.0L);
+        sum += w * std::exp(-depth);
+        if (i == n) break;
+        const long double mid = (i + 0.5L) * h;
+        depth += 0.5L * h *
+                 (w_end * extinction(mid - 0.5L * h * node) + w_mid * extinction(mid) +
+                  w_end * extinction(mid + 0.5L * h * node));
     }
-    const double integral = sum * p.length / n / 3.0, t_end = std::exp(-depth(p.length));
+    const double integral = static_cast<double>(sum * h / 3.0L), t_end = static_cast<double>(std::exp(-depth));
     return {p.color0 - p.color1 * t_end + (p.color1 - p.color0) * (integral / p.length), 1.0 - t_end};
 }
 
@@ -169,15 +179,12 @@ TEST(SegmentIntegral, ThinAndThickPiecesMatchTheirQuadratureFreeReference) {
 // The 2-point rule's domain (optical depth ≤ 1/32, the extinction moving by
 // at most 1/16 of itself: |Δα| ≤ min(α) · min(1 − α) / 16) at and inside its
 // bounds, nearly transparent to nearly opaque: within the module's 1e-6 of
-// the colour (measured: below 3e-7 at the bounds). α0 = 1e-4 only with the
-// widest change: closer, the reference's own depth (a difference of
-// u ln u − u) loses its digits.
+// the colour (measured: below 3e-7 at the bounds).
 TEST(SegmentIntegral, TheThinnestGentlePiecesMatchTheReference) {
     const glm::dvec3 c0{0.9, 0.1, 0.4}, c1{0.1, 0.8, 0.6};
     for (const double alpha0 : {1e-4, 1e-3, 0.3, 0.9})
         for (const double change : {1.0 / 16.0, -1.0 / 16.0, 1e-2})
             for (const double depth : {1e-6, 1e-3, 1.0 / 32.0}) {
-                if (alpha0 == 1e-4 && change == 1e-2) continue;
                 // α1 just inside the bound on its side (a fixed point: the bound holds α1).
                 double alpha1 = alpha0;
                 for (int i = 0; i < 60; ++i)
@@ -187,13 +194,33 @@ TEST(SegmentIntegral, TheThinnestGentlePiecesMatchTheReference) {
                 const LinearPiece piece{length, alpha0, alpha1, c0, c1};
                 const SegmentColor got = integrate_piece(piece, 1.0), want = piece_reference(piece, 1.0);
                 // The opacity is the closed form's, which the rule does not touch: equal
-                // to the rounding of the reference's own difference of u ln u − u.
-                EXPECT_NEAR(got.alpha, want.alpha, 1e-12 + 1e-9 * want.alpha) << alpha0 << " " << change << " " << depth;
+                // to rounding (ASeriesDepthIsTheClosedFormsToRounding), here with that of
+                // 1 − α1 in double, which moves the tiny Δu of α0 = 1e-4 by ~1e-9 of itself.
+                EXPECT_NEAR(got.alpha, want.alpha, 4e-16 + 1e-12 * want.alpha) << alpha0 << " " << change << " " << depth;
                 const double allowed =
                     1e-6 * std::max({want.premultiplied.x, want.premultiplied.y, want.premultiplied.z});
                 for (int c = 0; c < 3; ++c)
                     EXPECT_NEAR(got.premultiplied[c], want.premultiplied[c], allowed)
                         << alpha0 << " " << change << " " << depth << " " << c;
+            }
+}
+
+// Where 1 − α moves by at most 1/16 of its start across the piece the
+// depth is a series in the relative change (segment_integral.cpp's
+// OpticalDepth), without the difference of u ln u − u that lost up to ~1e-9
+// of it at small opacities: the opacity is the long double closed form's to
+// its own rounding (1 − e^−d, ~1e-16 absolute), from nearly transparent to
+// nearly opaque, at and inside the bound, on either side.
+TEST(SegmentIntegral, ASeriesDepthIsTheClosedFormsToRounding) {
+    const glm::dvec3 c0{0.9, 0.1, 0.4}, c1{0.1, 0.8, 0.6};
+    for (const double alpha0 : {1e-7, 1e-4, 1e-3, 0.3, 0.9, 0.999})
+        for (const double change : {1.0 / 16.0, -1.0 / 16.0, 1e-3, -1e-6})
+            for (const double length : {1e-5, 0.01, 1.0, 30.0}) {
+                const double u1 = (1.0 - alpha0) * (1.0 + 0.999 * change);
+                if (u1 > 1.0) continue;
+                const LinearPiece piece{length, alpha0, 1.0 - u1, c0, c1};
+                const SegmentColor got = integrate_piece(piece, 2.0), want = piece_reference(piece, 2.0);
+                EXPECT_NEAR(got.alpha, want.alpha, 4e-16 + 1e-13 * want.alpha) << alpha0 << " " << change << " " << length;
             }
 }
 
