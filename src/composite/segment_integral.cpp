@@ -75,32 +75,6 @@ constexpr double kNodes4[4] = {-0.8611363115940526, -0.3399810435848563, 0.33998
 constexpr double kWeights4[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
 constexpr double kThinDepth = 0.25;
 
-// T = e^−d. Thin pieces (d ≤ kThinDepth: the 2- and 4-point rules' nodes,
-// most pieces' ends) by Taylor's polynomial of degree 12, whose remainder is
-// below (1/4)¹³/13! ≈ 2.4e-18, in Estrin's order (a short dependency chain):
-// within a few ulp of std::exp, for less than half its instructions.
-double transmittance(double d) {
-    if (!(d <= kThinDepth)) return std::exp(-d);
-    constexpr double c[13] = {1.0,
-                              1.0,
-                              1.0 / 2,
-                              1.0 / 6,
-                              1.0 / 24,
-                              1.0 / 120,
-                              1.0 / 720,
-                              1.0 / 5040,
-                              1.0 / 40320,
-                              1.0 / 362880,
-                              1.0 / 3628800,
-                              1.0 / 39916800,
-                              1.0 / 479001600};
-    const double x = -d, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const double low = (c[0] + c[1] * x) + x2 * (c[2] + c[3] * x);
-    const double mid = (c[4] + c[5] * x) + x2 * (c[6] + c[7] * x);
-    const double high = (c[8] + c[9] * x) + x2 * (c[10] + c[11] * x) + x4 * c[12];
-    return low + x4 * mid + x8 * high;
-}
-
 // The 2-point rule, for the thinnest pieces whose extinction also changes
 // little: the thin cells of a fine grid. Its error grows with the depth and the
 // extinction's change across the piece; within the bounds below it stays
@@ -116,10 +90,10 @@ constexpr double kThinnestChange = 1.0 / 16.0;  // of the extinction, across the
 double integral_of_transmittance(const OpticalDepth& depth, double length, double total_depth, bool gentle) {
     if (gentle && total_depth <= kThinnestDepth)
         return 0.5 * length *
-               (transmittance(depth(0.5 * length * (kNodes2[0] + 1.0))) + transmittance(depth(0.5 * length * (kNodes2[1] + 1.0))));
+               (std::exp(-depth(0.5 * length * (kNodes2[0] + 1.0))) + std::exp(-depth(0.5 * length * (kNodes2[1] + 1.0))));
     if (total_depth <= kThinDepth) {
         double sum = 0.0;
-        for (int q = 0; q < 4; ++q) sum += kWeights4[q] * transmittance(depth(0.5 * length * (kNodes4[q] + 1.0)));
+        for (int q = 0; q < 4; ++q) sum += kWeights4[q] * std::exp(-depth(0.5 * length * (kNodes4[q] + 1.0)));
         return 0.5 * length * sum;
     }
     const int parts = std::clamp(static_cast<int>(std::ceil(total_depth)), 1, kMaxParts);
@@ -145,7 +119,7 @@ SegmentColor integrate_piece(const LinearPiece& piece, double opacity_unit) {
     const OpticalDepth depth(std::max(1.0 - a0, kMinUnitTransmittance), std::max(1.0 - a1, kMinUnitTransmittance),
                              length, opacity_unit);
     const double total = depth(length);
-    const double t_end = transmittance(total);
+    const double t_end = std::exp(-total);
     SegmentColor out;
     out.alpha = 1.0 - t_end;
     if (piece.color0 == piece.color1) {

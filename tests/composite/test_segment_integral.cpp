@@ -224,19 +224,5 @@ TEST(SegmentIntegral, ASeriesDepthIsTheClosedFormsToRounding) {
             }
 }
 
-// A thin piece's transmittance is a polynomial, not std::exp
-// (segment_integral.cpp's transmittance, optical depth ≤ 1/4): the same to a
-// few ulp of 1, across that bound, for a slab whose depth both compute alike.
-TEST(SegmentIntegral, AThinSlabsTransmittanceIsStdExpsToAFewUlp) {
-    const glm::dvec3 color{0.2, 0.5, 0.9};
-    for (const double alpha : {1e-9, 1e-4, 0.05, 0.2})
-        for (int i = 1; i <= 400; ++i) {
-            const double unit = 2.0, tau = -std::log(1.0 - alpha) / unit;
-            const double length = (0.3 * i / 400.0) / tau, depth = tau * length;
-            const SegmentColor s = integrate_piece({length, alpha, alpha, color, color}, unit);
-            EXPECT_NEAR(s.alpha, 1.0 - std::exp(-depth), 4.5e-16) << alpha << " " << depth;
-        }
-}
-
 }  // namespace
 }  // namespace hexray
