@@ -57,13 +57,14 @@ public:
 private:
     static constexpr double kSeriesChange = 1.0 / 16.0;
     static double g(double u) { return u > 0.0 ? u * std::log(u) - u : 0.0; }  // ∫ ln u du
-    // ψ(x) = (1/x)∫₀ˣ ln(1 + y) dy, by Horner.
+    // ψ(x) = (1/x)∫₀ˣ ln(1 + y) dy, in Estrin's order (a short dependency chain).
     static double mean_log_excess(double x) {
         constexpr double c[10] = {1.0 / 2,  -1.0 / 6,  1.0 / 12, -1.0 / 20, 1.0 / 30,
                                   -1.0 / 42, 1.0 / 56, -1.0 / 72, 1.0 / 90, -1.0 / 110};
-        double sum = c[9];
-        for (int n = 8; n >= 0; --n) sum = c[n] + x * sum;
-        return x * sum;
+        const double x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+        const double p = ((c[0] + c[1] * x) + x2 * (c[2] + c[3] * x)) +
+                         x4 * ((c[4] + c[5] * x) + x2 * (c[6] + c[7] * x)) + x8 * (c[8] + c[9] * x);
+        return x * p;
     }
     double u0_, du_ = 0.0, g0_ = 0.0, scale_ = 0.0, minus_log_u0_ = 0.0, x_per_s_ = 0.0;
     bool constant_ = false, series_ = false;
