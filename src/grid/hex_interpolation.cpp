@@ -44,9 +44,12 @@ std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 l
         const glm::dvec3 r0 = glm::cross(j[1], j[2]);
         const double det = glm::dot(j[0], r0);
         if (!(std::abs(det) > smallest_determinant)) return std::nullopt;
-        inverse_jacobian = glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) * (1.0 / det);
+        const glm::dvec3 r1 = glm::cross(j[2], j[0]), r2 = glm::cross(j[0], j[1]);
+        const double inverse_det = 1.0 / det;
+        inverse_jacobian = glm::transpose(glm::dmat3(r0, r1, r2)) * inverse_det;
         if (converged) return local;
-        const glm::dvec3 step = inverse_jacobian * residual;
+        // Cramer's rule: the step's dot products need not wait for the division.
+        const glm::dvec3 step = glm::dvec3(glm::dot(r0, residual), glm::dot(r1, residual), glm::dot(r2, residual)) * inverse_det;
         local += step;
         if (glm::dot(step, step) <= 1e-24) return local;
         if (!std::isfinite(local.x + local.y + local.z)) return std::nullopt;
