@@ -152,6 +152,18 @@ SegmentColor integrate_split(const TransferFunction& transfer, double v0, double
     }
     thread_local std::vector<double> splits;
     transfer.control_values_between(std::min(v0, v1), std::max(v0, v1), splits);
+    const double change = v1 - v0;
+    if (splits.empty() && std::isfinite(change)) {
+        // One piece (most segments): the loop's fractions without its
+        // divisions — (v0 − v0) / change is a zero of change's sign, and
+        // change / change is 1 — so the same piece, bit for bit.
+        const double fa = std::copysign(0.0, change), fb = 1.0;
+        const auto [alpha_a, alpha_b] = transfer.opacity_on_piece(v0, v1, 0.5 * (v0 + v1));
+        const auto [color_a, color_b] = color_at(fa, fb, 0.5 * (fa + fb));
+        SegmentColor sum;
+        sum.add_behind(integrate_piece({length * (fb - fa), alpha_a, alpha_b, light(color_a), light(color_b)}, unit));
+        return sum;
+    }
     if (v1 < v0) std::reverse(splits.begin(), splits.end());
     splits.push_back(v1);
     SegmentColor sum;
