@@ -16,17 +16,6 @@ constexpr int kMaxNewtonIterations = 30;
 
 TrilinearMap::TrilinearMap(const CellCorners& corners) : TrilinearMap(corners, cell_size(corners)) {}
 
-TrilinearMap::TrilinearMap(const CellCorners& p, double size) : size_(size) {
-    monomial_[0] = p[0];
-    monomial_[1] = p[1] - p[0];
-    monomial_[2] = p[2] - p[0];
-    monomial_[3] = p[4] - p[0];
-    monomial_[4] = (p[3] - p[2]) - (p[1] - p[0]);
-    monomial_[5] = (p[5] - p[4]) - (p[1] - p[0]);
-    monomial_[6] = (p[6] - p[4]) - (p[2] - p[0]);
-    monomial_[7] = ((p[7] - p[6]) - (p[5] - p[4])) - ((p[3] - p[2]) - (p[1] - p[0]));
-}
-
 std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 local,
                                                glm::dmat3& inverse_jacobian) const {
     const double tolerance = 1e-10 * size_;

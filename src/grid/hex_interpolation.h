@@ -40,7 +40,17 @@ public:
     TrilinearMap() = default;
     explicit TrilinearMap(const CellCorners& corners);
     /// With the cell's size (cell_size) already known, as a volume keeps it.
-    TrilinearMap(const CellCorners& corners, double size);
+    /// Inline: a walking ray makes one for every cell it crosses.
+    TrilinearMap(const CellCorners& p, double size) : size_(size) {
+        monomial_[0] = p[0];
+        monomial_[1] = p[1] - p[0];
+        monomial_[2] = p[2] - p[0];
+        monomial_[3] = p[4] - p[0];
+        monomial_[4] = (p[3] - p[2]) - (p[1] - p[0]);
+        monomial_[5] = (p[5] - p[4]) - (p[1] - p[0]);
+        monomial_[6] = (p[6] - p[4]) - (p[2] - p[0]);
+        monomial_[7] = ((p[7] - p[6]) - (p[5] - p[4])) - ((p[3] - p[2]) - (p[1] - p[0]));
+    }
 
     glm::dvec3 operator()(const glm::dvec3& l) const {
         const auto& m = monomial_;

@@ -2,17 +2,6 @@
 
 namespace hexray {
 
-TrilinearMonomials corner_monomials(const CornerValues& v) {
-    return {v[0],
-            v[1] - v[0],
-            v[2] - v[0],
-            v[4] - v[0],
-            (v[3] - v[2]) - (v[1] - v[0]),
-            (v[5] - v[4]) - (v[1] - v[0]),
-            (v[6] - v[4]) - (v[2] - v[0]),
-            ((v[7] - v[6]) - (v[5] - v[4])) - ((v[3] - v[2]) - (v[1] - v[0]))};
-}
-
 SegmentCubic cubic_along(const TrilinearMonomials& m, const glm::dvec3& q0, const glm::dvec3& dq) {
     const double r = q0.x, s = q0.y, t = q0.z, dr = dq.x, ds = dq.y, dt = dq.z;
     SegmentCubic out;

@@ -32,7 +32,16 @@ using TrilinearMonomials = std::array<double, 8>;
 
 /// The monomials of the trilinear interpolant of 8 corner values (corner c
 /// at (c & 1, c >> 1 & 1, c >> 2 & 1)), the isoparametric interpolant's.
-TrilinearMonomials corner_monomials(const CornerValues& values);
+inline TrilinearMonomials corner_monomials(const CornerValues& v) {
+    return {v[0],
+            v[1] - v[0],
+            v[2] - v[0],
+            v[4] - v[0],
+            (v[3] - v[2]) - (v[1] - v[0]),
+            (v[5] - v[4]) - (v[1] - v[0]),
+            (v[6] - v[4]) - (v[2] - v[0]),
+            ((v[7] - v[6]) - (v[5] - v[4])) - ((v[3] - v[2]) - (v[1] - v[0]))};
+}
 
 /// The polynomial along q(x) = q0 + x·dq.
 SegmentCubic cubic_along(const TrilinearMonomials& m, const glm::dvec3& q0, const glm::dvec3& dq);

@@ -537,9 +537,20 @@ const CurvilinearVolume::ChordCell& CurvilinearVolume::chord_cell(std::uint32_t 
     if (last.volume == serial_ && last.cell == cell) return last;
     last.volume = serial_;
     last.cell = cell;
-    last.map = cells().map(cell);
-    last.fields[0] = corner_monomials(cells().values(cell, *fields_[0]));
-    last.fields[1] = fields_[1] != fields_[0] ? corner_monomials(cells().values(cell, *fields_[1])) : last.fields[0];
+    // BlockCells' map and values, gathered here where the map and the
+    // monomials inline: the same numbers, without the calls and copies (one
+    // cell a ray crosses, every time).
+    const std::size_t first = first_node(cell);
+    CellCorners corners;
+    for (std::size_t c = 0; c < 8; ++c) corners[c] = grid_->point(first + cells().corner_offset(c));
+    last.map = TrilinearMap(corners, cells().size(cell));
+    const auto monomials = [&](const NamedField& field) {
+        CornerValues v;
+        for (std::size_t c = 0; c < 8; ++c) v[c] = field.values[first + cells().corner_offset(c)];
+        return corner_monomials(v);
+    };
+    last.fields[0] = monomials(*fields_[0]);
+    last.fields[1] = fields_[1] != fields_[0] ? monomials(*fields_[1]) : last.fields[0];
     return last;
 }
 
