@@ -36,12 +36,11 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 baseline=${BASELINE:-}
 run_hexray() {  # BINARY DIMS: one whole process, its --stats line; its wall clock in $elapsed_us
-    local start end
-    start=$(date +%s%N)
-    line=$("$1" resample "$data/bluntfinxyz.bin" "$data/bluntfinq.bin" --field density \
-        --method isoparametric --dims "$2" -o "$out/fin.vti" --quiet --stats)
-    end=$(date +%s%N)
-    elapsed_us=$(((end - start) / 1000))
+    local timed  # the process alone, from its start to its exit (bench/process_wall.py)
+    timed=$(/usr/bin/python3 bench/process_wall.py "$1" resample "$data/bluntfinxyz.bin" "$data/bluntfinq.bin" \
+        --field density --method isoparametric --dims "$2" -o "$out/fin.vti" --quiet --stats)
+    elapsed_us=${timed%%$'\n'*}
+    line=${timed#*$'\n'}
 }
 for dims in "${sizes[@]}"; do
     wall_ms=() stats=() vtk_ms=() base_ms=()
