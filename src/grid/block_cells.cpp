@@ -97,11 +97,13 @@ BlockCells::BlockCells(const CurvilinearGrid& grid, const std::vector<const Name
                 if (!usable) continue;
                 const CellCorners p = corners(c);
                 flags_[c] = static_cast<std::uint8_t>(kUsable | (has_zero_length_edge(p) ? kCollapsed : 0));
-                cell_size_[c] = static_cast<float>(cell_size(p));
-                for (const auto& q : p) {
-                    plane.lo = glm::min(plane.lo, q);
-                    plane.hi = glm::max(plane.hi, q);
-                }
+                // One pass over the corners for the size and the bounds: the
+                // cell's minimum kept where it is below the plane's is the
+                // corner the plane's own pass would have kept.
+                const CellBounds bounds = cell_bounds(p);
+                cell_size_[c] = static_cast<float>(glm::length(bounds.hi - bounds.lo));
+                plane.lo = glm::min(plane.lo, bounds.lo);
+                plane.hi = glm::max(plane.hi, bounds.hi);
                 ++plane.usable;
             }
     };

@@ -41,6 +41,22 @@ inline bool within_cell(const glm::dvec3& local) {
 /// worth of it outside the box of a strongly warped cell.
 inline constexpr double kCellBoxMargin = 100.0 * kContainmentTolerance;
 
+/// A cell's bounding box, its corners' componentwise minimum and maximum
+/// taken in corner order from corner 0, as cell_size (grid/hex_interpolation.h)
+/// takes them: glm::length(hi - lo) is cell_size to the bit. Once a cell
+/// where both its bounds and its size are wanted.
+struct CellBounds {
+    glm::dvec3 lo, hi;
+};
+inline CellBounds cell_bounds(const CellCorners& p) {
+    CellBounds b{p[0], p[0]};
+    for (const glm::dvec3& q : p) {
+        b.lo = glm::min(b.lo, q);
+        b.hi = glm::max(b.hi, q);
+    }
+    return b;
+}
+
 /// A point in a cell: its local coordinates where Newton's method found
 /// them (clamped onto [0, 1]³); none where the cell is collapsed there and
 /// only the exact surface test (grid/hex_containment.h) could tell.

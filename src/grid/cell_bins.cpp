@@ -20,18 +20,13 @@ struct Box {
 };
 
 Box widened_box(const BlockCells& cells, std::uint32_t cell) {
-    const CellCorners c = cells.corners(cell);
-    Box b{c[0], c[0]};
-    for (const auto& p : c) {
-        b.lo = glm::min(b.lo, p);
-        b.hi = glm::max(b.hi, p);
-    }
+    const CellBounds b = cell_bounds(cells.corners(cell));
     const double margin = kCellBoxMargin * cells.size(cell);
     return {b.lo - margin, b.hi + margin};
 }
 
 // std::nextafter(f, up ? +inf : -inf) for a float that is not NaN and not
-// already the infinity it moves towards, by its bits (nextafter is a libm
+// already the infinity it moves towards (there: a NaN's bits), by its bits (nextafter is a libm
 // call, and was a tenth of the bins' build): one step in the last place,
 // away from zero where f's sign is the direction, towards it otherwise.
 float next_float(float f, bool up) {
@@ -40,11 +35,17 @@ float next_float(float f, bool up) {
     return std::bit_cast<float>((f > 0.0f) == up ? bits + 1 : bits - 1);
 }
 
-// The float nearest d on the side of `towards` (never across d).
+// The float nearest d on the side of `towards` (never across d). Whether
+// the conversion landed past d is a coin toss from one cell to the next,
+// so the step is taken by a mask rather than a branch (mispredicted half
+// the time, six times a cell, it was most of the boxes' pass); the step is
+// computed either way and kept only where it is wanted.
 float rounded_towards(double d, float towards) {
     const auto f = static_cast<float>(d);
-    if (towards < 0.0f ? static_cast<double>(f) > d : static_cast<double>(f) < d) return next_float(f, towards > 0.0f);
-    return f;
+    const bool past = towards < 0.0f ? static_cast<double>(f) > d : static_cast<double>(f) < d;
+    const std::uint32_t keep_step = 0u - static_cast<std::uint32_t>(past);
+    const auto stepped = std::bit_cast<std::uint32_t>(next_float(f, towards > 0.0f));
+    return std::bit_cast<float>((stepped & keep_step) | (std::bit_cast<std::uint32_t>(f) & ~keep_step));
 }
 
 std::array<float, 6> outward_floats(const Box& b) {
@@ -57,10 +58,13 @@ std::array<float, 6> outward_floats(const Box& b) {
 
 std::array<std::size_t, 3> CellBins::bin_of(const glm::dvec3& p) const {
     std::array<std::size_t, 3> b{};
+    // floor(f) clamped to [0, last], without the floor: for f >= 0,
+    // floor(f) >= last exactly where f >= last, and below that the
+    // truncation is the floor.
     for (glm::length_t a = 0; a < 3; ++a) {
-        const double f = std::floor((p[a] - lo_[a]) * bins_per_unit_[a]);
-        const auto last = static_cast<double>(n_[static_cast<std::size_t>(a)] - 1);
-        b[static_cast<std::size_t>(a)] = static_cast<std::size_t>(f >= 0.0 ? std::min(f, last) : 0.0);  // NaN: 0
+        const double f = (p[a] - lo_[a]) * bins_per_unit_[a];
+        const std::size_t last = n_[static_cast<std::size_t>(a)] - 1;
+        b[static_cast<std::size_t>(a)] = !(f >= 0.0) ? 0 : f >= static_cast<double>(last) ? last : static_cast<std::size_t>(f);  // NaN: 0
     }
     return b;
 }
@@ -84,29 +88,41 @@ void CellBins::choose_bins(std::size_t cells) {
     }
 }
 
+// A cell's bins, lo and hi along each axis (at most 1024 bins an axis).
+struct CellBins::BinRange {
+    std::array<std::uint16_t, 3> lo, hi;
+    std::size_t bin_count() const {
+        return std::size_t{hi[0] - lo[0] + 1u} * (hi[1] - lo[1] + 1u) * (hi[2] - lo[2] + 1u);
+    }
+};
+
+CellBins::BinRange CellBins::bins_of(const std::array<float, 6>& box) const {
+    const auto lo = bin_of({box[0], box[1], box[2]}), hi = bin_of({box[3], box[4], box[5]});
+    const auto narrow = [](std::size_t b) { return static_cast<std::uint16_t>(b); };
+    return {{narrow(lo[0]), narrow(lo[1]), narrow(lo[2])}, {narrow(hi[0]), narrow(hi[1]), narrow(hi[2])}};
+}
+
 CellBins::CellBins(const BlockCells& cells) {
     if (cells.usable_cell_count() == 0) return;
     const double margin = kCellBoxMargin * glm::length(cells.bounds_max() - cells.bounds_min());
     lo_ = cells.bounds_min() - margin;
     hi_ = cells.bounds_max() + margin;
-    const auto cell_count = static_cast<std::uint32_t>(cells.cell_count());
+    const std::size_t cell_count = cells.cell_count();
     // Each usable cell's widened box once (eight corners and a size each),
-    // and its bin range once per choice of bins: the passes below reuse them.
-    std::vector<std::uint32_t> usable;
-    usable.reserve(cells.usable_cell_count());
-    for (std::uint32_t c = 0; c < cell_count; ++c)
-        if (cells.usable(c)) usable.push_back(c);
-    std::vector<Box> boxes(usable.size());
-    boxes_.assign(cell_count, {0.0f, 0.0f, 0.0f, -1.0f, -1.0f, -1.0f});  // unusable: empty
-    // Each cell's box on its own: in parallel, in pieces large enough to pay.
+    // kept in floats rounded outwards; cells are filed by those, which hold
+    // the exact boxes, so every bin a cell's exact box meets lists it (and
+    // perhaps a bin more, which only adds a candidate that box_holds turns
+    // away). In parallel, in pieces large enough to pay.
     constexpr std::size_t kGrain = 4096;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, usable.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& us) {
-        for (std::size_t u = us.begin(); u < us.end(); ++u) {
-            boxes[u] = widened_box(cells, usable[u]);
-            boxes_[usable[u]] = outward_floats(boxes[u]);
+    constexpr std::array<float, 6> kEmpty{0.0f, 0.0f, 0.0f, -1.0f, -1.0f, -1.0f};
+    boxes_.resize(cell_count);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cell_count, kGrain), [&](const tbb::blocked_range<std::size_t>& cs) {
+        for (std::size_t c = cs.begin(); c < cs.end(); ++c) {
+            const auto id = static_cast<std::uint32_t>(c);
+            boxes_[c] = cells.usable(id) ? outward_floats(widened_box(cells, id)) : kEmpty;
         }
     });
-    std::vector<std::array<std::array<std::size_t, 3>, 2>> ranges(usable.size());
+    std::vector<BinRange> ranges(cell_count);
     // Cells as large as the block (a tangled grid, a hostile file) would be
     // filed in every bin: fewer, larger bins keep the entries linear in the
     // cells.
@@ -114,33 +130,41 @@ CellBins::CellBins(const BlockCells& cells) {
     for (std::size_t target = cells.usable_cell_count();; target = std::max<std::size_t>(1, target / 8)) {
         choose_bins(target);
         const std::size_t entries = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, usable.size(), kGrain), std::size_t{0},
-            [&](const tbb::blocked_range<std::size_t>& us, std::size_t sum) {
-                for (std::size_t u = us.begin(); u < us.end(); ++u) {
-                    ranges[u] = {bin_of(boxes[u].lo), bin_of(boxes[u].hi)};
-                    const auto& [lo, hi] = ranges[u];
-                    sum += (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
-                }
+            tbb::blocked_range<std::size_t>(0, cell_count, kGrain), std::size_t{0},
+            [&](const tbb::blocked_range<std::size_t>& cs, std::size_t sum) {
+                for (std::size_t c = cs.begin(); c < cs.end(); ++c)
+                    if (cells.usable(static_cast<std::uint32_t>(c))) {
+                        ranges[c] = bins_of(boxes_[c]);
+                        sum += ranges[c].bin_count();
+                    }
                 return sum;
             },
             std::plus<>());
         if (entries <= most_entries || target == 1) break;
     }
+    file_cells(cells, ranges);
+}
+
+// Two passes over the cells: count each bin's cells, then file them, in
+// ascending cell order within every bin.
+void CellBins::file_cells(const BlockCells& cells, const std::vector<BinRange>& ranges) {
     const std::size_t bins = n_[0] * n_[1] * n_[2];
-    // Two passes over the cells: count each bin's cells, then file them, in
-    // ascending cell order within every bin.
+    const auto cell_count = static_cast<std::uint32_t>(cells.cell_count());
     std::vector<std::size_t> count(bins + 1, 0);
-    const auto for_each_bin = [&](std::size_t u, auto&& visit) {
-        const auto& [lo, hi] = ranges[u];
-        for (std::size_t k = lo[2]; k <= hi[2]; ++k)
-            for (std::size_t j = lo[1]; j <= hi[1]; ++j)
-                for (std::size_t i = lo[0]; i <= hi[0]; ++i) visit(i + n_[0] * (j + n_[1] * k));
+    const auto for_each_bin = [&](const BinRange& r, auto&& visit) {
+        for (std::size_t k = r.lo[2]; k <= r.hi[2]; ++k)
+            for (std::size_t j = r.lo[1]; j <= r.hi[1]; ++j) {
+                const std::size_t row = n_[0] * (j + n_[1] * k);
+                for (std::size_t i = r.lo[0]; i <= r.hi[0]; ++i) visit(row + i);
+            }
     };
-    for (std::size_t u = 0; u < usable.size(); ++u) for_each_bin(u, [&](std::size_t b) { ++count[b + 1]; });
+    for (std::uint32_t c = 0; c < cell_count; ++c)
+        if (cells.usable(c)) for_each_bin(ranges[c], [&](std::size_t b) { ++count[b + 1]; });
     for (std::size_t b = 0; b < bins; ++b) count[b + 1] += count[b];
     start_ = count;
     cells_.resize(start_.back());
-    for (std::size_t u = 0; u < usable.size(); ++u) for_each_bin(u, [&](std::size_t b) { cells_[count[b]++] = usable[u]; });
+    for (std::uint32_t c = 0; c < cell_count; ++c)
+        if (cells.usable(c)) for_each_bin(ranges[c], [&](std::size_t b) { cells_[count[b]++] = c; });
 }
 
 std::span<const std::uint32_t> CellBins::candidates(const glm::dvec3& p) const {
