@@ -1,5 +1,6 @@
 #include "grid/curvilinear_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -329,15 +330,28 @@ std::optional<CurvilinearSampler::ValueAndGradient> CurvilinearSampler::value_an
 
 void CurvilinearSampler::sample_row(const SampleRow& row, LocatorHint& hint, std::span<float> values,
                                     std::span<std::uint8_t> valid, std::size_t field) const {
-    std::uint64_t fast = 0;
+    std::uint64_t fast = 0, outside = 0;
     // The corner values of the last cell the fast path answered in: a row
     // crosses a cell in a few points, each needing the same eight.
     std::uint32_t cached_block = ~0u, cached_cell = ~0u;
     CornerValues corner_values{};
+    // Past the grid's edge a row stays outside for a run of points: there a
+    // point no block may hold (PointLocator::may_hold) is outside without
+    // the fast path's steps towards it from the last cell found, which must
+    // fail (a cell it ends in holds p, so its box does), and without
+    // locate(), which would ask may_hold first and answer the same.
+    bool last_outside = false;
+    const auto no_block_may_hold = [&](const glm::dvec3& p) {
+        return std::none_of(blocks_.begin(), blocks_.end(), [&](const auto& b) { return b->locator.may_hold(p); });
+    };
     for (std::size_t n = 0; n < row.count; ++n) {
         const std::size_t i = row.forward ? n : row.count - 1 - n;
         // OutputBox::node's arithmetic, so points and output planes agree bit for bit.
         const glm::dvec3 p(row.x0 + static_cast<double>(i) * row.dx, row.y, row.z);
+        if (last_outside && no_block_may_hold(p)) {
+            ++outside;
+            continue;
+        }
         std::optional<double> v;
         if (hint.has_previous && !earlier_block_may_hold(hint.previous.block, p)) {
             const Block& b = *blocks_[hint.previous.block];
@@ -360,12 +374,15 @@ void CurvilinearSampler::sample_row(const SampleRow& row, LocatorHint& hint, std
         }
         if (!v)
             if (const auto at = locate_by_walk_or_bins(p, hint)) v = value_at(*at, p, field);
+        last_outside = !v;
         if (v && std::isfinite(*v)) {
             values[i] = static_cast<float>(*v);
             valid[i] = 1;
         }
     }
-    shared_->counts[this_threads_shard()].walk.fetch_add(fast, std::memory_order_relaxed);
+    CountShard& counts = shared_->counts[this_threads_shard()];
+    counts.walk.fetch_add(fast, std::memory_order_relaxed);
+    if (outside) counts.outside.fetch_add(outside, std::memory_order_relaxed);
 }
 
 }  // namespace hexray

@@ -301,16 +301,20 @@ std::optional<BlockLocation> PointLocator::owner(const glm::dvec3& p, BlockLocat
     return found;
 }
 
-std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
-                                                  const InversionHint& hint) const {
-    // Far from every usable cell (another block's point, say): no walk, and
-    // no reason to build the bins; in a bin no cell reaches: no walk either.
+bool PointLocator::may_hold(const glm::dvec3& p) const {
+    // Far from every usable cell (another block's point, say): no reason to
+    // build the bins; then the bins, where no cell's box holds p (outside
+    // the grid, in a hole).
     const glm::dvec3 margin(kCellBoxMargin * glm::length(cells_->bounds_max() - cells_->bounds_min()));
     if (cells_->usable_cell_count() == 0 || !std::isfinite(p.x + p.y + p.z) || glm::any(glm::lessThan(p, cells_->bounds_min() - margin)) ||
         glm::any(glm::greaterThan(p, cells_->bounds_max() + margin)))
-        return std::nullopt;
-    // No cell's box holds p (outside the grid, in a hole): no walk either.
-    if (!bins().some_box_holds(p)) return std::nullopt;
+        return false;
+    return bins().some_box_holds(p);
+}
+
+std::optional<BlockLocation> PointLocator::locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
+                                                  const InversionHint& hint) const {
+    if (!may_hold(p)) return std::nullopt;  // no walk
     if (previous && *previous < cells_->cell_count() && cells_->usable(*previous))
         if (auto found = from_walk(p, *previous, hint)) return owner(p, *found);
     return from_bins(p);

@@ -71,6 +71,12 @@ public:
     std::optional<BlockLocation> locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
                                         const InversionHint& hint) const;
 
+    /// False where no usable cell can hold p, so that locate() answers
+    /// nullopt without a walk: p outside the block's bounds, or no cell's
+    /// widened box holds it (CellBins::some_box_holds). Never false where
+    /// locate() or advance_within() would find a cell. Builds the bins.
+    bool may_hold(const glm::dvec3& p) const;
+
     /// The fast path for a point next to the last one (the next node of an
     /// output row): from walk.cell, at most kCellSteps steps from cell to
     /// cell guided by Newton's local coordinates, as locate() steps (the
