@@ -15,6 +15,7 @@ ParallelWarmUp::ParallelWarmUp(bool wanted) {
         helper_ = std::thread([] {
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, 2, 1), [](const tbb::blocked_range<std::size_t>&) {});
         });
+        started_ = true;
     } catch (...) {
         // No thread to be had: oneTBB starts in the first loop, as without this.
     }

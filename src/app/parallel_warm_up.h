@@ -26,7 +26,12 @@ public:
     /// start-up is over, not half-way when the loop wants the workers).
     void wait();
 
+    /// Whether a helper was started (false where unwanted, or where no
+    /// thread could be made: then oneTBB starts in the first loop).
+    bool started() const { return started_; }
+
 private:
+    bool started_ = false;
     std::thread helper_;
 };
 
