@@ -17,7 +17,6 @@
 
 #include "core/file_extension.h"
 #include "app/page_faults.h"
-#include "app/parallel_warm_up.h"
 #include "app/grid_output_options.h"
 #include "app/plane_progress_bar.h"
 #include "app/huge_page_heap.h"
@@ -249,7 +248,6 @@ int run_resample(const ResampleOptions& o) {
     t.start = Clock::now();
     prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     const auto thread_limit = limit_threads(o.threads);
-    ParallelWarmUp warm_up(!o.threads || *o.threads > 1);  // while the input is read
     const auto method = parse_interpolation(o.method);
     if (!method)
         throw InputError("--method '" + o.method +
@@ -265,7 +263,6 @@ int run_resample(const ResampleOptions& o) {
     CurvilinearInput input = read_curvilinear_input(o.grid, o.solution, plot3d_overrides(o));
     provide_field(input, o.field, o.gas, o.grid);
     t.read = Clock::now();
-    warm_up.wait();
     const std::vector<CurvilinearBlock> blocks = choose_blocks(input.blocks, o.block, carve);
     const CurvilinearSampler sampler(blocks, o.field, *method);
     const OutputBox box = output_box(o, blocks, sampler);

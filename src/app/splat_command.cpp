@@ -16,7 +16,6 @@
 
 #include "core/file_extension.h"
 #include "app/page_faults.h"
-#include "app/parallel_warm_up.h"
 #include "app/grid_output_options.h"
 #include "app/plane_progress_bar.h"
 #include "app/huge_page_heap.h"
@@ -308,7 +307,6 @@ int run_splat(const SplatOptions& o) {
     t.mark_start();
     prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     const auto thread_limit = limit_threads(o.threads);
-    ParallelWarmUp warm_up(!o.threads || *o.threads > 1);  // while the input is read
     SplatRun run;
     run.settings = checked_settings(o);
     run.out = splat_output_path(o.output, o.spacing == "variable");
@@ -317,7 +315,6 @@ int run_splat(const SplatOptions& o) {
 
     SplatInput in = read_input(o, carve);
     t.mark_read();
-    warm_up.wait();
     const OutputBox box = output_box(o, in);
     std::array<std::vector<double>, 3> planes = output_planes(box, o, in.points);
     run.settings.radius = grid_filter_radius(planes, o.radius_multiplier, "--dims");
