@@ -266,6 +266,34 @@ TEST(CurvilinearSampler, SampleRowGivesEachPointsValueInEitherDirection) {
     }
 }
 
+// Rows that leave the grid (its outer faces, the o-grid's hole) for runs of
+// nodes: after the first node of a run, the others are rejected by the
+// cell boxes alone, and still each is counted outside once, the rest walk
+// or fallback, so the counts add up to the nodes.
+TEST(CurvilinearSampler, SampleRowCountsEveryNodeOnceOutsideRunsIncluded) {
+    for (const char* name : {"warped_box", "o_grid_cylinder"}) {
+        const auto g = make_curvilinear({name, GridDims{17, 9, 6}});
+        const CurvilinearSampler sampler({{&g.grid, std::nullopt}}, "value", Interpolation::isoparametric);
+        const glm::dvec3 lo = g.grid.bounds_min() - 0.3, hi = g.grid.bounds_max() + 0.3;
+        LocatorHint hint;
+        std::uint64_t nodes = 0, empty = 0;
+        for (int k = 0; k < 6; ++k)
+            for (int j = 0; j < 12; ++j) {
+                const SampleRow row{lo.x, (hi.x - lo.x) / 63.0, lo.y + (hi.y - lo.y) * (j + 0.31) / 12.0,
+                                    lo.z + (hi.z - lo.z) * (k + 0.57) / 6.0, 64, (j + k) % 2 == 0};
+                std::vector<float> values(row.count, 0.0f);
+                std::vector<std::uint8_t> valid(row.count, 0);
+                sampler.sample_row(row, hint, values, valid);
+                nodes += row.count;
+                empty += static_cast<std::uint64_t>(std::count(valid.begin(), valid.end(), 0));
+            }
+        const LocationCounts counts = sampler.location_counts();
+        EXPECT_EQ(counts.walk + counts.fallback + counts.outside, nodes) << name;
+        EXPECT_EQ(counts.outside, empty) << name;  // the field is finite: an empty node is an outside one
+        EXPECT_GT(empty, nodes / 4) << name << ": runs of outside nodes along the rows";
+    }
+}
+
 TEST(CurvilinearSampler, MissingFieldIsAnInputError) {
     const auto g = make_curvilinear({"warped_box", GridDims{3, 3, 3}});
     EXPECT_THROW(CurvilinearSampler({{&g.grid, std::nullopt}}, "density", Interpolation::nearest), InputError);
