@@ -265,6 +265,7 @@ int run_resample(const ResampleOptions& o) {
     t.read = Clock::now();
     const std::vector<CurvilinearBlock> blocks = choose_blocks(input.blocks, o.block, carve);
     const CurvilinearSampler sampler(blocks, o.field, *method);
+    sampler.prepare_location();  // outside the slab loop, so its passes run on every thread
     const OutputBox box = output_box(o, blocks, sampler);
     t.setup = Clock::now();
     const ResampledNodes nodes = streams_planes(out) ? resample_streamed(box, o.field, sampler, out, o.quiet, t)

@@ -155,6 +155,10 @@ LocationCounts CurvilinearSampler::location_counts() const {
     return sum;
 }
 
+void CurvilinearSampler::prepare_location() const {
+    for (const auto& b : blocks_) b->locator.build_bins();
+}
+
 // Whether a block before `block` may hold p: then it answers first, and the
 // fast path, which looks only at `block`, must leave p to locate().
 bool CurvilinearSampler::earlier_block_may_hold(std::uint32_t block, const glm::dvec3& p) const {

@@ -153,6 +153,12 @@ public:
 
     /// Summed over every thread since construction.
     LocationCounts location_counts() const;
+
+    /// Builds what point location needs on first use (every block's bins,
+    /// PointLocator::build_bins) now: for a caller about to locate points
+    /// from a parallel loop, so that the build's own parallel passes get
+    /// every thread. Optional: without it the first point builds them.
+    void prepare_location() const;
     const InterpolationCounters& interpolation_counters() const;
 
     Interpolation method() const { return method_; }

@@ -18,6 +18,10 @@ const CellBins& PointLocator::bins() const {
     return *bins_;
 }
 
+void PointLocator::build_bins() const {
+    if (cells_->usable_cell_count() > 0) bins();
+}
+
 CellIndex PointLocator::walk_to_nearest_node(CellIndex node, const glm::dvec3& p) const {
     const CurvilinearGrid& grid = cells_->grid();
     const CellRange& r = cells_->range();

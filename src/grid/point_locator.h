@@ -98,6 +98,12 @@ public:
     /// neighbour along a grid edge, within the carve's nodes, is nearer p.
     CellIndex walk_to_nearest_node(CellIndex start, const glm::dvec3& p) const;
 
+    /// Builds the bins now (where the block has usable cells) rather than
+    /// on the first point that needs them. Built inside a parallel loop
+    /// they are built by one thread while the others wait on it, unable to
+    /// help with the build's own parallel passes.
+    void build_bins() const;
+
     /// Built yet (for tests, unsynchronised: the walk answered without them).
     bool bins_built() const { return bins_ != nullptr; }
 

@@ -294,6 +294,33 @@ TEST(CurvilinearSampler, SampleRowCountsEveryNodeOnceOutsideRunsIncluded) {
     }
 }
 
+// prepare_location before the rows (resample's setup): the same values and
+// validity as without, and it locates nothing itself (no counts).
+TEST(CurvilinearSampler, PreparedLocationChangesNoValueAndCountsNothing) {
+    const auto g = make_curvilinear({"o_grid_cylinder", GridDims{17, 9, 6}});
+    const CurvilinearSampler prepared({{&g.grid, std::nullopt}}, "value", Interpolation::isoparametric);
+    const CurvilinearSampler lazy({{&g.grid, std::nullopt}}, "value", Interpolation::isoparametric);
+    prepared.prepare_location();
+    const LocationCounts none = prepared.location_counts();
+    EXPECT_EQ(none.walk + none.fallback + none.outside, 0U);
+    const glm::dvec3 lo = g.grid.bounds_min() - 0.1, hi = g.grid.bounds_max() + 0.1;
+    LocatorHint hint_p, hint_l;
+    for (int j = 0; j < 8; ++j) {
+        const SampleRow row{lo.x, (hi.x - lo.x) / 39.0, lo.y + (hi.y - lo.y) * (j + 0.4) / 8.0, 0.5 * (lo.z + hi.z), 40,
+                            j % 2 == 0};
+        std::vector<float> vp(row.count, 0.0f), vl(row.count, 0.0f);
+        std::vector<std::uint8_t> mp(row.count, 0), ml(row.count, 0);
+        prepared.sample_row(row, hint_p, vp, mp);
+        lazy.sample_row(row, hint_l, vl, ml);
+        EXPECT_EQ(mp, ml) << "row " << j;
+        EXPECT_EQ(vp, vl) << "row " << j;
+    }
+    const LocationCounts a = prepared.location_counts(), b = lazy.location_counts();
+    EXPECT_EQ(a.walk, b.walk);
+    EXPECT_EQ(a.fallback, b.fallback);
+    EXPECT_EQ(a.outside, b.outside);
+}
+
 TEST(CurvilinearSampler, MissingFieldIsAnInputError) {
     const auto g = make_curvilinear({"warped_box", GridDims{3, 3, 3}});
     EXPECT_THROW(CurvilinearSampler({{&g.grid, std::nullopt}}, "density", Interpolation::nearest), InputError);

@@ -77,6 +77,35 @@ TEST(PointLocator, WithoutAPreviousAnswerTheBinsAnswer) {
     EXPECT_TRUE(locator.bins_built());
 }
 
+// build_bins ahead of the points (a resample, before its parallel loop):
+// built then, and the first point's answer is the one without it.
+TEST(PointLocator, BinsBuiltAheadGiveTheFirstPointsAnswer) {
+    const auto g = make_curvilinear({"warped_box", GridDims{5, 5, 5}});
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    const PointLocator ahead(cells), lazy(cells);
+    ahead.build_bins();
+    EXPECT_TRUE(ahead.bins_built());
+    EXPECT_FALSE(lazy.bins_built());
+    const glm::dvec3 p = point_in_cell(g.grid, 3, 1, 2, {0.2, 0.7, 0.4});
+    const auto a = ahead.locate(p, std::nullopt, {}), l = lazy.locate(p, std::nullopt, {});
+    ASSERT_TRUE(a && l);
+    EXPECT_EQ(a->cell, l->cell);
+    EXPECT_EQ(a->at.local, l->at.local);
+    EXPECT_EQ(a->cell, cells.cell_id({3, 1, 2}));
+}
+
+// A block without usable cells has no bins to build (and locates nothing).
+TEST(PointLocator, BuildingBinsOfABlockWithoutUsableCellsBuildsNone) {
+    auto g = make_curvilinear({"warped_box", GridDims{3, 3, 3}});
+    g.grid.set_iblank(std::vector<std::int32_t>(g.grid.node_count(), 0));
+    const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
+    ASSERT_EQ(cells.usable_cell_count(), 0U);
+    const PointLocator locator(cells);
+    locator.build_bins();
+    EXPECT_FALSE(locator.bins_built());
+    EXPECT_FALSE(locator.locate(g.grid.point(1, 1, 1), std::nullopt, {}));
+}
+
 TEST(PointLocator, PointsOnSharedVerticesEdgesAndFacesBelongToTheLowestCell) {
     const auto g = make_curvilinear({"warped_box", GridDims{6, 6, 6}});
     const BlockCells cells(g.grid, {&g.grid.field("value")}, std::nullopt);
