@@ -3,13 +3,16 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <vector>
 
 #include "core/srgb.h"
+#include "core/srgb_bytes.h"
 
 namespace hexray::png {
 namespace {
@@ -19,12 +22,9 @@ std::uint8_t quantize(double v) { return static_cast<std::uint8_t>(std::lround(s
 // Straight (unassociated) sRGB bytes for one premultiplied linear pixel. A
 // pixel without alpha keeps its colour as it is: premultiplied, it is black
 // (or light a viewer cannot see).
-void encode(const glm::vec4& p, std::uint8_t* out) {
+void encode(const SrgbBytes& srgb, const glm::vec4& p, std::uint8_t* out) {
     const double a = p.w;
-    for (int c = 0; c < 3; ++c) {
-        const double straight = a > 0.0 ? p[c] / a : p[c];
-        out[c] = quantize(linear_to_srgb(std::clamp(straight, 0.0, 1.0)));
-    }
+    for (int c = 0; c < 3; ++c) out[c] = srgb.encode(a > 0.0 ? p[c] / a : p[c]);
     out[3] = quantize(a);
 }
 
@@ -42,21 +42,63 @@ png_image blank_image() {
     return image;
 }
 
+// libpng reports an error by longjmp from its error callback: the message is
+// kept here, and the frame that called setjmp holds only plain data.
+struct WriteError {
+    char message[160] = "";
+};
+
+void keep_error(png_structp png, png_const_charp message) {
+    auto* error = static_cast<WriteError*>(png_get_error_ptr(png));
+    std::snprintf(error->message, sizeof error->message, "libpng: %s", message);
+    png_longjmp(png, 1);
+}
+
+void ignore_warning(png_structp, png_const_charp) {}
+
+// The rows as 8-bit RGBA with the sRGB chunk (the simplified API's layout).
+// Speed over size: zlib's fastest level and the Up filter alone write a
+// 512² frame about 4× faster than libpng's defaults (level 6, every filter
+// tried on every row) for files about 1.5× larger (bench/results/2026-12-17.md,
+// "PNG writing").
+bool write_rgba(std::FILE* out, png_uint_32 width, png_uint_32 height, const std::uint8_t* rgba, WriteError& error) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, keep_error, ignore_warning);
+    if (!png) return false;
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return false;
+    }
+    png_init_io(png, out);
+    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_write_info(png, info);
+    for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgba + std::size_t{y} * width * 4);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
 }  // namespace
 
 std::string write(const std::string& file, const Image& frame) {
+    const SrgbBytes& srgb = SrgbBytes::table();
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(frame.width()) * frame.height() * 4);
     for (int y = 0; y < frame.height(); ++y)
         for (int x = 0; x < frame.width(); ++x)
-            encode(frame.at(x, y), &bytes[(static_cast<std::size_t>(y) * frame.width() + x) * 4]);
-    png_image image = blank_image();
-    image.width = static_cast<png_uint_32>(frame.width());
-    image.height = static_cast<png_uint_32>(frame.height());
-    image.format = PNG_FORMAT_RGBA;  // 8-bit, sRGB, not premultiplied: libpng writes the sRGB chunk
-    if (png_image_write_to_file(&image, file.c_str(), /*convert_to_8bit=*/0, bytes.data(), /*row_stride=*/0,
-                                nullptr))
-        return {};
-    return image.message[0] ? image.message : "libpng could not write the file";
+            encode(srgb, frame.at(x, y), &bytes[(static_cast<std::size_t>(y) * frame.width() + x) * 4]);
+    std::FILE* out = std::fopen(file.c_str(), "wb");
+    if (!out) return "cannot open the file for writing: " + std::string(std::strerror(errno));
+    WriteError error;
+    const bool written = write_rgba(out, static_cast<png_uint_32>(frame.width()),
+                                    static_cast<png_uint_32>(frame.height()), bytes.data(), error);
+    const bool closed = std::fclose(out) == 0;
+    if (!written) return error.message[0] ? error.message : "libpng could not write the file";
+    if (!closed) return "could not finish writing the file: " + std::string(std::strerror(errno));
+    return {};
 }
 
 std::string read(const std::string& file, Image& out, bool decode_frame) {
