@@ -16,17 +16,6 @@ constexpr int kMaxNewtonIterations = 30;
 
 TrilinearMap::TrilinearMap(const CellCorners& corners) : TrilinearMap(corners, cell_size(corners)) {}
 
-TrilinearMap::TrilinearMap(const CellCorners& p, double size) : size_(size) {
-    monomial_[0] = p[0];
-    monomial_[1] = p[1] - p[0];
-    monomial_[2] = p[2] - p[0];
-    monomial_[3] = p[4] - p[0];
-    monomial_[4] = (p[3] - p[2]) - (p[1] - p[0]);
-    monomial_[5] = (p[5] - p[4]) - (p[1] - p[0]);
-    monomial_[6] = (p[6] - p[4]) - (p[2] - p[0]);
-    monomial_[7] = ((p[7] - p[6]) - (p[5] - p[4])) - ((p[3] - p[2]) - (p[1] - p[0]));
-}
-
 std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 local,
                                                glm::dmat3& inverse_jacobian) const {
     const double tolerance = 1e-10 * size_;
@@ -44,9 +33,12 @@ std::optional<glm::dvec3> TrilinearMap::newton(const glm::dvec3& p, glm::dvec3 l
         const glm::dvec3 r0 = glm::cross(j[1], j[2]);
         const double det = glm::dot(j[0], r0);
         if (!(std::abs(det) > smallest_determinant)) return std::nullopt;
-        inverse_jacobian = glm::transpose(glm::dmat3(r0, glm::cross(j[2], j[0]), glm::cross(j[0], j[1]))) * (1.0 / det);
+        const glm::dvec3 r1 = glm::cross(j[2], j[0]), r2 = glm::cross(j[0], j[1]);
+        const double inverse_det = 1.0 / det;
+        inverse_jacobian = glm::transpose(glm::dmat3(r0, r1, r2)) * inverse_det;
         if (converged) return local;
-        const glm::dvec3 step = inverse_jacobian * residual;
+        // Cramer's rule: the step's dot products need not wait for the division.
+        const glm::dvec3 step = glm::dvec3(glm::dot(r0, residual), glm::dot(r1, residual), glm::dot(r2, residual)) * inverse_det;
         local += step;
         if (glm::dot(step, step) <= 1e-24) return local;
         if (!std::isfinite(local.x + local.y + local.z)) return std::nullopt;

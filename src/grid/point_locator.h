@@ -71,6 +71,12 @@ public:
     std::optional<BlockLocation> locate(const glm::dvec3& p, std::optional<std::uint32_t> previous,
                                         const InversionHint& hint) const;
 
+    /// False where no usable cell can hold p, so that locate() answers
+    /// nullopt without a walk: p outside the block's bounds, or no cell's
+    /// widened box holds it (CellBins::some_box_holds). Never false where
+    /// locate() or advance_within() would find a cell. Builds the bins.
+    bool may_hold(const glm::dvec3& p) const;
+
     /// The fast path for a point next to the last one (the next node of an
     /// output row): from walk.cell, at most kCellSteps steps from cell to
     /// cell guided by Newton's local coordinates, as locate() steps (the
@@ -91,6 +97,12 @@ public:
     /// The node (as i, j, k) where R's greedy walk from `start` stops: no
     /// neighbour along a grid edge, within the carve's nodes, is nearer p.
     CellIndex walk_to_nearest_node(CellIndex start, const glm::dvec3& p) const;
+
+    /// Builds the bins now (where the block has usable cells) rather than
+    /// on the first point that needs them. Built inside a parallel loop
+    /// they are built by one thread while the others wait on it, unable to
+    /// help with the build's own parallel passes.
+    void build_bins() const;
 
     /// Built yet (for tests, unsynchronised: the walk answered without them).
     bool bins_built() const { return bins_ != nullptr; }
