@@ -74,7 +74,7 @@ public:
     /// here. Not finer: a jump's position depends on the one before (a chain
     /// of latencies the processor cannot overlap), so at 2 cells a side the
     /// extra jumps cost more time than the samples they save (ironProt's
-    /// frame 10–20% slower, though it runs 9% fewer instructions).
+    /// frame about 25% slower, though it ran 8% fewer instructions).
     static constexpr std::size_t kCellsPerBlock = 4;
 
     /// The grid, field and style must outlive the marcher. Builds the node
