@@ -81,6 +81,13 @@ public:
                 candidates_[r][o].build(active_[o], in_.scanline_lists[o], width);
             }
         }
+        if (!(in_.render.adaptive_tolerance > 0.0)) {  // every pixel traced: straight into the image
+            for (int row = row_begin; row < row_end; ++row)
+                for (int column = 0; column < width; ++column)
+                    image.at(column, row) =
+                        render_pixel(column, row, candidates_[static_cast<std::size_t>(row - row_begin)]);
+            return;
+        }
         mark_traced_only(rows);
         const AdaptiveRefinement::Trace trace = [&](int column, int row) {
             if (in_.edge_corners)
@@ -116,8 +123,6 @@ private:
     // Every pixel an object with sharp features may cover (its elements'
     // footprints) is traced, never interpolated.
     void mark_traced_only(std::size_t rows) {
-        traced_only_.clear();
-        if (!(in_.render.adaptive_tolerance > 0.0)) return;
         const auto width = static_cast<std::size_t>(in_.image.width);
         traced_only_.assign(rows * width, 0);
         for (std::size_t o = 0; o < in_.objects.size(); ++o) {
