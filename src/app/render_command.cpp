@@ -7,7 +7,6 @@
 #include <memory>
 
 #include <tbb/info.h>
-#include <tbb/parallel_for.h>
 
 #include "app/huge_page_heap.h"
 #include "app/memory_budget.h"
@@ -145,14 +144,10 @@ int run_render(const RenderOptions& options) {
     // were a fifth of a 90 ms frame).
     prepare_heap_for_large_arrays(kLargeArrayHeapReserve);
     const auto thread_limit = limit_threads(options.threads);
-    // oneTBB starts its pool at the first parallel work: it loads
-    // libtbbmalloc, searches some 45 paths for libirml and creates the
-    // workers (~3 ms here). An empty loop now does that before the scene
-    // loads, so `render_ms` is the frame's own time, as a viewer's second
-    // frame (and VTK's timed frames, after an untimed first) would be. (Not
-    // an enqueued task: oneTBB gives one a worker whatever the thread limit,
-    // and that worker then joined `--threads 1` frames.)
-    tbb::parallel_for(0, 2, [](int) {});
+    // Before the scene loads, so that `render_ms` is the frame's own time, as
+    // a viewer's second frame (and VTK's timed frames, after an untimed
+    // first) would be.
+    start_thread_pool();
     if (options.output && !is_supported_image_extension(*options.output))
         throw InputError(SourceLocation(*options.output),
                          "unsupported image format '" + options.output->extension().string() + "'",
