@@ -46,7 +46,7 @@ private:
     SrgbBytes() {
         step_[0] = -std::numeric_limits<double>::infinity();
         for (int code = 1; code <= 255; ++code) {
-            double below = step_[static_cast<std::size_t>(code - 1)] > 0.0 ? step_[static_cast<std::size_t>(code - 1)] : 0.0;
+            double below = std::max(step_[static_cast<std::size_t>(code - 1)], 0.0);  // step_[0] is −∞
             double at = 1.0;  // srgb_byte_by_formula(below) < code <= srgb_byte_by_formula(at)
             while (std::nextafter(below, at) < at) {
                 const double middle = below + 0.5 * (at - below);

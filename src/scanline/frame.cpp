@@ -70,7 +70,7 @@ public:
     void render_rows(int row_begin, int row_end, Image& image) {
         const int height = in_.image.height, width = in_.image.width;
         // Refinement traces the next band's first row too, as its blocks' bottom corners.
-        const int last = in_.render.adaptive_tolerance > 0.0 ? AdaptiveRefinement::last_row(row_begin, row_end, height)
+        const int last = in_.render.refines() ? AdaptiveRefinement::last_row(row_begin, row_end, height)
                                                              : row_end - 1;
         const auto rows = static_cast<std::size_t>(last - row_begin + 1);
         if (candidates_.size() < rows) candidates_.resize(rows, std::vector<PixelCandidates>(in_.objects.size()));
@@ -81,7 +81,7 @@ public:
                 candidates_[r][o].build(active_[o], in_.scanline_lists[o], width);
             }
         }
-        if (!(in_.render.adaptive_tolerance > 0.0)) {  // every pixel traced: straight into the image
+        if (!in_.render.refines()) {  // every pixel traced: straight into the image
             for (int row = row_begin; row < row_end; ++row)
                 for (int column = 0; column < width; ++column)
                     image.at(column, row) =
@@ -251,7 +251,7 @@ Image render_frame(Scene& scene, FrameStats* stats, const ProgressCallback& prog
         spans += band.volume_spans();
     };
     BandEdgeCorners edge_corners;
-    if (scene.render.adaptive_tolerance > 0.0) {
+    if (scene.render.refines()) {
         edge_corners = band_edge_corners(settings, bands);
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edge_corners.rows.size(), 1),
                           [&](const tbb::blocked_range<std::size_t>& range) {

@@ -51,6 +51,7 @@ struct RenderSettings {
     // largest difference in any channel for a block to be interpolated; 0
     // traces every pixel. About 2.5 levels of an 8-bit image by default.
     double adaptive_tolerance = 0.01;
+    bool refines() const { return adaptive_tolerance > 0.0; }  // false: every pixel traced
     // Every volume's, unless the volume names its own (composite/integration.h).
     Integration integration = kDefaultIntegration;
 };

@@ -7,30 +7,28 @@
 
 namespace hexray::test {
 
-inline Light ambient(double intensity, glm::dvec3 color = glm::dvec3(1.0)) {
+inline Light light_of(Light::Type type, double intensity, glm::dvec3 color) {
     Light l;
-    l.type = Light::Type::ambient;
+    l.type = type;
     l.intensity = intensity;
     l.color = color;
     return l;
+}
+
+inline Light ambient(double intensity, glm::dvec3 color = glm::dvec3(1.0)) {
+    return light_of(Light::Type::ambient, intensity, color);
 }
 
 /// A directional light whose light travels along `travel`.
 inline Light directional(glm::dvec3 travel, double intensity = 1.0, glm::dvec3 color = glm::dvec3(1.0)) {
-    Light l;
-    l.type = Light::Type::directional;
+    Light l = light_of(Light::Type::directional, intensity, color);
     l.direction = travel;
-    l.intensity = intensity;
-    l.color = color;
     return l;
 }
 
 inline Light point(glm::dvec3 position, double intensity = 1.0, glm::dvec3 color = glm::dvec3(1.0)) {
-    Light l;
-    l.type = Light::Type::point;
+    Light l = light_of(Light::Type::point, intensity, color);
     l.position = position;
-    l.intensity = intensity;
-    l.color = color;
     return l;
 }
 

@@ -2,8 +2,9 @@
 // PNG through libpng, for libhexray_png.so: 8-bit RGBA with unassociated
 // alpha and sRGB-encoded colour (an sRGB chunk says so), as ParaView writes
 // screenshots; read through the simplified API, written through the full one
-// (the simplified one cannot choose zlib's level or the row filter). Functions return an error text, empty on
-// success, so no exception leaves the module.
+// (the simplified one cannot choose zlib's level or the row filter).
+// Functions return an error text, empty on success, so no exception leaves
+// the module.
 
 #include <string>
 
