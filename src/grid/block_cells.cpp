@@ -129,20 +129,6 @@ CellIndex BlockCells::cell_index(std::uint32_t cell) const {
     return {cell % cx, (cell / cx) % cy, cell / (cx * cy)};
 }
 
-CellCorners BlockCells::corners(std::uint32_t cell) const {
-    CellCorners c{};
-    const std::size_t first = first_node_[cell];
-    for (std::size_t k = 0; k < 8; ++k) c[k] = grid_->point(first + corner_offset_[k]);
-    return c;
-}
-
-CornerValues BlockCells::values(std::uint32_t cell, const NamedField& field) const {
-    CornerValues v{};
-    const std::size_t first = first_node_[cell];
-    for (std::size_t k = 0; k < 8; ++k) v[k] = field.values[first + corner_offset_[k]];
-    return v;
-}
-
 bool BlockCells::box_holds(std::uint32_t cell, const glm::dvec3& p, double reach) const {
     const std::size_t first = first_node_[cell];
     glm::dvec3 lo = grid_->point(first), hi = lo;

@@ -93,8 +93,18 @@ public:
     /// than gathering a cell); corner c's is that plus corner_offset(c).
     std::size_t first_node(std::uint32_t cell) const { return first_node_[cell]; }
     std::size_t corner_offset(std::size_t corner) const { return corner_offset_[corner]; }
-    CellCorners corners(std::uint32_t cell) const;
-    CornerValues values(std::uint32_t cell, const NamedField& field) const;
+    CellCorners corners(std::uint32_t cell) const {  // inline: the renderer gathers a cell a step
+        CellCorners c;
+        const std::size_t first = first_node_[cell];
+        for (std::size_t k = 0; k < 8; ++k) c[k] = grid_->point(first + corner_offset_[k]);
+        return c;
+    }
+    CornerValues values(std::uint32_t cell, const NamedField& field) const {
+        CornerValues v;
+        const std::size_t first = first_node_[cell];
+        for (std::size_t k = 0; k < 8; ++k) v[k] = field.values[first + corner_offset_[k]];
+        return v;
+    }
     /// The cell's size (cell_size) as the renderer has always rounded it,
     /// to float: the scale of Newton's tolerance.
     double size(std::uint32_t cell) const { return cell_size_[cell]; }

@@ -362,11 +362,9 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     // (or NaN) takes perturbed_sign's branches, and that is rare.
     std::array<double, kCellEdgeCount> e;
 #pragma GCC unroll 18
-    for (std::size_t i = 0; i < kCellEdgeCount; ++i) {
-        const ProjectedVertex &p = cell.corners[static_cast<std::size_t>(edges[i][0])],
-                              &q = cell.corners[static_cast<std::size_t>(edges[i][1])];
-        e[i] = q.x * p.y - q.y * p.x;
-    }
+    for (std::size_t i = 0; i < kCellEdgeCount; ++i)
+        e[i] = edge_value(cell.corners[static_cast<std::size_t>(edges[i][0])],
+                          cell.corners[static_cast<std::size_t>(edges[i][1])]);
     unsigned positive = 0, negative = 0;  // bit i: edge i's perturbed sign
 #pragma GCC unroll 18
     for (std::size_t i = 0; i < kCellEdgeCount; ++i) {
@@ -537,20 +535,11 @@ const CurvilinearVolume::ChordCell& CurvilinearVolume::chord_cell(std::uint32_t 
     if (last.volume == serial_ && last.cell == cell) return last;
     last.volume = serial_;
     last.cell = cell;
-    // BlockCells' map and values, gathered here where the map and the
-    // monomials inline: the same numbers, without the calls and copies (one
-    // cell a ray crosses, every time).
-    const std::size_t first = first_node(cell);
-    CellCorners corners;
-    for (std::size_t c = 0; c < 8; ++c) corners[c] = grid_->point(first + cells().corner_offset(c));
-    last.map = TrilinearMap(corners, cells().size(cell));
-    const auto monomials = [&](const NamedField& field) {
-        CornerValues v;
-        for (std::size_t c = 0; c < 8; ++c) v[c] = field.values[first + cells().corner_offset(c)];
-        return corner_monomials(v);
-    };
-    last.fields[0] = monomials(*fields_[0]);
-    last.fields[1] = fields_[1] != fields_[0] ? monomials(*fields_[1]) : last.fields[0];
+    // BlockCells' gathers and the map are inline: no calls or copies for the
+    // one cell a ray crosses, every time.
+    last.map = cells().map(cell);
+    last.fields[0] = corner_monomials(cells().values(cell, *fields_[0]));
+    last.fields[1] = fields_[1] != fields_[0] ? corner_monomials(cells().values(cell, *fields_[1])) : last.fields[0];
     return last;
 }
 

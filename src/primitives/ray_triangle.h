@@ -64,10 +64,14 @@ struct EdgeFunction {
     int sign;
 };
 
+/// The edge function's value alone, for callers that take the signs of
+/// many at once (and perturbed_sign only where a value is zero).
+inline double edge_value(const ProjectedVertex& p, const ProjectedVertex& q) { return q.x * p.y - q.y * p.x; }
+
 /// The edge function of edge p→q. Reversing the edge negates both exactly,
 /// so a shape can evaluate each shared edge once, in a fixed direction.
 inline EdgeFunction edge_function(const ProjectedVertex& p, const ProjectedVertex& q) {
-    const double e = q.x * p.y - q.y * p.x;
+    const double e = edge_value(p, q);
     return {e, detail::perturbed_sign(e, p, q)};
 }
 
