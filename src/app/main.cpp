@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iterator>
 #include <string_view>
 #include <exception>
@@ -97,9 +98,35 @@ bool builds(std::string_view name, int argc, char** argv) {
     return !is_command || first == name;
 }
 
-}  // namespace
+// Whether leave() must exit normally: LeakSanitizer checks for leaks in the
+// exit handlers that _Exit skips.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kExitsNormally = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kExitsNormally = true;
+#else
+constexpr bool kExitsNormally = false;
+#endif
+#else
+constexpr bool kExitsNormally = false;
+#endif
 
-int main(int argc, char** argv) {
+// Ends the process once a command has returned: its output files are
+// complete by then (written through io/atomic_file.h's write_file_atomically,
+// closed and renamed into place before the command returns), so only what
+// stdio still buffers is left to go out. Flushed, then _Exit: no static
+// destructors and no oneTBB teardown, which wakes and joins every worker
+// thread (~1.5 ms of a 35 ms resample, more than its writing).
+[[noreturn]] void leave(int status) {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);  // every C stream: stdout's --stats line above all
+    if (kExitsNormally) std::exit(status);
+    std::_Exit(status);
+}
+
+int run(int argc, char** argv) {
     CLI::App app{"hexray: renders curvilinear and rectilinear CFD volumes and triangle meshes together"};
     app.set_version_flag("--version", std::string("hexray ") + HEXRAY_VERSION);
     app.require_subcommand(1);
@@ -147,3 +174,7 @@ int main(int argc, char** argv) {
     }
     return kExitInternalError;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { leave(run(argc, argv)); }

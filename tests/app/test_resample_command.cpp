@@ -116,6 +116,36 @@ TEST(ResampleCommand, MistakesExitTwoAndLeaveNoOutput) {
     EXPECT_EQ(folder.names(), (std::vector<std::string>{"og.q", "og.xyz"}));
 }
 
+// main() leaves by _Exit once the command has returned (no static
+// destructors, no oneTBB teardown): what stdio buffered must still come out,
+// and the output must be whole, in place, with no temporary beside it, also
+// when it replaces an older output (renamed over it) and with both threads.
+TEST(ResampleCommand, ExitsWithItsOutputWholeAndItsLinesFlushed) {
+    CommandFolder folder;
+    generate_ogrid(folder);
+    for (const char* threads : {"1", "2"}) {
+        for (int round = 0; round < 2; ++round) {  // the second writes over the first's output
+            const auto r = folder.hexray(
+                std::string("resample og.xyz og.q --field density --method isoparametric --dims 33x17x5 -o out.vti "
+                            "--stats --threads ") + threads);
+            ASSERT_EQ(r.status, 0) << r.err;
+            // stdout is a file here, fully buffered: the line exists only if it was flushed.
+            ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+            const nlohmann::json stats = nlohmann::json::parse(r.out);
+            EXPECT_EQ(stats["points"], 33 * 17 * 5);
+            const RectilinearGrid back = read_volume(folder.work() / "out.vti");
+            EXPECT_EQ(back.dims(), (GridDims{33, 17, 5}));
+            EXPECT_EQ(static_cast<long long>(std::count(back.validity().begin(), back.validity().end(), 1)),
+                      stats["valid_points"].get<long long>());
+            EXPECT_EQ(folder.names(), (std::vector<std::string>{"og.q", "og.xyz", "out.vti"})) << threads;
+        }
+    }
+    // Without --stats and --quiet: the one "wrote" line.
+    const auto plain = folder.hexray("resample og.xyz og.q --field density --method isoparametric --dims 9x9x3 -o out.vti");
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(plain.out, "wrote out.vti\n");
+}
+
 TEST(ResampleCommand, BluntFinInterpolate2) {
     const auto data = std::filesystem::path(HEXRAY_SHARED_DATA) / "bluntfin";
     if (!std::filesystem::exists(data / "bluntfinxyz.bin")) GTEST_SKIP() << "blunt fin data absent (" << data << ")";
