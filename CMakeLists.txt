@@ -19,8 +19,37 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 find_package(glm REQUIRED)
 find_package(CGAL REQUIRED)
+# CGAL's exact arithmetic needs GMP, MPFR and GMP's C++ classes, which its
+# config names as shared objects: each costs every hexray process a mapping
+# and its relocations at start-up, for code that runs only when a filtered
+# predicate is in doubt. Linked from their static archives where installed
+# (Debian's libgmp-dev and libmpfr-dev ship them); the shared ones otherwise.
+# GMP and MPFR are LGPL-3.0-or-later: hexray's sources and build are public,
+# so the executable can be relinked against other versions, as the LGPL asks.
+get_target_property(HEXRAY_CGAL_TARGET CGAL::CGAL ALIASED_TARGET)
+if(NOT HEXRAY_CGAL_TARGET)
+  set(HEXRAY_CGAL_TARGET CGAL::CGAL)
+endif()
+get_target_property(HEXRAY_CGAL_LINKS ${HEXRAY_CGAL_TARGET} INTERFACE_LINK_LIBRARIES)
+set(HEXRAY_CGAL_STATIC_LINKS "")
+foreach(lib IN LISTS HEXRAY_CGAL_LINKS)
+  string(REGEX REPLACE "\\.so$" ".a" archive "${lib}")
+  if(NOT archive STREQUAL lib AND EXISTS "${archive}")
+    set(lib "${archive}")
+  endif()
+  list(APPEND HEXRAY_CGAL_STATIC_LINKS "${lib}")
+endforeach()
+set_target_properties(${HEXRAY_CGAL_TARGET} PROPERTIES INTERFACE_LINK_LIBRARIES "${HEXRAY_CGAL_STATIC_LINKS}")
 find_package(TBB REQUIRED)
+# toml++ compiled into io (src/io/toml_implementation.cpp) rather than bound
+# from Debian's libtomlplusplus.so at every process's start: only the
+# commands that read a scene page its code in. Its headers come from the
+# same package (libtomlplusplus-dev).
 find_package(tomlplusplus REQUIRED)
+add_library(hexray_toml INTERFACE)
+get_target_property(HEXRAY_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(hexray_toml SYSTEM INTERFACE ${HEXRAY_TOML_INCLUDES})
+target_compile_definitions(hexray_toml INTERFACE TOML_HEADER_ONLY=0)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(GTest REQUIRED)
@@ -89,7 +118,7 @@ set(HEXRAY_LAYER_INCLUDES_resample ${NANOFLANN_INCLUDE_DIR})
 # assimp costs ~15 ms, so each lives in a module below that io loads with
 # dlopen only when an image or a mesh file is touched
 # (src/io/module_loader.h, src/io/image_codec.h).
-set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
+set(HEXRAY_LAYER_LIBS_io glm::glm hexray_toml hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
 set(below "")
 foreach(layer ${HEXRAY_LAYERS})
@@ -119,6 +148,8 @@ foreach(layer ${HEXRAY_LAYERS})
   endif()
   list(APPEND below hexray_${layer})
 endforeach()
+# Whatever includes io's headers includes toml++'s in the same mode as io.
+target_link_libraries(hexray_io INTERFACE hexray_toml)
 # io's modules, built beside the executables, where io/module_loader.cpp looks.
 target_compile_definitions(hexray_io PRIVATE HEXRAY_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 function(hexray_io_module name sources libraries)
