@@ -149,58 +149,88 @@ std::optional<BlockLocation> PointLocator::step_within(const glm::dvec3& p, Cell
     return BlockLocation{walk.cell, CellContainment{walk.hint.local}, walk.hint};
 }
 
+namespace {
+
+// Member by member: the whole struct's copy was a `rep movs`, slow on the
+// VMs measured (a fifth of advance_within's time once).
+void copy_hint(InversionHint& to, const InversionHint& from) {
+    to.local = from.local;
+    to.world = from.world;
+    to.inverse_jacobian[0] = from.inverse_jacobian[0];
+    to.inverse_jacobian[1] = from.inverse_jacobian[1];
+    to.inverse_jacobian[2] = from.inverse_jacobian[2];
+}
+
+}  // namespace
+
 bool PointLocator::advance_within(const glm::dvec3& p, CellWalk& walk) const {
     if (walk.cell >= cells_->cell_count() || !cells_->usable(walk.cell)) return false;
-    InversionHint hint = walk.hint;
-    std::uint32_t cell = walk.cell;
-    CellIndex index = walk.index;
-    std::size_t map = walk.current;  // a neighbour's map goes in the other slot, walk's own stays
-    for (int step = 0; step < kCellSteps; ++step) {
-        glm::dvec3 local;
-        // The usual case: a step along an output row leaves the cell. The
-        // guess from the last point says so, and where it says so clearly,
-        // Newton there would only confirm it.
-        const glm::dvec3 guess = step == 0 ? predicted_local(p, walk) : hint.local + hint.inverse_jacobian * (p - hint.world);
-        if (step == 0 && clearly_outside(guess) && hint.inverse_jacobian != glm::dmat3(0.0)) {
-            hint.local = guess;
-            hint.world = p;
-            local = guess;
-        } else {
-            // The hint's J⁻¹ must be this cell's: in a neighbour the carried
-            // one is another cell's, which says nothing of this one (it may
-            // be flat), so it is rebuilt there at the shifted coordinates
-            // (Newton's first step) before the chord method corrects with it.
-            if (step > 0) {
-                const auto inverse = inverse_jacobian_at(walk.maps[map], hint.local);
-                hint.inverse_jacobian = inverse ? *inverse : glm::dmat3(0.0);  // zero: Newton decides
-            }
-            const auto inverted = invert_along_row(walk.maps[map], p, hint, step == 0 ? &guess : nullptr);
-            if (!inverted) return false;
-            local = *inverted;
-            if (strictly_inside(local) && !cells_->collapsed(cell)) {
-                walk.has_before = step == 0;  // the last point is in this cell too
-                walk.before_local = walk.hint.local;
-                walk.before_world = walk.hint.world;
-                walk.cell = cell;
-                walk.index = index;
-                walk.current = map;
-                // Member by member: the whole struct's copy was a `rep movs`,
-                // a fifth of this function's time.
-                walk.hint.local = hint.local;
-                walk.hint.world = hint.world;
-                walk.hint.inverse_jacobian[0] = hint.inverse_jacobian[0];
-                walk.hint.inverse_jacobian[1] = hint.inverse_jacobian[1];
-                walk.hint.inverse_jacobian[2] = hint.inverse_jacobian[2];
-                return true;
-            }
-            if (within_cell(local)) return false;  // near a face: owner()'s rule decides
+    // The usual case: a step along an output row leaves the cell. The guess
+    // from the last point says so, and where it says so clearly, Newton
+    // there would only confirm it.
+    const glm::dvec3 guess = predicted_local(p, walk);
+    InversionHint hint;  // Newton's state, carried into the neighbours
+    glm::dvec3 local;
+    if (clearly_outside(guess) && walk.hint.inverse_jacobian != glm::dmat3(0.0)) {
+        copy_hint(hint, walk.hint);
+        hint.local = guess;
+        hint.world = p;
+        local = guess;
+    } else {
+        // In walk's own cell (most points of a row): inverted on walk.hint
+        // itself, the point before kept for the secant and for a return to
+        // it. Inverted on a copy that was then copied back, the copy was
+        // read again at once in wider pieces than invert_along_row had
+        // stored it in, and each such load waited for the stores to retire
+        // (a third of this function's time).
+        InversionHint before;
+        copy_hint(before, walk.hint);
+        const auto inverted = invert_along_row(walk.map(), p, walk.hint, &guess);
+        if (!inverted) return false;  // walk.hint as it was
+        if (strictly_inside(*inverted) && !cells_->collapsed(walk.cell)) {
+            walk.has_before = true;  // the last point is in this cell too
+            walk.before_local = before.local;
+            walk.before_world = before.world;
+            return true;
         }
+        copy_hint(hint, walk.hint);
+        copy_hint(walk.hint, before);
+        if (within_cell(*inverted)) return false;  // near a face: owner()'s rule decides
+        local = *inverted;
+    }
+    return advance_into_neighbours(p, walk, hint, local);
+}
+
+// advance_within's steps past walk's cell, from the local coordinates
+// there: at most kCellSteps − 1 cells on.
+bool PointLocator::advance_into_neighbours(const glm::dvec3& p, CellWalk& walk, InversionHint& hint,
+                                           glm::dvec3 local) const {
+    CellIndex index = walk.index;
+    const std::size_t map = 1 - walk.current;  // a neighbour's map goes in the other slot, walk's own stays
+    for (int step = 1; step < kCellSteps; ++step) {
         const auto next = neighbour_towards(index, local);
         if (!next) return false;
         shift_hint(hint, local);
-        cell = *next;
-        map = 1 - walk.current;
+        const std::uint32_t cell = *next;
         walk.maps[map] = cells_->map(cell);
+        // The hint's J⁻¹ must be this cell's: the carried one is another
+        // cell's, which says nothing of this one (it may be flat), so it is
+        // rebuilt here at the shifted coordinates (Newton's first step)
+        // before the chord method corrects with it.
+        const auto inverse = inverse_jacobian_at(walk.maps[map], hint.local);
+        hint.inverse_jacobian = inverse ? *inverse : glm::dmat3(0.0);  // zero: Newton decides
+        const auto inverted = invert_along_row(walk.maps[map], p, hint);
+        if (!inverted) return false;
+        local = *inverted;
+        if (strictly_inside(local) && !cells_->collapsed(cell)) {
+            walk.has_before = false;
+            walk.cell = cell;
+            walk.index = index;
+            walk.current = map;
+            copy_hint(walk.hint, hint);
+            return true;
+        }
+        if (within_cell(local)) return false;
     }
     return false;
 }

@@ -115,6 +115,7 @@ private:
     /// boundary.
     std::optional<std::uint32_t> neighbour_towards(CellIndex& cell, const glm::dvec3& local) const;
     std::optional<BlockLocation> step_cells(const glm::dvec3& p, std::uint32_t cell, InversionHint& hint) const;
+    bool advance_into_neighbours(const glm::dvec3& p, CellWalk& walk, InversionHint& hint, glm::dvec3 local) const;
     std::optional<BlockLocation> from_walk(const glm::dvec3& p, std::uint32_t previous, const InversionHint& hint) const;
     std::optional<BlockLocation> from_bins(const glm::dvec3& p) const;
     /// The one cell a point found in `found` belongs to (see above).
