@@ -15,6 +15,9 @@
 namespace hexray {
 namespace {
 
+// Cells a parallel piece of the build takes: large enough to pay.
+constexpr std::size_t kGrain = 4096;
+
 struct Box {
     glm::dvec3 lo, hi;
 };
@@ -112,37 +115,55 @@ CellBins::CellBins(const BlockCells& cells) {
     // kept in floats rounded outwards; cells are filed by those, which hold
     // the exact boxes, so every bin a cell's exact box meets lists it (and
     // perhaps a bin more, which only adds a candidate that box_holds turns
-    // away). In parallel, in pieces large enough to pay.
-    constexpr std::size_t kGrain = 4096;
+    // away). In parallel, kGrain cells a piece.
     constexpr std::array<float, 6> kEmpty{0.0f, 0.0f, 0.0f, -1.0f, -1.0f, -1.0f};
     boxes_.resize(cell_count);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cell_count, kGrain), [&](const tbb::blocked_range<std::size_t>& cs) {
-        for (std::size_t c = cs.begin(); c < cs.end(); ++c) {
-            const auto id = static_cast<std::uint32_t>(c);
-            boxes_[c] = cells.usable(id) ? outward_floats(widened_box(cells, id)) : kEmpty;
-        }
-    });
     std::vector<BinRange> ranges(cell_count);
+    // Each box's bins in the same pass as the box (one pass over the cells,
+    // not two), for about one bin per cell.
+    std::size_t target = cells.usable_cell_count();
+    choose_bins(target);
+    std::size_t entries = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, cell_count, kGrain), std::size_t{0},
+        [&](const tbb::blocked_range<std::size_t>& cs, std::size_t sum) {
+            for (std::size_t c = cs.begin(); c < cs.end(); ++c) {
+                const auto id = static_cast<std::uint32_t>(c);
+                if (!cells.usable(id)) {
+                    boxes_[c] = kEmpty;
+                    continue;
+                }
+                boxes_[c] = outward_floats(widened_box(cells, id));
+                ranges[c] = bins_of(boxes_[c]);
+                sum += ranges[c].bin_count();
+            }
+            return sum;
+        },
+        std::plus<>());
     // Cells as large as the block (a tangled grid, a hostile file) would be
     // filed in every bin: fewer, larger bins keep the entries linear in the
     // cells.
     const std::size_t most_entries = 64 * cells.usable_cell_count() + (std::size_t{1} << 20);
-    for (std::size_t target = cells.usable_cell_count();; target = std::max<std::size_t>(1, target / 8)) {
+    while (entries > most_entries && target != 1) {
+        target = std::max<std::size_t>(1, target / 8);
         choose_bins(target);
-        const std::size_t entries = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, cell_count, kGrain), std::size_t{0},
-            [&](const tbb::blocked_range<std::size_t>& cs, std::size_t sum) {
-                for (std::size_t c = cs.begin(); c < cs.end(); ++c)
-                    if (cells.usable(static_cast<std::uint32_t>(c))) {
-                        ranges[c] = bins_of(boxes_[c]);
-                        sum += ranges[c].bin_count();
-                    }
-                return sum;
-            },
-            std::plus<>());
-        if (entries <= most_entries || target == 1) break;
+        entries = rebin(cells, ranges);
     }
     file_cells(cells, ranges);
+}
+
+// Every usable cell's bins again, after choose_bins chose fewer: the entries.
+std::size_t CellBins::rebin(const BlockCells& cells, std::vector<BinRange>& ranges) const {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, cells.cell_count(), kGrain), std::size_t{0},
+        [&](const tbb::blocked_range<std::size_t>& cs, std::size_t sum) {
+            for (std::size_t c = cs.begin(); c < cs.end(); ++c)
+                if (cells.usable(static_cast<std::uint32_t>(c))) {
+                    ranges[c] = bins_of(boxes_[c]);
+                    sum += ranges[c].bin_count();
+                }
+            return sum;
+        },
+        std::plus<>());
 }
 
 // Two passes over the cells: count each bin's cells, then file them, in

@@ -40,6 +40,7 @@ private:
     void choose_bins(std::size_t cells);
     std::array<std::size_t, 3> bin_of(const glm::dvec3& p) const;
     BinRange bins_of(const std::array<float, 6>& box) const;
+    std::size_t rebin(const BlockCells& cells, std::vector<BinRange>& ranges) const;
     void file_cells(const BlockCells& cells, const std::vector<BinRange>& ranges);
 
     glm::dvec3 lo_{0.0}, hi_{0.0}, bins_per_unit_{0.0};
