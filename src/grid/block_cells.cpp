@@ -1,6 +1,7 @@
 #include "grid/block_cells.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -40,11 +41,15 @@ bool inside_range(const CellRange& r, const CellIndex& c) {
     return c.i >= r.i0 && c.i < r.i1 && c.j >= r.j0 && c.j < r.j1 && c.k >= r.k0 && c.k < r.k1;
 }
 
+// The 12 edges' ends compared without a branch an edge (a cell is almost
+// never collapsed, and the loop's branches were a good part of the table's
+// build): the same answer, corner pairs (c, c | bit) for the clear bits of c.
 bool has_zero_length_edge(const CellCorners& p) {
-    for (std::size_t c = 0; c < 8; ++c)
-        for (std::size_t bit = 1; bit < 8; bit <<= 1)
-            if (!(c & bit) && p[c] == p[c | bit]) return true;
-    return false;
+    constexpr std::array<std::array<std::uint8_t, 2>, 12> kEdges{
+        {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+    bool zero = false;
+    for (const auto& [a, b] : kEdges) zero |= (p[a].x == p[b].x) & (p[a].y == p[b].y) & (p[a].z == p[b].z);
+    return zero;
 }
 
 }  // namespace
