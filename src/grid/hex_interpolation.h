@@ -64,6 +64,9 @@ public:
     }
     /// The diagonal of the corners' bounding box: the scale of every tolerance.
     double size() const { return size_; }
+    /// a, b, c, d, e, f, g, h of the monomial form above (for evaluating
+    /// the map in another arrangement, grid/row_inversion.cpp).
+    const std::array<glm::dvec3, 8>& monomials() const { return monomial_; }
 
     /// The local coordinates of `p`: Newton's method from the hint's guess,
     /// stopping when the residual is below 1e-10 of the cell's size or the
