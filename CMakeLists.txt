@@ -44,12 +44,17 @@ find_package(TBB REQUIRED)
 # toml++ compiled into io (src/io/toml_implementation.cpp) rather than bound
 # from Debian's libtomlplusplus.so at every process's start: only the
 # commands that read a scene page its code in. Its headers come from the
-# same package (libtomlplusplus-dev).
+# same package (libtomlplusplus-dev). A sanitizer build binds the shared
+# library as before: compiled in, UBSan's vptr check fails inside toml++.
 find_package(tomlplusplus REQUIRED)
 add_library(hexray_toml INTERFACE)
-get_target_property(HEXRAY_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(hexray_toml SYSTEM INTERFACE ${HEXRAY_TOML_INCLUDES})
-target_compile_definitions(hexray_toml INTERFACE TOML_HEADER_ONLY=0)
+if(HEXRAY_SANITIZE)
+  target_link_libraries(hexray_toml INTERFACE tomlplusplus::tomlplusplus)
+else()
+  get_target_property(HEXRAY_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(hexray_toml SYSTEM INTERFACE ${HEXRAY_TOML_INCLUDES})
+  target_compile_definitions(hexray_toml INTERFACE TOML_HEADER_ONLY=0)
+endif()
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(GTest REQUIRED)
@@ -125,6 +130,9 @@ foreach(layer ${HEXRAY_LAYERS})
   file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/(oiio|png|assimp)_module/.*")
+  if(HEXRAY_SANITIZE)  # toml++ from its shared library (above)
+    list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/toml_implementation\\.cpp$")
+  endif()
   if(HEXRAY_EXCLUDE_SOURCES)
     list(FILTER layer_sources EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
   endif()
