@@ -72,10 +72,16 @@ public:
     double operator[](std::size_t p) const { return planes_[p]; }
 
 private:
+    // ⌈(c − first)/step⌉ clamped to [0, n], only a guess that within()
+    // corrects. Through a signed integer: with x86-64's baseline SSE2,
+    // std::ceil and a double → size_t conversion are each a branchy sequence
+    // of ~10 instructions, and the guesses were a quarter of a splat's.
     std::size_t guess(double c) const {
-        const double g = std::ceil((c - planes_.front()) * inverse_step_);
+        const double g = (c - planes_.front()) * inverse_step_;
         if (!(g > 0.0)) return 0;
-        return g >= static_cast<double>(planes_.size()) ? planes_.size() : static_cast<std::size_t>(g);
+        if (g >= static_cast<double>(planes_.size())) return planes_.size();
+        const auto below = static_cast<std::int64_t>(g);  // g in (0, n): truncation is the floor
+        return static_cast<std::size_t>(below) + (static_cast<double>(below) < g ? 1 : 0);
     }
 
     const std::vector<double>& planes_;
