@@ -20,11 +20,6 @@ struct Span {
     std::size_t begin = 0, end = 0;
 };
 
-/// A Span of z-planes kept per input point, in half the memory.
-struct Footprint {
-    std::uint32_t begin = 0, end = 0;
-};
-
 // One axis of the output: which planes lie in [lo, hi]. Evenly spaced axes
 // (the constant spacing) guess by arithmetic and correct the guess against
 // the planes themselves, so the answer is exactly a binary search's.
@@ -38,6 +33,7 @@ public:
         for (std::size_t p = 0; p < n && uniform_; ++p)
             uniform_ = std::abs(planes[p] - (planes.front() + static_cast<double>(p) * step)) <= 1e-6 * step;
         inverse_step_ = uniform_ ? 1.0 / step : 0.0;
+        planes_count_ = static_cast<double>(n);
     }
 
     Span within(double lo, double hi) const {
@@ -79,7 +75,7 @@ private:
     std::size_t guess(double c) const {
         const double g = (c - planes_.front()) * inverse_step_;
         if (!(g > 0.0)) return 0;
-        if (g >= static_cast<double>(planes_.size())) return planes_.size();
+        if (g >= planes_count_) return planes_.size();
         const auto below = static_cast<std::int64_t>(g);  // g in (0, n): truncation is the floor
         return static_cast<std::size_t>(below) + (static_cast<double>(below) < g ? 1 : 0);
     }
@@ -87,6 +83,7 @@ private:
     const std::vector<double>& planes_;
     bool uniform_ = false;
     double inverse_step_ = 0.0;
+    double planes_count_ = 0.0;  // n, converted once: size_t → double is another branchy sequence
 };
 
 struct Axes {
@@ -101,10 +98,14 @@ double point_radius(const SplatPoints& points, const SplatSettings& s, std::size
     return points.radii.empty() ? s.radius : points.radii[p];
 }
 
+// Finite position, value and radius, r ≥ 0. x − x is 0 for a finite x and
+// NaN otherwise, so one comparison tests all five (std::isfinite is a
+// compare and a branch each, and this runs twice a point).
 bool usable(const SplatPoints& points, std::size_t p, double r) {
     const glm::dvec3& q = points.positions[p];
-    return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(points.values[p]) &&
-           std::isfinite(r) && r >= 0.0;
+    const double v = points.values[p];
+    const double zero_if_finite = ((q.x - q.x) + (q.y - q.y)) + ((q.z - q.z) + (v - v)) + (r - r);
+    return zero_if_finite == 0.0 && r >= 0.0;
 }
 
 // The z-planes point p touches: within r for the A-buffer, its cell's two
@@ -142,40 +143,74 @@ struct FiledPoints {
     double radius_of(std::uint32_t at) const { return radii.empty() ? radius : radii[at]; }
 };
 
+// The filing runs in fixed chunks of input order, two passes each: count
+// every chunk's points per plane, then (where the prefix sums over planes
+// and chunks put them) copy and list them. The chunks do not depend on the
+// thread count, so neither does anything filed: the same arrays as one
+// serial pass, with no per-point footprint kept between the passes (it is
+// worked out again, cheaper than 8 bytes a point of fresh memory). At
+// most 256 chunks, so the counts stay small beside the points.
+struct FilingChunks {
+    std::size_t points = 0, size = 0, count = 0;
+    explicit FilingChunks(std::size_t n)
+        : points(n), size(std::max<std::size_t>(std::size_t{1} << 15, (n + 255) / 256)), count((n + size - 1) / size) {}
+
+    template <class PerChunk>
+    void for_each(PerChunk&& per_chunk) const {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t c = range.begin(); c < range.end(); ++c)
+                per_chunk(c, c * size, std::min(points, (c + 1) * size));
+        });
+    }
+};
+
 FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
     const std::size_t n = points.size(), nz = axes.z.size();
-    std::vector<Footprint> spans(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t p = range.begin(); p < range.end(); ++p) {
+    const FilingChunks chunking(n);
+    const std::size_t chunks = chunking.count;
+    // Per chunk and plane: the points whose first plane it is (`starts`) and
+    // the points touching it (`listed`); turned in place into where the
+    // chunk's first such point goes in packed and in members.
+    std::vector<std::size_t> starts(chunks * nz, 0), listed(chunks * nz, 0);
+    chunking.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
+        std::size_t* const start = starts.data() + c * nz;
+        std::size_t* const list = listed.data() + c * nz;
+        for (std::size_t p = begin; p < end; ++p) {
             const Span span = z_footprint(points, s, axes, p);
-            spans[p] = {static_cast<std::uint32_t>(span.begin), static_cast<std::uint32_t>(span.end)};
+            if (span.begin == span.end) continue;
+            ++start[span.begin];
+            for (std::size_t k = span.begin; k < span.end; ++k) ++list[k];
         }
     });
-    std::vector<std::size_t> slot(nz + 1, 0);  // where the points whose first plane is k start in packed
     FiledPoints filed;
     filed.radius = s.radius;
     filed.first.assign(nz + 1, 0);
-    for (const Footprint& span : spans) {
-        if (span.begin == span.end) continue;
-        ++slot[span.begin + 1];
-        for (std::size_t k = span.begin; k < span.end; ++k) ++filed.first[k + 1];
+    std::size_t packed = 0;
+    for (std::size_t k = 0; k < nz; ++k) {  // plane by plane, and within a plane chunk by chunk: input order
+        filed.first[k + 1] = filed.first[k];
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::size_t here = starts[c * nz + k], touching = listed[c * nz + k];
+            starts[c * nz + k] = packed;
+            listed[c * nz + k] = filed.first[k + 1];
+            packed += here;
+            filed.first[k + 1] += touching;
+        }
     }
-    for (std::size_t k = 0; k < nz; ++k) {
-        slot[k + 1] += slot[k];
-        filed.first[k + 1] += filed.first[k];
-    }
-    filed.packed.resize(slot.back());
-    if (!points.radii.empty()) filed.radii.resize(slot.back());
+    filed.packed.resize(packed);
+    if (!points.radii.empty()) filed.radii.resize(packed);
     filed.members.resize(filed.first.back());
-    std::vector<std::size_t> next(filed.first.begin(), filed.first.end() - 1);
-    for (std::size_t p = 0; p < n; ++p) {
-        const Footprint span = spans[p];
-        if (span.begin == span.end) continue;
-        const std::size_t at = slot[span.begin]++;
-        filed.packed[at] = PackedPoint{points.positions[p], points.values[p]};
-        if (!points.radii.empty()) filed.radii[at] = points.radii[p];
-        for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
-    }
+    chunking.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
+        std::size_t* const slot = starts.data() + c * nz;
+        std::size_t* const next = listed.data() + c * nz;
+        for (std::size_t p = begin; p < end; ++p) {
+            const Span span = z_footprint(points, s, axes, p);
+            if (span.begin == span.end) continue;
+            const std::size_t at = slot[span.begin]++;
+            filed.packed[at] = PackedPoint{points.positions[p], points.values[p]};
+            if (!points.radii.empty()) filed.radii[at] = points.radii[p];
+            for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
+        }
+    });
     return filed;
 }
 
@@ -238,28 +273,42 @@ Span for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     return js;
 }
 
+// The Gaussian's 2σ² for radius r, FilterShape::weight's arithmetic (so the
+// weights are its bits).
+double two_sigma_squared(double radius, double sigmas) {
+    const double sigma = radius / sigmas;
+    return 2.0 * sigma * sigma;
+}
+
 void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
-    for (const std::uint32_t p : members) {
-        const PackedPoint& point = points.packed[p];
-        const FilterShape shape{s.filter, points.radius_of(p), s.sigmas};
-        const double v = point.value;
-        if (s.filter == SplatFilter::gaussian) {
-            const double sigma = shape.radius / shape.sigmas;
-            const double two_sigma2 = 2.0 * sigma * sigma;  // FilterShape::weight's arithmetic, node by node
-            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
+    double* const sum = acc.sum.data();
+    double* const weight = acc.weight.data();
+    if (s.filter == SplatFilter::gaussian) {
+        // One radius for every point (no --adaptive-radius): its 2σ² once,
+        // not a division a point.
+        const double shared = two_sigma_squared(points.radius, s.sigmas);
+        for (const std::uint32_t p : members) {
+            const PackedPoint& point = points.packed[p];
+            const double v = point.value, r = points.radius_of(p);
+            const double two_sigma2 = points.radii.empty() ? shared : two_sigma_squared(r, s.sigmas);
+            acc.touch(for_nodes_within(axes, k, point.q, r, [&](std::size_t node, double d2) {
                 const double w = std::exp(-d2 / two_sigma2);
-                acc.sum[node] += w * v;
-                acc.weight[node] += w;
-            }));
-        } else {
-            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
-                const double t = (shape.radius - std::sqrt(d2)) / shape.radius;
-                const double w = t * t;
-                acc.sum[node] += w * v;
-                acc.weight[node] += w;
+                sum[node] += w * v;
+                weight[node] += w;
             }));
         }
+        return;
+    }
+    for (const std::uint32_t p : members) {
+        const PackedPoint& point = points.packed[p];
+        const double v = point.value, r = points.radius_of(p);
+        acc.touch(for_nodes_within(axes, k, point.q, r, [&](std::size_t node, double d2) {
+            const double t = (r - std::sqrt(d2)) / r;  // FilterShape::weight's arithmetic
+            const double w = t * t;
+            sum[node] += w * v;
+            weight[node] += w;
+        }));
     }
 }
 

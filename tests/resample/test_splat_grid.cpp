@@ -164,7 +164,8 @@ TEST(SplatGrid, DensityWeightIsOneOnThePointAndZeroAtTheRadius) {
 }
 
 TEST(SplatGrid, OneThreadAndTwoGiveTheSameBits) {
-    const SplatPoints points = random_points(20000, 3, [](const glm::dvec3& q, std::size_t) {
+    // More points than three of the filing's chunks (2^15 points each).
+    const SplatPoints points = random_points(110000, 3, [](const glm::dvec3& q, std::size_t) {
         return static_cast<float>(std::sin(7.0 * q.x) + q.y * q.z);
     });
     for (SplatFilter f : kFilters) {
@@ -172,7 +173,7 @@ TEST(SplatGrid, OneThreadAndTwoGiveTheSameBits) {
         SplatSettings s;
         s.keep_weights = true;
         s.filter = f;
-        s.radius = 0.12;
+        s.radius = 0.05;
         std::optional<SplatResult> one, two;
         tbb::task_arena(1).execute([&] { one = splat_points(points, cube_planes(33), s, "v"); });
         tbb::task_arena(2).execute([&] { two = splat_points(points, cube_planes(33), s, "v"); });
