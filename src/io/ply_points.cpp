@@ -7,10 +7,11 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.h"
 #include "io/point_cloud_file.h"
-#include "io/volume/text_header.h"  // read_file_bytes
+#include "io/volume/text_header.h"  // read_file_bytes, file_size_of
 
 namespace hexray {
 namespace {
@@ -77,14 +78,14 @@ PlyProperty parse_property(const std::filesystem::path& path, std::uint32_t line
     return p;
 }
 
-PlyHeader parse_header(const std::filesystem::path& path, const std::string& bytes) {
+PlyHeader parse_header(const std::filesystem::path& path, std::string_view bytes) {
     PlyHeader h;
     std::size_t at = 0;
     for (std::uint32_t line = 1;; ++line) {
         const std::size_t end = bytes.find('\n', at);
         if (end == std::string::npos)
             throw InputError(SourceLocation(path, line), "the header has no end_header line", "a PLY header");
-        std::string text = bytes.substr(at, end - at);
+        std::string text(bytes.substr(at, end - at));
         at = end + 1;
         if (!text.empty() && text.back() == '\r') text.pop_back();
         std::istringstream words(text);
@@ -178,42 +179,102 @@ std::array<std::size_t, 4> wanted_properties(const std::filesystem::path& path, 
     return index;
 }
 
-SplatPoints read_binary_vertices(const std::filesystem::path& path, const std::string& bytes, std::size_t offset,
-                                 const PlyElement& vertex, const std::array<std::size_t, 4>& wanted, bool swap) {
+// The vertex records, read a block at a time from `offset` of the open
+// file (of `file_size` bytes): a cloud is never in memory twice, nor its
+// bytes in fresh pages (a 16 MB cloud's copy cost a zero-fill and a pass).
+class VertexBlocks {
+public:
+    VertexBlocks(std::ifstream& in, std::uint64_t offset, std::size_t record) : in_(in), record_(record) {
+        in_.seekg(static_cast<std::streamoff>(offset));
+        buffer_.resize(std::max<std::size_t>(1, kBlockBytes / record) * record);
+    }
+    /// The next `count` (at most block_records()) records' bytes.
+    const char* next(const std::filesystem::path& path, std::size_t count) {
+        in_.read(buffer_.data(), static_cast<std::streamsize>(count * record_));
+        if (static_cast<std::size_t>(in_.gcount()) != count * record_)
+            throw InputError(SourceLocation(path), "cannot read the file", "a readable PLY file");
+        return buffer_.data();
+    }
+    std::size_t block_records() const { return buffer_.size() / record_; }
+
+private:
+    static constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
+    std::ifstream& in_;
+    std::size_t record_;
+    std::vector<char> buffer_;
+};
+
+SplatPoints read_binary_vertices(const std::filesystem::path& path, std::ifstream& in, std::uint64_t file_size,
+                                 std::size_t offset, const PlyElement& vertex, const std::array<std::size_t, 4>& wanted,
+                                 bool swap) {
     std::vector<std::size_t> starts(vertex.properties.size(), 0);
     for (std::size_t p = 1; p < starts.size(); ++p) starts[p] = starts[p - 1] + vertex.properties[p - 1].size;
     const std::size_t record = vertex.record_size();
-    if (bytes.size() < offset || (bytes.size() - offset) / record < vertex.count)
-        throw InputError(SourceLocation::at_byte(path, bytes.size()),
+    if (file_size < offset || (file_size - offset) / record < vertex.count)
+        throw InputError(SourceLocation::at_byte(path, file_size),
                          "the file ends inside the vertex data",
                          std::to_string(vertex.count) + " vertices of " + std::to_string(record) + " bytes");
     SplatPoints points;
-    points.positions.resize(vertex.count);
-    points.values.resize(vertex.count);
+    points.positions.reserve(vertex.count);
+    points.values.reserve(vertex.count);
     // The common cloud (float x, y, z and value, in this machine's order):
     // straight loads, not binary_value's per-property dispatch.
     const bool all_native_floats = !swap && std::all_of(wanted.begin(), wanted.end(), [&](std::size_t w) {
         return vertex.properties[w].is_float && vertex.properties[w].size == 4;
     });
-    if (all_native_floats) {
-        for (std::size_t v = 0; v < vertex.count; ++v) {
-            const char* at = bytes.data() + offset + v * record;
-            float got[4];
-            for (std::size_t w = 0; w < 4; ++w) std::memcpy(&got[w], at + starts[wanted[w]], 4);
-            points.positions[v] = {got[0], got[1], got[2]};
-            points.values[v] = got[3];
+    VertexBlocks blocks(in, offset, record);
+    for (std::size_t done = 0; done < vertex.count;) {
+        const std::size_t count = std::min(blocks.block_records(), vertex.count - done);
+        const char* block = blocks.next(path, count);
+        // Grown a block at a time, so that the zeros resize writes are still
+        // in the cache when the values overwrite them.
+        points.positions.resize(done + count);
+        points.values.resize(done + count);
+        glm::dvec3* const position = points.positions.data() + done;
+        float* const value = points.values.data() + done;
+        for (std::size_t v = 0; v < count; ++v) {
+            const char* at = block + v * record;
+            double got[4];
+            if (all_native_floats) {
+                for (std::size_t w = 0; w < 4; ++w) {
+                    float f;
+                    std::memcpy(&f, at + starts[wanted[w]], 4);
+                    got[w] = f;
+                }
+            } else {
+                for (std::size_t w = 0; w < 4; ++w)
+                    got[w] = binary_value(at + starts[wanted[w]], vertex.properties[wanted[w]], swap);
+            }
+            position[v] = {got[0], got[1], got[2]};
+            value[v] = static_cast<float>(got[3]);
         }
-        return points;
-    }
-    for (std::size_t v = 0; v < vertex.count; ++v) {
-        const char* at = bytes.data() + offset + v * record;
-        double got[4];
-        for (std::size_t w = 0; w < 4; ++w)
-            got[w] = binary_value(at + starts[wanted[w]], vertex.properties[wanted[w]], swap);
-        points.positions[v] = {got[0], got[1], got[2]};
-        points.values[v] = static_cast<float>(got[3]);
+        done += count;
     }
     return points;
+}
+
+// The bytes up to and including the header's end_header line (its first
+// word, as parse_header reads lines), or the whole file where there is
+// none; read in growing pieces, since a binary cloud's header is all that
+// is wanted as text.
+std::string read_header_bytes(const std::filesystem::path& path, std::ifstream& in) {
+    std::string head;
+    std::size_t scanned = 0;  // lines before this offset hold no end_header
+    for (std::size_t piece = std::size_t{1} << 12;; piece *= 2) {
+        const std::size_t had = head.size();
+        head.resize(had + piece);
+        in.read(head.data() + had, static_cast<std::streamsize>(piece));
+        head.resize(had + static_cast<std::size_t>(in.gcount()));
+        for (std::size_t end; (end = head.find('\n', scanned)) != std::string::npos; scanned = end + 1) {
+            std::istringstream words(head.substr(scanned, end - scanned));
+            std::string key;
+            if (words >> key && key == "end_header") return head;
+        }
+        if (!in) {
+            if (in.bad()) throw InputError(SourceLocation(path), "cannot read the file", "a readable PLY file");
+            return head;
+        }
+    }
 }
 
 SplatPoints read_ascii_vertices(const std::filesystem::path& path, const std::string& bytes, const PlyHeader& h,
@@ -247,19 +308,18 @@ SplatPoints read_ascii_vertices(const std::filesystem::path& path, const std::st
 }  // namespace
 
 SplatPoints read_ply_points(const std::filesystem::path& path, const std::string& field) {
-    if (!std::ifstream(path, std::ios::binary))
-        throw InputError(SourceLocation(path), "cannot open the file", "a readable PLY file");
-    // One read into a buffer of the file's size: a stringstream's doubling
-    // and str()'s copy cost two more passes over a 16 MB cloud, in fresh pages.
-    const std::string bytes = read_file_bytes(path);
-    const PlyHeader h = parse_header(path, bytes);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(SourceLocation(path), "cannot open the file", "a readable PLY file");
+    const PlyHeader h = parse_header(path, read_header_bytes(path, in));
     std::size_t offset = h.data_offset, skip_lines = 0;
     for (const PlyElement& e : h.elements) {
         if (e.name == "vertex") {
             const auto wanted = wanted_properties(path, e, field);
-            if (h.format == PlyFormat::ascii) return read_ascii_vertices(path, bytes, h, skip_lines, e, wanted);
+            if (h.format == PlyFormat::ascii)
+                return read_ascii_vertices(path, read_file_bytes(path), h, skip_lines, e, wanted);
             const bool swap = (h.format == PlyFormat::big) != (std::endian::native == std::endian::big);
-            return read_binary_vertices(path, bytes, offset, e, wanted, swap);
+            in.clear();
+            return read_binary_vertices(path, in, file_size_of(path), offset, e, wanted, swap);
         }
         if (std::any_of(e.properties.begin(), e.properties.end(), [](const PlyProperty& p) { return p.is_list; }))
             throw InputError(SourceLocation(path), "element '" + e.name + "' with a list property comes before vertex",
