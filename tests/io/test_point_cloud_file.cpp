@@ -91,6 +91,36 @@ TEST(PointCloudFile, PlyBinaryEitherByteOrder) {
     }
 }
 
+// The binary reader reads the header in growing pieces and the vertices a
+// block (1 MiB) at a time: a header far longer than the first piece, a
+// comment that mentions end_header, an element before the vertices, and
+// more vertices than one block holds (the 1.0, 2.0, ... each keeps its
+// place).
+TEST(PointCloudFile, PlyBinaryLongHeaderAndManyBlocks) {
+    std::string b = "ply\nformat binary_little_endian 1.0\n";
+    for (int c = 0; c < 400; ++c) b += "comment a long header line, not the end_header one " + std::to_string(c) + "\n";
+    const std::size_t count = 150000;  // 16-byte records: more than two blocks
+    b += "element camera 1\nproperty double f\nelement vertex " + std::to_string(count) +
+         "\nproperty float x\nproperty float y\nproperty float z\nproperty float v\nend_header\n";
+    ASSERT_GT(b.size(), 8192u);
+    append<double>(b, 9.0, false);
+    for (std::size_t n = 0; n < count; ++n) {
+        append<float>(b, static_cast<float>(n), false);
+        append<float>(b, 0.5f, false);
+        append<float>(b, -1.0f, false);
+        append<float>(b, static_cast<float>(2 * n), false);
+    }
+    const auto path = temp_path("long.ply");
+    write_text(path, b);
+    const SplatPoints p = read_point_cloud(path, "v");
+    ASSERT_EQ(p.size(), count);
+    for (std::size_t n = 0; n < count; n += 7919) {
+        EXPECT_EQ(p.positions[n], glm::dvec3(static_cast<double>(n), 0.5, -1.0));
+        EXPECT_EQ(p.values[n], static_cast<float>(2 * n));
+    }
+    EXPECT_EQ(p.positions.back().x, static_cast<double>(count - 1));
+}
+
 TEST(PointCloudFile, PlyMistakesAreLocated) {
     const auto path = temp_path("bad.ply");
     write_text(path, binary_ply(false, 1));
