@@ -11,7 +11,9 @@
 #include <mutex>
 
 
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
 #include "core/file_extension.h"
@@ -138,6 +140,31 @@ SplatInput read_input(const SplatOptions& o, const std::optional<NodeRanges>& ca
     return in;
 }
 
+// The bounds of the points with a finite position and value, in parallel
+// (a cloud's million points took 10 ms alone); min and max are exact, so
+// the bounds are the same for any thread count. Empty: lo > hi.
+std::pair<glm::dvec3, glm::dvec3> finite_point_bounds(const SplatPoints& points) {
+    using Bounds = std::pair<glm::dvec3, glm::dvec3>;
+    const Bounds none{glm::dvec3(std::numeric_limits<double>::infinity()),
+                      glm::dvec3(-std::numeric_limits<double>::infinity())};
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, points.size(), std::size_t{1} << 14), none,
+        [&](const tbb::blocked_range<std::size_t>& range, Bounds b) {
+            for (std::size_t p = range.begin(); p < range.end(); ++p) {
+                const glm::dvec3& q = points.positions[p];
+                const double v = points.values[p];
+                // x − x is 0 for a finite x, NaN otherwise: one test for all four.
+                if (((q.x - q.x) + (q.y - q.y)) + ((q.z - q.z) + (v - v)) != 0.0) continue;
+                b.first = glm::min(b.first, q);
+                b.second = glm::max(b.second, q);
+            }
+            return b;
+        },
+        [](const Bounds& a, const Bounds& b) {
+            return Bounds{glm::min(a.first, b.first), glm::max(a.second, b.second)};
+        });
+}
+
 // The bounds of the points a splat uses (finite position and value).
 OutputBox output_box(const SplatOptions& o, const SplatInput& in) {
     const GridDims dims = o.dims ? parse_resample_dims(*o.dims) : scaled_dims(*in.own, *o.scale);
@@ -145,14 +172,7 @@ OutputBox output_box(const SplatOptions& o, const SplatInput& in) {
         const auto b = parse_resample_box(*o.box);
         return make_output_box({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, dims, "--box");
     }
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (std::size_t p = 0; p < in.points.size(); ++p) {
-        const glm::dvec3& q = in.points.positions[p];
-        if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(in.points.values[p]))
-            continue;
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-    }
+    const auto [lo, hi] = finite_point_bounds(in.points);
     if (!(lo.x <= hi.x))
         throw InputError(SourceLocation(o.input), "no point with a finite position and value of '" + o.field + "'",
                          "at least one point to splat");
