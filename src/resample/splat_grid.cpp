@@ -7,6 +7,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -127,14 +128,30 @@ Span z_footprint(const SplatPoints& points, const SplatSettings& s, const Axes& 
 struct PackedPoint {
     glm::dvec3 q;
     float value = 0.0F;
+
+    glm::dvec3 position() const { return q; }
 };
+
+// The same in half the memory, where every position is a float exactly (a
+// float PLY cloud, a float PLOT3D grid): converted back to double on each
+// read, the same numbers, so the same arithmetic and bits. A million
+// points' 16 MB fewer fresh pages, and half the bytes each plane streams.
+struct FloatPackedPoint {
+    float x = 0.0F, y = 0.0F, z = 0.0F;
+    float value = 0.0F;
+
+    glm::dvec3 position() const { return {x, y, z}; }
+};
+
+bool is_a_float(double c) { return static_cast<double>(static_cast<float>(c)) == c; }
 
 // Plane k's points are packed[members[first[k] .. first[k + 1])], listed in
 // input order (the order of the sums and of the Z-buffer's ties). With
 // --adaptive-radius each packed point's radius is in radii, in the same
 // order; otherwise every point's is `radius`.
+template <class Point>
 struct FiledPoints {
-    std::vector<PackedPoint> packed;
+    std::vector<Point> packed;
     std::vector<double> radii;
     double radius = 0.0;
     std::vector<std::size_t> first;
@@ -164,49 +181,78 @@ struct FilingChunks {
     }
 };
 
-FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
-    const std::size_t n = points.size(), nz = axes.z.size();
-    const FilingChunks chunking(n);
-    const std::size_t chunks = chunking.count;
-    // Per chunk and plane: the points whose first plane it is (`starts`) and
-    // the points touching it (`listed`); turned in place into where the
-    // chunk's first such point goes in packed and in members.
-    std::vector<std::size_t> starts(chunks * nz, 0), listed(chunks * nz, 0);
-    chunking.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
-        std::size_t* const start = starts.data() + c * nz;
-        std::size_t* const list = listed.data() + c * nz;
+// The filing's first pass: per chunk and plane, the points whose first
+// plane it is (`starts`) and the points touching it (`listed`), turned into
+// where the chunk's first such point goes in packed and in members.
+struct PlaneCounts {
+    FilingChunks chunks;
+    std::vector<std::size_t> starts, listed;
+    std::vector<std::size_t> first;  // FiledPoints::first
+    std::size_t packed = 0;          // points that reach a plane
+    bool float_positions = true;     // every such point's position a float exactly
+};
+
+PlaneCounts count_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
+    const std::size_t nz = axes.z.size();
+    PlaneCounts counts{FilingChunks(points.size()), {}, {}, {}, 0, true};
+    const std::size_t chunks = counts.chunks.count;
+    counts.starts.assign(chunks * nz, 0);
+    counts.listed.assign(chunks * nz, 0);
+    std::vector<std::uint8_t> floats(chunks, 1);
+    counts.chunks.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
+        std::size_t* const start = counts.starts.data() + c * nz;
+        std::size_t* const list = counts.listed.data() + c * nz;
+        bool all_floats = true;
         for (std::size_t p = begin; p < end; ++p) {
             const Span span = z_footprint(points, s, axes, p);
             if (span.begin == span.end) continue;
+            const glm::dvec3& q = points.positions[p];
+            all_floats = all_floats && is_a_float(q.x) && is_a_float(q.y) && is_a_float(q.z);
             ++start[span.begin];
             for (std::size_t k = span.begin; k < span.end; ++k) ++list[k];
         }
+        floats[c] = all_floats ? 1 : 0;
     });
-    FiledPoints filed;
-    filed.radius = s.radius;
-    filed.first.assign(nz + 1, 0);
-    std::size_t packed = 0;
+    counts.float_positions = std::all_of(floats.begin(), floats.end(), [](std::uint8_t f) { return f != 0; });
+    counts.first.assign(nz + 1, 0);
     for (std::size_t k = 0; k < nz; ++k) {  // plane by plane, and within a plane chunk by chunk: input order
-        filed.first[k + 1] = filed.first[k];
+        counts.first[k + 1] = counts.first[k];
         for (std::size_t c = 0; c < chunks; ++c) {
-            const std::size_t here = starts[c * nz + k], touching = listed[c * nz + k];
-            starts[c * nz + k] = packed;
-            listed[c * nz + k] = filed.first[k + 1];
-            packed += here;
-            filed.first[k + 1] += touching;
+            const std::size_t here = counts.starts[c * nz + k], touching = counts.listed[c * nz + k];
+            counts.starts[c * nz + k] = counts.packed;
+            counts.listed[c * nz + k] = counts.first[k + 1];
+            counts.packed += here;
+            counts.first[k + 1] += touching;
         }
     }
-    filed.packed.resize(packed);
-    if (!points.radii.empty()) filed.radii.resize(packed);
+    return counts;
+}
+
+// The second pass: each point copied (as a Point) where the counts put it,
+// and listed under every plane it touches.
+template <class Point>
+FiledPoints<Point> file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes,
+                                 PlaneCounts counts) {
+    const std::size_t nz = axes.z.size();
+    FiledPoints<Point> filed;
+    filed.radius = s.radius;
+    filed.first = std::move(counts.first);
+    filed.packed.resize(counts.packed);
+    if (!points.radii.empty()) filed.radii.resize(counts.packed);
     filed.members.resize(filed.first.back());
-    chunking.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
-        std::size_t* const slot = starts.data() + c * nz;
-        std::size_t* const next = listed.data() + c * nz;
+    counts.chunks.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
+        std::size_t* const slot = counts.starts.data() + c * nz;
+        std::size_t* const next = counts.listed.data() + c * nz;
         for (std::size_t p = begin; p < end; ++p) {
             const Span span = z_footprint(points, s, axes, p);
             if (span.begin == span.end) continue;
             const std::size_t at = slot[span.begin]++;
-            filed.packed[at] = PackedPoint{points.positions[p], points.values[p]};
+            const glm::dvec3& q = points.positions[p];
+            if constexpr (std::is_same_v<Point, FloatPackedPoint>)
+                filed.packed[at] = Point{static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
+                                         points.values[p]};
+            else
+                filed.packed[at] = Point{q, points.values[p]};
             if (!points.radii.empty()) filed.radii[at] = points.radii[p];
             for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
         }
@@ -280,7 +326,8 @@ double two_sigma_squared(double radius, double sigmas) {
     return 2.0 * sigma * sigma;
 }
 
-void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+template <class Point>
+void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& s, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     double* const sum = acc.sum.data();
     double* const weight = acc.weight.data();
@@ -289,10 +336,10 @@ void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, cons
         // not a division a point.
         const double shared = two_sigma_squared(points.radius, s.sigmas);
         for (const std::uint32_t p : members) {
-            const PackedPoint& point = points.packed[p];
+            const Point& point = points.packed[p];
             const double v = point.value, r = points.radius_of(p);
             const double two_sigma2 = points.radii.empty() ? shared : two_sigma_squared(r, s.sigmas);
-            acc.touch(for_nodes_within(axes, k, point.q, r, [&](std::size_t node, double d2) {
+            acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
                 const double w = std::exp(-d2 / two_sigma2);
                 sum[node] += w * v;
                 weight[node] += w;
@@ -301,9 +348,9 @@ void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, cons
         return;
     }
     for (const std::uint32_t p : members) {
-        const PackedPoint& point = points.packed[p];
+        const Point& point = points.packed[p];
         const double v = point.value, r = points.radius_of(p);
-        acc.touch(for_nodes_within(axes, k, point.q, r, [&](std::size_t node, double d2) {
+        acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
             const double t = (r - std::sqrt(d2)) / r;  // FilterShape::weight's arithmetic
             const double w = t * t;
             sum[node] += w * v;
@@ -312,10 +359,11 @@ void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, cons
     }
 }
 
-void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_t k,
+template <class Point>
+void splat_plane_zbuffer(const FiledPoints<Point>& points, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const glm::dvec3& q = points.packed[p].q;
+        const glm::dvec3 q = points.packed[p].position();
         const double r2 = points.radius_of(p) * points.radius_of(p);
         const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
         const double dz = axes.z[k] - q.z;
@@ -376,16 +424,13 @@ void check_splat_input(const SplatPoints& points, const std::array<std::vector<d
         throw std::invalid_argument("splat_points: more than 2^32 points or z-planes");
 }
 
-// The planes, each splatted by one task and handed to `sink`; with
-// `weights` (a double per node of the grid), every node's weight is kept.
-std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
-                         const SplatSettings& settings, const SplatPlaneSink& sink, const SplatProgress& progress,
-                         std::vector<double>* weights) {
-    check_splat_input(points, planes);
-    const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
-    const std::size_t nx = planes[0].size(), plane_nodes = nx * planes[1].size();
+// The filed points' planes, each splatted by one task and handed to `sink`;
+// with `weights` (a double per node of the grid), every node's weight is kept.
+template <class Point>
+std::size_t splat_filed(const FiledPoints<Point>& filed, const Axes& axes, const SplatSettings& settings,
+                        const SplatPlaneSink& sink, const SplatProgress& progress, std::vector<double>* weights) {
+    const std::size_t nx = axes.x.size(), plane_nodes = nx * axes.y.size();
     const bool zbuffer = settings.filter == SplatFilter::zbuffer;
-    const FiledPoints filed = file_by_plane(points, settings, axes);
     tbb::enumerable_thread_specific<Accumulator> accumulators;
     std::atomic<std::size_t> planes_done{0}, filled{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
@@ -408,6 +453,21 @@ std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector
                           }
                       });
     return filled;
+}
+
+// The points filed by plane (as floats where every position is one) and
+// splatted plane by plane.
+std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
+                         const SplatSettings& settings, const SplatPlaneSink& sink, const SplatProgress& progress,
+                         std::vector<double>* weights) {
+    check_splat_input(points, planes);
+    const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
+    PlaneCounts counts = count_by_plane(points, settings, axes);
+    if (counts.float_positions)
+        return splat_filed(file_by_plane<FloatPackedPoint>(points, settings, axes, std::move(counts)), axes, settings,
+                           sink, progress, weights);
+    return splat_filed(file_by_plane<PackedPoint>(points, settings, axes, std::move(counts)), axes, settings, sink,
+                       progress, weights);
 }
 
 }  // namespace

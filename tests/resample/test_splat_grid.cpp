@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -183,6 +184,36 @@ TEST(SplatGrid, OneThreadAndTwoGiveTheSameBits) {
         EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
         EXPECT_EQ(std::memcmp(one->weights.data(), two->weights.data(), a.size() * sizeof(double)), 0);
         EXPECT_EQ(one->grid.validity(), two->grid.validity());
+    }
+}
+
+// Points whose positions are all floats are filed as floats (half the
+// memory), read back as the same doubles: the bits of the double filing.
+// One extra point off a float, radius 0, inside the grid but on no node,
+// turns the double filing on and changes no node.
+TEST(SplatGrid, FloatPositionsGiveTheBitsOfDoubleOnes) {
+    SplatPoints floats = random_points(5000, 8, [](const glm::dvec3& q, std::size_t) {
+        return static_cast<float>(std::cos(5.0 * q.y) - q.x);
+    });
+    for (glm::dvec3& q : floats.positions) q = glm::dvec3(glm::vec3(q));
+    floats.radii.assign(floats.size(), 0.09);
+    SplatPoints doubles = floats;
+    doubles.positions.push_back({0.5 + 1e-10, 0.51, 0.52});
+    doubles.values.push_back(1000.0f);
+    doubles.radii.push_back(0.0);
+    for (SplatFilter f : kFilters) {
+        SCOPED_TRACE(std::string(splat_filter_name(f)));
+        SplatSettings s;
+        s.filter = f;
+        s.keep_weights = true;
+        const SplatResult a = splat_points(floats, cube_planes(21), s, "v");
+        const SplatResult b = splat_points(doubles, cube_planes(21), s, "v");
+        const auto& va = a.grid.field("v").values;
+        const auto& vb = b.grid.field("v").values;
+        EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(float)), 0);
+        EXPECT_EQ(std::memcmp(a.weights.data(), b.weights.data(), va.size() * sizeof(double)), 0);
+        EXPECT_EQ(a.grid.validity(), b.grid.validity());
+        EXPECT_GT(std::count(a.grid.validity().begin(), a.grid.validity().end(), 1), 1000);
     }
 }
 
