@@ -43,6 +43,9 @@ per core and the load average before and after; wall clock and CPU time
 (all threads) each:
 
     /usr/bin/python3 bench/vtk_splat.py --speed --sets fin,cloud --rounds 3
+
+--baseline PATH runs a second hexray (another tree's build) in the same
+rounds, after ours, and adds its times and ratio to each row.
 """
 
 import argparse
@@ -274,11 +277,17 @@ def speed_set(name, xyz, values, dims, args, tmp):
     source = splat_source(name, tmp)
     load_before = os.getloadavg()[0]
     ours, splatter, interpolator, stats = [], [], [], []  # (wall ms, CPU ms) per round
+    base, base_stats = [], []  # --baseline's, in the same rounds
     for _ in range(args.rounds):
         ms, st = run_hexray(args.hexray, source + ["--filter", "gaussian", "--dims", dims_text],
                             os.path.join(tmp, "out.vti"))
         ours.append(ms)
         stats.append(st)
+        if args.baseline:
+            ms, st = run_hexray(args.baseline, source + ["--filter", "gaussian", "--dims", dims_text],
+                                os.path.join(tmp, "base.vti"))
+            base.append(ms)
+            base_stats.append(st)
         splatter.append(vtk_gaussian_splatter(poly, lo, hi, dims, r)[0])
         interpolator.append(vtk_point_interpolator(poly, lo, spacing, dims, r, "gaussian")[0])
     if abs(stats[0]["radius"] - r) > 0.0005 + 1e-12:  # --stats prints 3 decimals
@@ -293,10 +302,16 @@ def speed_set(name, xyz, values, dims, args, tmp):
                      "vtkPointInterpolator_gaussian_ms": [round(t[pick], 1) for t in interpolator],
                      "hexray_median": round(med["hexray"], 1), "vtk_fastest_median": round(fastest, 1),
                      "ratio": round(med["hexray"] / fastest, 3)}
+        if base:
+            base_med = statistics.median(t[pick] for t in base)
+            row[what].update({"baseline_process_ms": [round(t[pick], 1) for t in base],
+                              "baseline_median": round(base_med, 1), "baseline_ratio": round(base_med / fastest, 3)})
     row.update({"target_ratio": round(1 / 3, 3),
                 "hexray_splat_ms_median": round(statistics.median(s["splat_ms"] for s in stats), 1),
                 "points_per_second_per_core": round(statistics.median(s["points_per_second_per_core"] for s in stats)),
                 "threads": stats[0]["threads"], "load_before": load_before, "load_after": os.getloadavg()[0]})
+    if base_stats:
+        row["baseline_splat_ms_median"] = round(statistics.median(s["splat_ms"] for s in base_stats), 1)
     print(json.dumps(row), flush=True)
 
 
@@ -307,6 +322,7 @@ def main():
     ap.add_argument("--sets", default="fin,cloud,shells")
     ap.add_argument("--dims", default="80x64x64,160x128x128")
     ap.add_argument("--speed", action="store_true", help="issue 14's speed target only (interleaved rounds)")
+    ap.add_argument("--baseline", help="with --speed: another hexray (e.g. main's build), run in the same rounds")
     args = ap.parse_args()
     makers = {"fin": fin_points, "cloud": cloud_points, "shells": shells_points}
     with tempfile.TemporaryDirectory() as tmp:

@@ -164,9 +164,8 @@ struct FiledPoints {
 // every chunk's points per plane, then (where the prefix sums over planes
 // and chunks put them) copy and list them. The chunks do not depend on the
 // thread count, so neither does anything filed: the same arrays as one
-// serial pass, with no per-point footprint kept between the passes (it is
-// worked out again, cheaper than 8 bytes a point of fresh memory). At
-// most 256 chunks, so the counts stay small beside the points.
+// serial pass. At most 256 chunks, so the counts stay small beside the
+// points.
 struct FilingChunks {
     std::size_t points = 0, size = 0, count = 0;
     explicit FilingChunks(std::size_t n)
@@ -181,11 +180,20 @@ struct FilingChunks {
     }
 };
 
+/// A Span of z-planes kept per input point, in half the memory.
+struct Footprint {
+    std::uint32_t begin = 0, end = 0;
+};
+
 // The filing's first pass: per chunk and plane, the points whose first
 // plane it is (`starts`) and the points touching it (`listed`), turned into
 // where the chunk's first such point goes in packed and in members.
 struct PlaneCounts {
     FilingChunks chunks;
+    // Each point's z-planes, kept from the first pass for the second
+    // (working them out again cost more, a sixth of a cloud's instructions,
+    // than their 8 bytes a point of memory).
+    std::vector<Footprint> footprints;
     std::vector<std::size_t> starts, listed;
     std::vector<std::size_t> first;  // FiledPoints::first
     std::size_t packed = 0;          // points that reach a plane
@@ -194,7 +202,7 @@ struct PlaneCounts {
 
 PlaneCounts count_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
     const std::size_t nz = axes.z.size();
-    PlaneCounts counts{FilingChunks(points.size()), {}, {}, {}, 0, true};
+    PlaneCounts counts{FilingChunks(points.size()), std::vector<Footprint>(points.size()), {}, {}, {}, 0, true};
     const std::size_t chunks = counts.chunks.count;
     counts.starts.assign(chunks * nz, 0);
     counts.listed.assign(chunks * nz, 0);
@@ -205,6 +213,7 @@ PlaneCounts count_by_plane(const SplatPoints& points, const SplatSettings& s, co
         bool all_floats = true;
         for (std::size_t p = begin; p < end; ++p) {
             const Span span = z_footprint(points, s, axes, p);
+            counts.footprints[p] = {static_cast<std::uint32_t>(span.begin), static_cast<std::uint32_t>(span.end)};
             if (span.begin == span.end) continue;
             const glm::dvec3& q = points.positions[p];
             all_floats = all_floats && is_a_float(q.x) && is_a_float(q.y) && is_a_float(q.z);
@@ -244,7 +253,7 @@ FiledPoints<Point> file_by_plane(const SplatPoints& points, const SplatSettings&
         std::size_t* const slot = counts.starts.data() + c * nz;
         std::size_t* const next = counts.listed.data() + c * nz;
         for (std::size_t p = begin; p < end; ++p) {
-            const Span span = z_footprint(points, s, axes, p);
+            const Footprint span = counts.footprints[p];
             if (span.begin == span.end) continue;
             const std::size_t at = slot[span.begin]++;
             const glm::dvec3& q = points.positions[p];
