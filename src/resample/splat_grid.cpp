@@ -69,16 +69,16 @@ public:
     double operator[](std::size_t p) const { return planes_[p]; }
 
 private:
-    // ⌈(c − first)/step⌉ clamped to [0, n], only a guess that within()
-    // corrects. Through a signed integer: with x86-64's baseline SSE2,
-    // std::ceil and a double → size_t conversion are each a branchy sequence
-    // of ~10 instructions, and the guesses were a quarter of a splat's.
+    // ⌊(c − first)/step⌋ + 1 clamped to [0, n]: ⌈·⌉ but where the quotient
+    // is a whole number, and only a guess that within()'s loops correct.
+    // Through a signed integer: with x86-64's baseline SSE2, std::ceil and a
+    // double → size_t conversion are each a branchy sequence of ~10
+    // instructions, and the guesses were a quarter of a splat's.
     std::size_t guess(double c) const {
         const double g = (c - planes_.front()) * inverse_step_;
         if (!(g > 0.0)) return 0;
         if (g >= planes_count_) return planes_.size();
-        const auto below = static_cast<std::int64_t>(g);  // g in (0, n): truncation is the floor
-        return static_cast<std::size_t>(below) + (static_cast<double>(below) < g ? 1 : 0);
+        return static_cast<std::size_t>(static_cast<std::int64_t>(g)) + 1;  // g in (0, n): truncation is the floor
     }
 
     const std::vector<double>& planes_;
