@@ -276,19 +276,24 @@ FiledPoints<Point> file_by_plane(const SplatPoints& points, const SplatSettings&
 // value; a plane's points touch only rows [rows.begin, rows.end), and only
 // those are read and emptied again (a sparse splat: a few rows of a plane).
 // The finished plane goes out in `values` and `valid` (NaN and 0 where
-// empty, kept so between planes like the sums).
+// empty, kept so between planes like the sums). A node's two sums lie
+// side by side: the points of a plane come in input order, each at a
+// random place, and one cache line a node, not two, is what they miss.
+struct NodeSums {
+    double sum = 0.0;     // Σ w·v, or the Z-buffer's value
+    double weight = 0.0;  // Σ w, or the Z-buffer's distance²
+};
+
 struct Accumulator {
-    std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
-    std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+    std::vector<NodeSums> nodes;
     std::vector<float> values;
     std::vector<std::uint8_t> valid;
     Span rows{std::numeric_limits<std::size_t>::max(), 0};
 
     static double empty_weight(bool zbuffer) { return zbuffer ? std::numeric_limits<double>::infinity() : 0.0; }
     void prepare(std::size_t nodes, bool zbuffer) {
-        if (sum.size() == nodes) return;
-        sum.assign(nodes, 0.0);
-        weight.assign(nodes, empty_weight(zbuffer));
+        if (this->nodes.size() == nodes) return;
+        this->nodes.assign(nodes, NodeSums{0.0, empty_weight(zbuffer)});
         values.assign(nodes, std::numeric_limits<float>::quiet_NaN());
         valid.assign(nodes, 0);
     }
@@ -338,8 +343,7 @@ double two_sigma_squared(double radius, double sigmas) {
 template <class Point>
 void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& s, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
-    double* const sum = acc.sum.data();
-    double* const weight = acc.weight.data();
+    NodeSums* const sums = acc.nodes.data();
     if (s.filter == SplatFilter::gaussian) {
         // One radius for every point (no --adaptive-radius): its 2σ² once,
         // not a division a point.
@@ -350,8 +354,8 @@ void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& 
             const double two_sigma2 = points.radii.empty() ? shared : two_sigma_squared(r, s.sigmas);
             acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
                 const double w = std::exp(-d2 / two_sigma2);
-                sum[node] += w * v;
-                weight[node] += w;
+                sums[node].sum += w * v;
+                sums[node].weight += w;
             }));
         }
         return;
@@ -362,8 +366,8 @@ void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& 
         acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
             const double t = (r - std::sqrt(d2)) / r;  // FilterShape::weight's arithmetic
             const double w = t * t;
-            sum[node] += w * v;
-            weight[node] += w;
+            sums[node].sum += w * v;
+            sums[node].weight += w;
         }));
     }
 }
@@ -382,9 +386,9 @@ void splat_plane_zbuffer(const FiledPoints<Point>& points, const Axes& axes, std
                 const double dx = axes.x[i] - q.x, dy = axes.y[j] - q.y;
                 const double d2 = dx * dx + (dy * dy + dz * dz);
                 const std::size_t node = i + axes.x.size() * j;
-                if (d2 <= r2 && d2 < acc.weight[node]) {
-                    acc.weight[node] = d2;
-                    acc.sum[node] = points.packed[p].value;
+                if (d2 <= r2 && d2 < acc.nodes[node].weight) {
+                    acc.nodes[node].weight = d2;
+                    acc.nodes[node].sum = points.packed[p].value;
                 }
             }
     }
@@ -398,12 +402,11 @@ void splat_plane_zbuffer(const FiledPoints<Point>& points, const Axes& axes, std
 std::size_t finish_plane(Accumulator& acc, SplatFilter filter, std::size_t nx, double* weights) {
     const bool zbuffer = filter == SplatFilter::zbuffer;
     const double empty = Accumulator::empty_weight(zbuffer);
-    if (weights) acc.touch({0, acc.sum.size() / nx});
+    if (weights) acc.touch({0, acc.nodes.size() / nx});
     std::size_t filled = 0;
     for (std::size_t n = acc.rows.begin * nx; n < acc.rows.end * nx; ++n) {
-        const double w = acc.weight[n], sum = acc.sum[n];
-        acc.sum[n] = 0.0;
-        acc.weight[n] = empty;
+        const double w = acc.nodes[n].weight, sum = acc.nodes[n].sum;
+        acc.nodes[n] = NodeSums{0.0, empty};
         if (weights) weights[n] = zbuffer ? std::sqrt(w) : w;
         const bool reached = zbuffer ? w != std::numeric_limits<double>::infinity() : w > 0.0;
         if (!reached) continue;
