@@ -308,10 +308,12 @@ def speed_set(name, xyz, values, dims, args, tmp):
                               "baseline_median": round(base_med, 1), "baseline_ratio": round(base_med / fastest, 3)})
     row.update({"target_ratio": round(1 / 3, 3),
                 "hexray_splat_ms_median": round(statistics.median(s["splat_ms"] for s in stats), 1),
+                "hexray_in_process_ms_median": round(statistics.median(s["total_ms"] for s in stats), 1),
                 "points_per_second_per_core": round(statistics.median(s["points_per_second_per_core"] for s in stats)),
                 "threads": stats[0]["threads"], "load_before": load_before, "load_after": os.getloadavg()[0]})
     if base_stats:
         row["baseline_splat_ms_median"] = round(statistics.median(s["splat_ms"] for s in base_stats), 1)
+        row["baseline_in_process_ms_median"] = round(statistics.median(s["total_ms"] for s in base_stats), 1)
     print(json.dumps(row), flush=True)
 
 
