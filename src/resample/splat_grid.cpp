@@ -60,8 +60,17 @@ public:
         const std::size_t n = planes_.size();
         if (!(c >= planes_.front() && c <= planes_.back())) return std::nullopt;
         if (n == 1) return 0;
-        const auto above = std::upper_bound(planes_.begin(), planes_.end(), c);
-        const auto c0 = static_cast<std::size_t>(above - planes_.begin()) - 1;
+        std::size_t c0 = 0;
+        if (uniform_) {
+            // The plane at or below c by arithmetic, then corrected against
+            // the planes: upper_bound's answer, without its ~log2(n) steps.
+            c0 = std::min(guess(c), n - 1);
+            while (c0 > 0 && planes_[c0] > c) --c0;
+            while (c0 + 1 < n && planes_[c0 + 1] <= c) ++c0;
+        } else {
+            const auto above = std::upper_bound(planes_.begin(), planes_.end(), c);
+            c0 = static_cast<std::size_t>(above - planes_.begin()) - 1;
+        }
         return std::min(c0, n - 2);
     }
 
