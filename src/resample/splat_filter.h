@@ -17,6 +17,8 @@
 #include <string>
 #include <string_view>
 
+#include "resample/splat_exp.h"
+
 namespace hexray {
 
 enum class SplatFilter { gaussian, density, zbuffer };
@@ -43,7 +45,7 @@ struct FilterShape {
             }
             case SplatFilter::gaussian: {
                 const double sigma = radius / sigmas;
-                return std::exp(-d2 / (2.0 * sigma * sigma));
+                return splat_exp(-d2 / (2.0 * sigma * sigma));  // std::exp within 1.5 ulp, inline
             }
             case SplatFilter::zbuffer: break;
         }

@@ -362,7 +362,7 @@ void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& 
             const double v = point.value, r = points.radius_of(p);
             const double two_sigma2 = points.radii.empty() ? shared : two_sigma_squared(r, s.sigmas);
             acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
-                const double w = std::exp(-d2 / two_sigma2);
+                const double w = splat_exp(-d2 / two_sigma2);  // FilterShape::weight's
                 sums[node].sum += w * v;
                 sums[node].weight += w;
             }));

@@ -1,0 +1,43 @@
+#include "resample/splat_exp.h"
+
+namespace hexray::splat_exp_detail {
+
+// 2^(j/128), j = 0 … 127, each the double nearest the exact power
+// (computed at 300 bits with mpmath; test_splat_exp.cpp checks each against
+// std::exp2).
+const std::uint64_t kPowersOfTwo[1 << kTableBits] = {
+    0x3ff0000000000000ULL, 0x3ff0163da9fb3335ULL, 0x3ff02c9a3e778061ULL, 0x3ff04315e86e7f85ULL,
+    0x3ff059b0d3158574ULL, 0x3ff0706b29ddf6deULL, 0x3ff0874518759bc8ULL, 0x3ff09e3ecac6f383ULL,
+    0x3ff0b5586cf9890fULL, 0x3ff0cc922b7247f7ULL, 0x3ff0e3ec32d3d1a2ULL, 0x3ff0fb66affed31bULL,
+    0x3ff11301d0125b51ULL, 0x3ff12abdc06c31ccULL, 0x3ff1429aaea92de0ULL, 0x3ff15a98c8a58e51ULL,
+    0x3ff172b83c7d517bULL, 0x3ff18af9388c8deaULL, 0x3ff1a35beb6fcb75ULL, 0x3ff1bbe084045cd4ULL,
+    0x3ff1d4873168b9aaULL, 0x3ff1ed5022fcd91dULL, 0x3ff2063b88628cd6ULL, 0x3ff21f49917ddc96ULL,
+    0x3ff2387a6e756238ULL, 0x3ff251ce4fb2a63fULL, 0x3ff26b4565e27cddULL, 0x3ff284dfe1f56381ULL,
+    0x3ff29e9df51fdee1ULL, 0x3ff2b87fd0dad990ULL, 0x3ff2d285a6e4030bULL, 0x3ff2ecafa93e2f56ULL,
+    0x3ff306fe0a31b715ULL, 0x3ff32170fc4cd831ULL, 0x3ff33c08b26416ffULL, 0x3ff356c55f929ff1ULL,
+    0x3ff371a7373aa9cbULL, 0x3ff38cae6d05d866ULL, 0x3ff3a7db34e59ff7ULL, 0x3ff3c32dc313a8e5ULL,
+    0x3ff3dea64c123422ULL, 0x3ff3fa4504ac801cULL, 0x3ff4160a21f72e2aULL, 0x3ff431f5d950a897ULL,
+    0x3ff44e086061892dULL, 0x3ff46a41ed1d0057ULL, 0x3ff486a2b5c13cd0ULL, 0x3ff4a32af0d7d3deULL,
+    0x3ff4bfdad5362a27ULL, 0x3ff4dcb299fddd0dULL, 0x3ff4f9b2769d2ca7ULL, 0x3ff516daa2cf6642ULL,
+    0x3ff5342b569d4f82ULL, 0x3ff551a4ca5d920fULL, 0x3ff56f4736b527daULL, 0x3ff58d12d497c7fdULL,
+    0x3ff5ab07dd485429ULL, 0x3ff5c9268a5946b7ULL, 0x3ff5e76f15ad2148ULL, 0x3ff605e1b976dc09ULL,
+    0x3ff6247eb03a5585ULL, 0x3ff6434634ccc320ULL, 0x3ff6623882552225ULL, 0x3ff68155d44ca973ULL,
+    0x3ff6a09e667f3bcdULL, 0x3ff6c012750bdabfULL, 0x3ff6dfb23c651a2fULL, 0x3ff6ff7df9519484ULL,
+    0x3ff71f75e8ec5f74ULL, 0x3ff73f9a48a58174ULL, 0x3ff75feb564267c9ULL, 0x3ff780694fde5d3fULL,
+    0x3ff7a11473eb0187ULL, 0x3ff7c1ed0130c132ULL, 0x3ff7e2f336cf4e62ULL, 0x3ff80427543e1a12ULL,
+    0x3ff82589994cce13ULL, 0x3ff8471a4623c7adULL, 0x3ff868d99b4492edULL, 0x3ff88ac7d98a6699ULL,
+    0x3ff8ace5422aa0dbULL, 0x3ff8cf3216b5448cULL, 0x3ff8f1ae99157736ULL, 0x3ff9145b0b91ffc6ULL,
+    0x3ff93737b0cdc5e5ULL, 0x3ff95a44cbc8520fULL, 0x3ff97d829fde4e50ULL, 0x3ff9a0f170ca07baULL,
+    0x3ff9c49182a3f090ULL, 0x3ff9e86319e32323ULL, 0x3ffa0c667b5de565ULL, 0x3ffa309bec4a2d33ULL,
+    0x3ffa5503b23e255dULL, 0x3ffa799e1330b358ULL, 0x3ffa9e6b5579fdbfULL, 0x3ffac36bbfd3f37aULL,
+    0x3ffae89f995ad3adULL, 0x3ffb0e07298db666ULL, 0x3ffb33a2b84f15fbULL, 0x3ffb59728de5593aULL,
+    0x3ffb7f76f2fb5e47ULL, 0x3ffba5b030a1064aULL, 0x3ffbcc1e904bc1d2ULL, 0x3ffbf2c25bd71e09ULL,
+    0x3ffc199bdd85529cULL, 0x3ffc40ab5fffd07aULL, 0x3ffc67f12e57d14bULL, 0x3ffc8f6d9406e7b5ULL,
+    0x3ffcb720dcef9069ULL, 0x3ffcdf0b555dc3faULL, 0x3ffd072d4a07897cULL, 0x3ffd2f87080d89f2ULL,
+    0x3ffd5818dcfba487ULL, 0x3ffd80e316c98398ULL, 0x3ffda9e603db3285ULL, 0x3ffdd321f301b460ULL,
+    0x3ffdfc97337b9b5fULL, 0x3ffe264614f5a129ULL, 0x3ffe502ee78b3ff6ULL, 0x3ffe7a51fbc74c83ULL,
+    0x3ffea4afa2a490daULL, 0x3ffecf482d8e67f1ULL, 0x3ffefa1bee615a27ULL, 0x3fff252b376bba97ULL,
+    0x3fff50765b6e4540ULL, 0x3fff7bfdad9cbe14ULL, 0x3fffa7c1819e90d8ULL, 0x3fffd3c22b8f71f1ULL,
+};
+
+}  // namespace hexray::splat_exp_detail
