@@ -110,7 +110,7 @@ double point_radius(const SplatPoints& points, const SplatSettings& s, std::size
 
 // Finite position, value and radius, r ≥ 0. x − x is 0 for a finite x and
 // NaN otherwise, so one comparison tests all five (std::isfinite is a
-// compare and a branch each, and this runs twice a point).
+// compare and a branch each, and this runs for every point).
 bool usable(const SplatPoints& points, std::size_t p, double r) {
     const glm::dvec3& q = points.positions[p];
     const double v = points.values[p];
