@@ -7,6 +7,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -18,11 +19,6 @@ namespace {
 /// Plane indices [begin, end).
 struct Span {
     std::size_t begin = 0, end = 0;
-};
-
-/// A Span of z-planes kept per input point, in half the memory.
-struct Footprint {
-    std::uint32_t begin = 0, end = 0;
 };
 
 // One axis of the output: which planes lie in [lo, hi]. Evenly spaced axes
@@ -38,6 +34,7 @@ public:
         for (std::size_t p = 0; p < n && uniform_; ++p)
             uniform_ = std::abs(planes[p] - (planes.front() + static_cast<double>(p) * step)) <= 1e-6 * step;
         inverse_step_ = uniform_ ? 1.0 / step : 0.0;
+        planes_count_ = static_cast<double>(n);
     }
 
     Span within(double lo, double hi) const {
@@ -63,8 +60,17 @@ public:
         const std::size_t n = planes_.size();
         if (!(c >= planes_.front() && c <= planes_.back())) return std::nullopt;
         if (n == 1) return 0;
-        const auto above = std::upper_bound(planes_.begin(), planes_.end(), c);
-        const auto c0 = static_cast<std::size_t>(above - planes_.begin()) - 1;
+        std::size_t c0 = 0;
+        if (uniform_) {
+            // The plane at or below c by arithmetic, then corrected against
+            // the planes: upper_bound's answer, without its ~log2(n) steps.
+            c0 = std::min(guess(c), n - 1);
+            while (c0 > 0 && planes_[c0] > c) --c0;
+            while (c0 + 1 < n && planes_[c0 + 1] <= c) ++c0;
+        } else {
+            const auto above = std::upper_bound(planes_.begin(), planes_.end(), c);
+            c0 = static_cast<std::size_t>(above - planes_.begin()) - 1;
+        }
         return std::min(c0, n - 2);
     }
 
@@ -72,15 +78,22 @@ public:
     double operator[](std::size_t p) const { return planes_[p]; }
 
 private:
+    // ⌊(c − first)/step⌋ + 1 clamped to [0, n]: ⌈·⌉ but where the quotient
+    // is a whole number, and only a guess that within()'s loops correct.
+    // Through a signed integer: with x86-64's baseline SSE2, std::ceil and a
+    // double → size_t conversion are each a branchy sequence of ~10
+    // instructions, and the guesses were a quarter of a splat's.
     std::size_t guess(double c) const {
-        const double g = std::ceil((c - planes_.front()) * inverse_step_);
+        const double g = (c - planes_.front()) * inverse_step_;
         if (!(g > 0.0)) return 0;
-        return g >= static_cast<double>(planes_.size()) ? planes_.size() : static_cast<std::size_t>(g);
+        if (g >= planes_count_) return planes_.size();
+        return static_cast<std::size_t>(static_cast<std::int64_t>(g)) + 1;  // g in (0, n): truncation is the floor
     }
 
     const std::vector<double>& planes_;
     bool uniform_ = false;
     double inverse_step_ = 0.0;
+    double planes_count_ = 0.0;  // n, converted once: size_t → double is another branchy sequence
 };
 
 struct Axes {
@@ -95,10 +108,14 @@ double point_radius(const SplatPoints& points, const SplatSettings& s, std::size
     return points.radii.empty() ? s.radius : points.radii[p];
 }
 
+// Finite position, value and radius, r ≥ 0. x − x is 0 for a finite x and
+// NaN otherwise, so one comparison tests all five (std::isfinite is a
+// compare and a branch each, and this runs for every point).
 bool usable(const SplatPoints& points, std::size_t p, double r) {
     const glm::dvec3& q = points.positions[p];
-    return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(points.values[p]) &&
-           std::isfinite(r) && r >= 0.0;
+    const double v = points.values[p];
+    const double zero_if_finite = ((q.x - q.x) + (q.y - q.y)) + ((q.z - q.z) + (v - v)) + (r - r);
+    return zero_if_finite == 0.0 && r >= 0.0;
 }
 
 // The z-planes point p touches: within r for the A-buffer, its cell's two
@@ -120,14 +137,30 @@ Span z_footprint(const SplatPoints& points, const SplatSettings& s, const Axes& 
 struct PackedPoint {
     glm::dvec3 q;
     float value = 0.0F;
+
+    glm::dvec3 position() const { return q; }
 };
+
+// The same in half the memory, where every position is a float exactly (a
+// float PLY cloud, a float PLOT3D grid): converted back to double on each
+// read, the same numbers, so the same arithmetic and bits. A million
+// points' 16 MB fewer fresh pages, and half the bytes each plane streams.
+struct FloatPackedPoint {
+    float x = 0.0F, y = 0.0F, z = 0.0F;
+    float value = 0.0F;
+
+    glm::dvec3 position() const { return {x, y, z}; }
+};
+
+bool is_a_float(double c) { return static_cast<double>(static_cast<float>(c)) == c; }
 
 // Plane k's points are packed[members[first[k] .. first[k + 1])], listed in
 // input order (the order of the sums and of the Z-buffer's ties). With
 // --adaptive-radius each packed point's radius is in radii, in the same
 // order; otherwise every point's is `radius`.
+template <class Point>
 struct FiledPoints {
-    std::vector<PackedPoint> packed;
+    std::vector<Point> packed;
     std::vector<double> radii;
     double radius = 0.0;
     std::vector<std::size_t> first;
@@ -136,40 +169,112 @@ struct FiledPoints {
     double radius_of(std::uint32_t at) const { return radii.empty() ? radius : radii[at]; }
 };
 
-FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
-    const std::size_t n = points.size(), nz = axes.z.size();
-    std::vector<Footprint> spans(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t p = range.begin(); p < range.end(); ++p) {
+// The filing runs in fixed chunks of input order, two passes each: count
+// every chunk's points per plane, then (where the prefix sums over planes
+// and chunks put them) copy and list them. The chunks do not depend on the
+// thread count, so neither does anything filed: the same arrays as one
+// serial pass. At most 256 chunks, so the counts stay small beside the
+// points.
+struct FilingChunks {
+    std::size_t points = 0, size = 0, count = 0;
+    explicit FilingChunks(std::size_t n)
+        : points(n), size(std::max<std::size_t>(std::size_t{1} << 15, (n + 255) / 256)), count((n + size - 1) / size) {}
+
+    template <class PerChunk>
+    void for_each(PerChunk&& per_chunk) const {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t c = range.begin(); c < range.end(); ++c)
+                per_chunk(c, c * size, std::min(points, (c + 1) * size));
+        });
+    }
+};
+
+/// A Span of z-planes kept per input point, in half the memory.
+struct Footprint {
+    std::uint32_t begin = 0, end = 0;
+};
+
+// The filing's first pass: per chunk and plane, the points whose first
+// plane it is (`starts`) and the points touching it (`listed`), turned into
+// where the chunk's first such point goes in packed and in members.
+struct PlaneCounts {
+    FilingChunks chunks;
+    // Each point's z-planes, kept from the first pass for the second
+    // (working them out again cost more, a sixth of a cloud's instructions,
+    // than their 8 bytes a point of memory).
+    std::vector<Footprint> footprints;
+    std::vector<std::size_t> starts, listed;
+    std::vector<std::size_t> first;  // FiledPoints::first
+    std::size_t packed = 0;          // points that reach a plane
+    bool float_positions = true;     // every such point's position a float exactly
+};
+
+PlaneCounts count_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes) {
+    const std::size_t nz = axes.z.size();
+    PlaneCounts counts{FilingChunks(points.size()), std::vector<Footprint>(points.size()), {}, {}, {}, 0, true};
+    const std::size_t chunks = counts.chunks.count;
+    counts.starts.assign(chunks * nz, 0);
+    counts.listed.assign(chunks * nz, 0);
+    std::vector<std::uint8_t> floats(chunks, 1);
+    counts.chunks.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
+        std::size_t* const start = counts.starts.data() + c * nz;
+        std::size_t* const list = counts.listed.data() + c * nz;
+        bool all_floats = true;
+        for (std::size_t p = begin; p < end; ++p) {
             const Span span = z_footprint(points, s, axes, p);
-            spans[p] = {static_cast<std::uint32_t>(span.begin), static_cast<std::uint32_t>(span.end)};
+            counts.footprints[p] = {static_cast<std::uint32_t>(span.begin), static_cast<std::uint32_t>(span.end)};
+            if (span.begin == span.end) continue;
+            const glm::dvec3& q = points.positions[p];
+            all_floats = all_floats && is_a_float(q.x) && is_a_float(q.y) && is_a_float(q.z);
+            ++start[span.begin];
+            for (std::size_t k = span.begin; k < span.end; ++k) ++list[k];
+        }
+        floats[c] = all_floats ? 1 : 0;
+    });
+    counts.float_positions = std::all_of(floats.begin(), floats.end(), [](std::uint8_t f) { return f != 0; });
+    counts.first.assign(nz + 1, 0);
+    for (std::size_t k = 0; k < nz; ++k) {  // plane by plane, and within a plane chunk by chunk: input order
+        counts.first[k + 1] = counts.first[k];
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::size_t here = counts.starts[c * nz + k], touching = counts.listed[c * nz + k];
+            counts.starts[c * nz + k] = counts.packed;
+            counts.listed[c * nz + k] = counts.first[k + 1];
+            counts.packed += here;
+            counts.first[k + 1] += touching;
+        }
+    }
+    return counts;
+}
+
+// The second pass: each point copied (as a Point) where the counts put it,
+// and listed under every plane it touches.
+template <class Point>
+FiledPoints<Point> file_by_plane(const SplatPoints& points, const SplatSettings& s, const Axes& axes,
+                                 PlaneCounts counts) {
+    const std::size_t nz = axes.z.size();
+    FiledPoints<Point> filed;
+    filed.radius = s.radius;
+    filed.first = std::move(counts.first);
+    filed.packed.resize(counts.packed);
+    if (!points.radii.empty()) filed.radii.resize(counts.packed);
+    filed.members.resize(filed.first.back());
+    counts.chunks.for_each([&](std::size_t c, std::size_t begin, std::size_t end) {
+        std::size_t* const slot = counts.starts.data() + c * nz;
+        std::size_t* const next = counts.listed.data() + c * nz;
+        for (std::size_t p = begin; p < end; ++p) {
+            const Footprint span = counts.footprints[p];
+            if (span.begin == span.end) continue;
+            const std::size_t at = slot[span.begin]++;
+            const glm::dvec3& q = points.positions[p];
+            if constexpr (std::is_same_v<Point, FloatPackedPoint>)
+                filed.packed[at] = Point{static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
+                                         points.values[p]};
+            else
+                filed.packed[at] = Point{q, points.values[p]};
+            if (!points.radii.empty()) filed.radii[at] = points.radii[p];
+            for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
         }
     });
-    std::vector<std::size_t> slot(nz + 1, 0);  // where the points whose first plane is k start in packed
-    FiledPoints filed;
-    filed.radius = s.radius;
-    filed.first.assign(nz + 1, 0);
-    for (const Footprint& span : spans) {
-        if (span.begin == span.end) continue;
-        ++slot[span.begin + 1];
-        for (std::size_t k = span.begin; k < span.end; ++k) ++filed.first[k + 1];
-    }
-    for (std::size_t k = 0; k < nz; ++k) {
-        slot[k + 1] += slot[k];
-        filed.first[k + 1] += filed.first[k];
-    }
-    filed.packed.resize(slot.back());
-    if (!points.radii.empty()) filed.radii.resize(slot.back());
-    filed.members.resize(filed.first.back());
-    std::vector<std::size_t> next(filed.first.begin(), filed.first.end() - 1);
-    for (std::size_t p = 0; p < n; ++p) {
-        const Footprint span = spans[p];
-        if (span.begin == span.end) continue;
-        const std::size_t at = slot[span.begin]++;
-        filed.packed[at] = PackedPoint{points.positions[p], points.values[p]};
-        if (!points.radii.empty()) filed.radii[at] = points.radii[p];
-        for (std::size_t k = span.begin; k < span.end; ++k) filed.members[next[k]++] = static_cast<std::uint32_t>(at);
-    }
     return filed;
 }
 
@@ -180,19 +285,24 @@ FiledPoints file_by_plane(const SplatPoints& points, const SplatSettings& s, con
 // value; a plane's points touch only rows [rows.begin, rows.end), and only
 // those are read and emptied again (a sparse splat: a few rows of a plane).
 // The finished plane goes out in `values` and `valid` (NaN and 0 where
-// empty, kept so between planes like the sums).
+// empty, kept so between planes like the sums). A node's two sums lie
+// side by side: the points of a plane come in input order, each at a
+// random place, and one cache line a node, not two, is what they miss.
+struct NodeSums {
+    double sum = 0.0;     // Σ w·v, or the Z-buffer's value
+    double weight = 0.0;  // Σ w, or the Z-buffer's distance²
+};
+
 struct Accumulator {
-    std::vector<double> sum;     // Σ w·v, or the Z-buffer's value
-    std::vector<double> weight;  // Σ w, or the Z-buffer's distance²
+    std::vector<NodeSums> nodes;
     std::vector<float> values;
     std::vector<std::uint8_t> valid;
     Span rows{std::numeric_limits<std::size_t>::max(), 0};
 
     static double empty_weight(bool zbuffer) { return zbuffer ? std::numeric_limits<double>::infinity() : 0.0; }
     void prepare(std::size_t nodes, bool zbuffer) {
-        if (sum.size() == nodes) return;
-        sum.assign(nodes, 0.0);
-        weight.assign(nodes, empty_weight(zbuffer));
+        if (this->nodes.size() == nodes) return;
+        this->nodes.assign(nodes, NodeSums{0.0, empty_weight(zbuffer)});
         values.assign(nodes, std::numeric_limits<float>::quiet_NaN());
         valid.assign(nodes, 0);
     }
@@ -232,35 +342,50 @@ Span for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     return js;
 }
 
-void splat_plane_abuffer(const FiledPoints& points, const SplatSettings& s, const Axes& axes, std::size_t k,
+// The Gaussian's 2σ² for radius r, FilterShape::weight's arithmetic (so the
+// weights are its bits).
+double two_sigma_squared(double radius, double sigmas) {
+    const double sigma = radius / sigmas;
+    return 2.0 * sigma * sigma;
+}
+
+template <class Point>
+void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& s, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
-    for (const std::uint32_t p : members) {
-        const PackedPoint& point = points.packed[p];
-        const FilterShape shape{s.filter, points.radius_of(p), s.sigmas};
-        const double v = point.value;
-        if (s.filter == SplatFilter::gaussian) {
-            const double sigma = shape.radius / shape.sigmas;
-            const double two_sigma2 = 2.0 * sigma * sigma;  // FilterShape::weight's arithmetic, node by node
-            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
-                const double w = std::exp(-d2 / two_sigma2);
-                acc.sum[node] += w * v;
-                acc.weight[node] += w;
-            }));
-        } else {
-            acc.touch(for_nodes_within(axes, k, point.q, shape.radius, [&](std::size_t node, double d2) {
-                const double t = (shape.radius - std::sqrt(d2)) / shape.radius;
-                const double w = t * t;
-                acc.sum[node] += w * v;
-                acc.weight[node] += w;
+    NodeSums* const sums = acc.nodes.data();
+    if (s.filter == SplatFilter::gaussian) {
+        // One radius for every point (no --adaptive-radius): its 2σ² once,
+        // not a division a point.
+        const double shared = two_sigma_squared(points.radius, s.sigmas);
+        for (const std::uint32_t p : members) {
+            const Point& point = points.packed[p];
+            const double v = point.value, r = points.radius_of(p);
+            const double two_sigma2 = points.radii.empty() ? shared : two_sigma_squared(r, s.sigmas);
+            acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
+                const double w = splat_exp(-d2 / two_sigma2);  // FilterShape::weight's
+                sums[node].sum += w * v;
+                sums[node].weight += w;
             }));
         }
+        return;
+    }
+    for (const std::uint32_t p : members) {
+        const Point& point = points.packed[p];
+        const double v = point.value, r = points.radius_of(p);
+        acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
+            const double t = (r - std::sqrt(d2)) / r;  // FilterShape::weight's arithmetic
+            const double w = t * t;
+            sums[node].sum += w * v;
+            sums[node].weight += w;
+        }));
     }
 }
 
-void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_t k,
+template <class Point>
+void splat_plane_zbuffer(const FiledPoints<Point>& points, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
     for (const std::uint32_t p : members) {
-        const glm::dvec3& q = points.packed[p].q;
+        const glm::dvec3 q = points.packed[p].position();
         const double r2 = points.radius_of(p) * points.radius_of(p);
         const std::size_t ci = *axes.x.cell(q.x), cj = *axes.y.cell(q.y);
         const double dz = axes.z[k] - q.z;
@@ -270,9 +395,9 @@ void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_
                 const double dx = axes.x[i] - q.x, dy = axes.y[j] - q.y;
                 const double d2 = dx * dx + (dy * dy + dz * dz);
                 const std::size_t node = i + axes.x.size() * j;
-                if (d2 <= r2 && d2 < acc.weight[node]) {
-                    acc.weight[node] = d2;
-                    acc.sum[node] = points.packed[p].value;
+                if (d2 <= r2 && d2 < acc.nodes[node].weight) {
+                    acc.nodes[node].weight = d2;
+                    acc.nodes[node].sum = points.packed[p].value;
                 }
             }
     }
@@ -286,12 +411,11 @@ void splat_plane_zbuffer(const FiledPoints& points, const Axes& axes, std::size_
 std::size_t finish_plane(Accumulator& acc, SplatFilter filter, std::size_t nx, double* weights) {
     const bool zbuffer = filter == SplatFilter::zbuffer;
     const double empty = Accumulator::empty_weight(zbuffer);
-    if (weights) acc.touch({0, acc.sum.size() / nx});
+    if (weights) acc.touch({0, acc.nodes.size() / nx});
     std::size_t filled = 0;
     for (std::size_t n = acc.rows.begin * nx; n < acc.rows.end * nx; ++n) {
-        const double w = acc.weight[n], sum = acc.sum[n];
-        acc.sum[n] = 0.0;
-        acc.weight[n] = empty;
+        const double w = acc.nodes[n].weight, sum = acc.nodes[n].sum;
+        acc.nodes[n] = NodeSums{0.0, empty};
         if (weights) weights[n] = zbuffer ? std::sqrt(w) : w;
         const bool reached = zbuffer ? w != std::numeric_limits<double>::infinity() : w > 0.0;
         if (!reached) continue;
@@ -321,16 +445,13 @@ void check_splat_input(const SplatPoints& points, const std::array<std::vector<d
         throw std::invalid_argument("splat_points: more than 2^32 points or z-planes");
 }
 
-// The planes, each splatted by one task and handed to `sink`; with
-// `weights` (a double per node of the grid), every node's weight is kept.
-std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
-                         const SplatSettings& settings, const SplatPlaneSink& sink, const SplatProgress& progress,
-                         std::vector<double>* weights) {
-    check_splat_input(points, planes);
-    const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
-    const std::size_t nx = planes[0].size(), plane_nodes = nx * planes[1].size();
+// The filed points' planes, each splatted by one task and handed to `sink`;
+// with `weights` (a double per node of the grid), every node's weight is kept.
+template <class Point>
+std::size_t splat_filed(const FiledPoints<Point>& filed, const Axes& axes, const SplatSettings& settings,
+                        const SplatPlaneSink& sink, const SplatProgress& progress, std::vector<double>* weights) {
+    const std::size_t nx = axes.x.size(), plane_nodes = nx * axes.y.size();
     const bool zbuffer = settings.filter == SplatFilter::zbuffer;
-    const FiledPoints filed = file_by_plane(points, settings, axes);
     tbb::enumerable_thread_specific<Accumulator> accumulators;
     std::atomic<std::size_t> planes_done{0}, filled{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, axes.z.size(), 1),
@@ -353,6 +474,21 @@ std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector
                           }
                       });
     return filled;
+}
+
+// The points filed by plane (as floats where every position is one) and
+// splatted plane by plane.
+std::size_t splat_planes(const SplatPoints& points, const std::array<std::vector<double>, 3>& planes,
+                         const SplatSettings& settings, const SplatPlaneSink& sink, const SplatProgress& progress,
+                         std::vector<double>* weights) {
+    check_splat_input(points, planes);
+    const Axes axes{PlaneAxis(planes[0]), PlaneAxis(planes[1]), PlaneAxis(planes[2])};
+    PlaneCounts counts = count_by_plane(points, settings, axes);
+    if (counts.float_positions)
+        return splat_filed(file_by_plane<FloatPackedPoint>(points, settings, axes, std::move(counts)), axes, settings,
+                           sink, progress, weights);
+    return splat_filed(file_by_plane<PackedPoint>(points, settings, axes, std::move(counts)), axes, settings, sink,
+                       progress, weights);
 }
 
 }  // namespace
