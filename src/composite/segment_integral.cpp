@@ -150,10 +150,8 @@ SegmentColor integrate_split(const TransferFunction& transfer, double v0, double
         const glm::dvec3 c = light(color_at(0.0, 0.0, 0.0)[0]);
         return integrate_piece({length, a, a, c, c}, unit);
     }
-    thread_local std::vector<double> splits;
-    transfer.control_values_between(std::min(v0, v1), std::max(v0, v1), splits);
     const double change = v1 - v0;
-    if (splits.empty() && std::isfinite(change)) {
+    if (std::isfinite(change) && !transfer.has_control_value_between(std::min(v0, v1), std::max(v0, v1))) {
         // One piece (most segments): the loop's fractions without its
         // divisions — (v0 − v0) / change is a zero of change's sign, and
         // change / change is 1 — so the same piece, bit for bit.
@@ -164,6 +162,8 @@ SegmentColor integrate_split(const TransferFunction& transfer, double v0, double
         sum.add_behind(integrate_piece({length * (fb - fa), alpha_a, alpha_b, light(color_a), light(color_b)}, unit));
         return sum;
     }
+    thread_local std::vector<double> splits;
+    transfer.control_values_between(std::min(v0, v1), std::max(v0, v1), splits);
     if (v1 < v0) std::reverse(splits.begin(), splits.end());
     splits.push_back(v1);
     SegmentColor sum;

@@ -128,6 +128,11 @@ void TransferFunction::build_tables() {
     if (!colors_a_second_field_) gaps(color_points_);
     gaps(opacity_points_);
     value_resolution_ = closest;
+    breaks_.clear();
+    if (!colors_a_second_field_)
+        for (const auto& p : color_points_) breaks_.push_back(p.value);
+    for (const auto& p : opacity_points_) breaks_.push_back(p.value);
+    std::sort(breaks_.begin(), breaks_.end());
     const double wanted = std::ceil(4.0 * (domain_max_ - domain_min_) / closest) + 1.0;  // intervals + 1 entries
     const std::size_t size = std::clamp(static_cast<std::size_t>(std::min(wanted, double(kMaxTableSize))),
                                         kMinTableSize, kMaxTableSize);
@@ -191,6 +196,11 @@ void TransferFunction::control_values_between(double lo, double hi, std::vector<
     if (!colors_a_second_field_) values_between(color_points_, lo, hi, out);
     values_between(opacity_points_, lo, hi, out);
     std::sort(out.begin(), out.end());
+}
+
+bool TransferFunction::has_control_value_between(double lo, double hi) const {
+    const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), lo);
+    return it != breaks_.end() && *it < hi;
 }
 
 double TransferFunction::steepest_change() const {

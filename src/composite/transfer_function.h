@@ -73,6 +73,10 @@ public:
     /// The control-point values strictly between lo and hi (both maps),
     /// ascending, with duplicates: where a segment's pieces end.
     void control_values_between(double lo, double hi, std::vector<double>& out) const;
+    /// Whether control_values_between(lo, hi) would give any value: one
+    /// search of both maps' values merged once, no list (segment_integral.cpp
+    /// asks for every piece, and nearly every piece has none).
+    bool has_control_value_between(double lo, double hi) const;
     /// The smallest positive distance between two control-point values (of
     /// either map): the transfer function's resolution in value.
     double value_resolution() const { return value_resolution_; }
@@ -105,6 +109,7 @@ private:
     double value_resolution_ = 1.0;
     std::vector<glm::dvec3> color_table_;
     std::vector<double> opacity_table_;
+    std::vector<double> breaks_;  // the values control_values_between draws from, ascending
 };
 
 }  // namespace hexray

@@ -476,3 +476,36 @@ TEST(TransferFunction, TheTwoValueOnPieceFormsAreTheOneValueFormsBitForBit) {
 
 }  // namespace
 }  // namespace hexray
+
+namespace hexray {
+
+TEST(TransferFunction, HasControlValueBetweenIsWhetherTheListWouldHoldAny) {
+    const TransferFunction paper = TransferFunction::paper(0.2, 1.8);
+    const TransferFunction shells = make_shell_transfer({{0.5, 0.05, {1.0, 0.0, 0.0}, 0.5}, {1.0, 0.1, {0.0, 1.0, 0.0}, 1.0}});
+    const TransferFunction second = TransferFunction::with_color_map(paper, {{-3.0, {0.0, 0.0, 0.0}}, {0.7, {1.0, 1.0, 1.0}}});
+    std::vector<double> splits;
+    int with = 0, without = 0;
+    for (const TransferFunction* tf : {&paper, &shells, &second}) {
+        // Ends on and between the control values, both orders, empty ranges.
+        std::vector<double> ends{-4.0, 0.0, 0.2, 0.45, 0.5, 0.55, 0.7, 0.9, 1.0, 1.1, 1.8, 2.5};
+        for (double e : std::vector<double>(ends)) {
+            ends.push_back(std::nextafter(e, -10.0));
+            ends.push_back(std::nextafter(e, 10.0));
+        }
+        for (double lo : ends)
+            for (double hi : ends) {
+                tf->control_values_between(lo, hi, splits);
+                ASSERT_EQ(tf->has_control_value_between(lo, hi), !splits.empty()) << lo << " " << hi;
+                (splits.empty() ? without : with) += 1;
+            }
+    }
+    EXPECT_GT(with, 100);
+    EXPECT_GT(without, 100);
+    // The second field's colour points (-3, 0.7) break nothing.
+    EXPECT_FALSE(second.has_control_value_between(0.6, 0.8));
+    EXPECT_TRUE(paper.has_control_value_between(0.9, 1.1));  // the colour map's middle, 1.0
+    EXPECT_FALSE(paper.has_control_value_between(1.0, 1.0));
+    EXPECT_FALSE(paper.has_control_value_between(std::nan(""), 1.5));
+}
+
+}  // namespace hexray
