@@ -14,6 +14,8 @@
 
 #include <optional>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "core/ray.h"
 
 namespace hexray {
@@ -39,9 +41,14 @@ struct ProjectedVertex {
 };
 /// Inline, like intersect_projected: a curvilinear walk calls both for every
 /// cell a ray crosses.
+/// The axes are picked through pointers, not glm's operator[] (a switch on
+/// the index, three compare-and-branch chains a vertex); (v − o)[k] is
+/// v[k] − o[k], so the same numbers.
 inline ProjectedVertex project_vertex(const RayTriangleFrame& f, const glm::dvec3& v) {
-    const glm::dvec3 r = v - f.origin;
-    return {r[f.kx] - f.shear_x * r[f.kz], r[f.ky] - f.shear_y * r[f.kz], f.shear_z * r[f.kz]};
+    const double* p = glm::value_ptr(v);
+    const double* o = glm::value_ptr(f.origin);
+    const double rx = p[f.kx] - o[f.kx], ry = p[f.ky] - o[f.ky], rz = p[f.kz] - o[f.kz];
+    return {rx - f.shear_x * rz, ry - f.shear_y * rz, f.shear_z * rz};
 }
 
 namespace detail {
