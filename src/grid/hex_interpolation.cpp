@@ -50,11 +50,16 @@ std::optional<glm::dvec3> TrilinearMap::invert(const glm::dvec3& p, InversionHin
     if (!(size_ > 0.0)) return std::nullopt;
     glm::dmat3 inverse_jacobian = hint.inverse_jacobian;
     // The guess from the hint's point; should a strongly curved cell throw it
-    // off, the hint's own coordinates, then the centre.
-    const std::array<glm::dvec3, 3> starts{hint.local + inverse_jacobian * (p - hint.world), hint.local,
-                                           glm::dvec3(0.5)};
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-        if (s > 0 && starts[s] == starts[s - 1]) continue;
+    // off, the hint's own coordinates, then the centre (the fallbacks made
+    // only when needed: nearly every solve converges from the first).
+    const glm::dvec3 predicted = hint.local + inverse_jacobian * (p - hint.world);
+    if (const auto local = newton(p, predicted, inverse_jacobian)) {
+        hint = {*local, p, inverse_jacobian};
+        return local;
+    }
+    const std::array<glm::dvec3, 3> starts{predicted, hint.local, glm::dvec3(0.5)};
+    for (std::size_t s = 1; s < starts.size(); ++s) {
+        if (starts[s] == starts[s - 1]) continue;
         if (const auto local = newton(p, starts[s], inverse_jacobian)) {
             hint = {*local, p, inverse_jacobian};
             return local;

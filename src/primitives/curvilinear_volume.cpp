@@ -539,7 +539,9 @@ const CurvilinearVolume::ChordCell& CurvilinearVolume::chord_cell(std::uint32_t 
     // one cell a ray crosses, every time.
     last.map = cells().map(cell);
     last.fields[0] = corner_monomials(cells().values(cell, *fields_[0]));
-    last.fields[1] = fields_[1] != fields_[0] ? corner_monomials(cells().values(cell, *fields_[1])) : last.fields[0];
+    // The colour field's only where cubics are asked for it (has_color_field).
+    if (has_color_field())
+        last.fields[1] = fields_[1] != fields_[0] ? corner_monomials(cells().values(cell, *fields_[1])) : last.fields[0];
     return last;
 }
 
