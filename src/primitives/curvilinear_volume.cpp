@@ -383,15 +383,18 @@ std::optional<CurvilinearVolume::ExitHit> CurvilinearVolume::find_exit(const Ray
     if (entry_triangle >= 0) skipped |= 1u << entry_triangle;
     // The triangles whose three edge functions share a non-zero sign
     // (u = E(b→c), v = E(c→a) = −E(a→c), w = E(a→b)), found without a
-    // branch per triangle: which ones the ray crosses is unpredictable.
+    // branch per triangle: which ones the ray crosses is unpredictable. With
+    // a→c's bit flipped, a triangle's three non-zero signs agree where its
+    // bits of `positive` are all set (up) or all clear (down).
+    const unsigned nonzero = positive | negative;
     unsigned candidates = 0;
 #pragma GCC unroll 12
     for (std::size_t t = 0; t < 12; ++t) {
         const auto [ab, ac, bc] = of_triangle[t];
-        const unsigned same = (1u << ab) | (1u << bc), opposite = 1u << ac;
-        const bool up = (positive & same) == same && (negative & opposite) == opposite;
-        const bool down = (negative & same) == same && (positive & opposite) == opposite;
-        candidates |= static_cast<unsigned>(up || down) << t;
+        const unsigned mask = (1u << ab) | (1u << ac) | (1u << bc);
+        const unsigned agreed = (positive ^ (1u << ac)) & mask;
+        const bool crossed = (nonzero & mask) == mask && (agreed == 0 || agreed == mask);
+        candidates |= static_cast<unsigned>(crossed) << t;
     }
     candidates &= ~skipped;
     std::array<ExitHit, 12> crossed;
