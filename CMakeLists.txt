@@ -41,20 +41,14 @@ foreach(lib IN LISTS HEXRAY_CGAL_LINKS)
 endforeach()
 set_target_properties(${HEXRAY_CGAL_TARGET} PROPERTIES INTERFACE_LINK_LIBRARIES "${HEXRAY_CGAL_STATIC_LINKS}")
 find_package(TBB REQUIRED)
-# toml++ compiled into io (src/io/toml_implementation.cpp) rather than bound
-# from Debian's libtomlplusplus.so at every process's start: only the
-# commands that read a scene page its code in. Its headers come from the
-# same package (libtomlplusplus-dev). A sanitizer build binds the shared
-# library as before: compiled in, UBSan's vptr check fails inside toml++.
+# toml++ from Debian's shared libtomlplusplus. Compiled into io instead, its
+# parser kept its assertions in builds without NDEBUG (the fuzz build: the
+# scene harness aborted in parse_key on its second input, "[\x01"), and
+# UBSan's vptr check failed inside it; one shared object at start-up is the
+# smaller cost.
 find_package(tomlplusplus REQUIRED)
 add_library(hexray_toml INTERFACE)
-if(HEXRAY_SANITIZE)
-  target_link_libraries(hexray_toml INTERFACE tomlplusplus::tomlplusplus)
-else()
-  get_target_property(HEXRAY_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(hexray_toml SYSTEM INTERFACE ${HEXRAY_TOML_INCLUDES})
-  target_compile_definitions(hexray_toml INTERFACE TOML_HEADER_ONLY=0)
-endif()
+target_link_libraries(hexray_toml INTERFACE tomlplusplus::tomlplusplus)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(GTest REQUIRED)
@@ -130,9 +124,6 @@ foreach(layer ${HEXRAY_LAYERS})
   file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/(oiio|png|assimp)_module/.*")
-  if(HEXRAY_SANITIZE)  # toml++ from its shared library (above)
-    list(FILTER layer_sources EXCLUDE REGEX ".*/src/io/toml_implementation\\.cpp$")
-  endif()
   if(HEXRAY_EXCLUDE_SOURCES)
     list(FILTER layer_sources EXCLUDE REGEX "${HEXRAY_EXCLUDE_SOURCES}")
   endif()
@@ -156,7 +147,7 @@ foreach(layer ${HEXRAY_LAYERS})
   endif()
   list(APPEND below hexray_${layer})
 endforeach()
-# Whatever includes io's headers includes toml++'s in the same mode as io.
+# io's headers include toml++'s, so whatever links io links toml++.
 target_link_libraries(hexray_io INTERFACE hexray_toml)
 # io's modules, built beside the executables, where io/module_loader.cpp looks.
 target_compile_definitions(hexray_io PRIVATE HEXRAY_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
