@@ -41,14 +41,10 @@ foreach(lib IN LISTS HEXRAY_CGAL_LINKS)
 endforeach()
 set_target_properties(${HEXRAY_CGAL_TARGET} PROPERTIES INTERFACE_LINK_LIBRARIES "${HEXRAY_CGAL_STATIC_LINKS}")
 find_package(TBB REQUIRED)
-# toml++ from Debian's shared libtomlplusplus. Compiled into io instead, its
-# parser kept its assertions in builds without NDEBUG (the fuzz build: the
-# scene harness aborted in parse_key on its second input, "[\x01"), and
-# UBSan's vptr check failed inside it; one shared object at start-up is the
-# smaller cost.
+# toml++ stays Debian's shared library: compiled into io, its parser keeps
+# its assertions in builds without NDEBUG (the fuzz build's scene harness
+# aborted in parse_key on "[\x01") and UBSan's vptr check fails inside it.
 find_package(tomlplusplus REQUIRED)
-add_library(hexray_toml INTERFACE)
-target_link_libraries(hexray_toml INTERFACE tomlplusplus::tomlplusplus)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(GTest REQUIRED)
@@ -117,7 +113,7 @@ set(HEXRAY_LAYER_INCLUDES_resample ${NANOFLANN_INCLUDE_DIR})
 # assimp costs ~15 ms, so each lives in a module below that io loads with
 # dlopen only when an image or a mesh file is touched
 # (src/io/module_loader.h, src/io/image_codec.h).
-set(HEXRAY_LAYER_LIBS_io glm::glm hexray_toml hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
+set(HEXRAY_LAYER_LIBS_io glm::glm tomlplusplus::tomlplusplus hexray_pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HEXRAY_LAYER_LIBS_app glm::glm TBB::tbb CLI11::CLI11)
 set(below "")
 foreach(layer ${HEXRAY_LAYERS})
@@ -147,8 +143,6 @@ foreach(layer ${HEXRAY_LAYERS})
   endif()
   list(APPEND below hexray_${layer})
 endforeach()
-# io's headers include toml++'s, so whatever links io links toml++.
-target_link_libraries(hexray_io INTERFACE hexray_toml)
 # io's modules, built beside the executables, where io/module_loader.cpp looks.
 target_compile_definitions(hexray_io PRIVATE HEXRAY_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 function(hexray_io_module name sources libraries)
