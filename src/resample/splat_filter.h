@@ -27,6 +27,22 @@ enum class SplatFilter { gaussian, density, zbuffer };
 std::optional<SplatFilter> parse_splat_filter(std::string_view name);
 std::string_view splat_filter_name(SplatFilter filter);
 
+/// M's eq. 2 at squared distance d2 ≤ radius²: ((r − d)/r)².
+inline double density_weight(double d2, double radius) {
+    const double t = (radius - std::sqrt(d2)) / radius;
+    return t * t;
+}
+
+/// The Gaussian's 2σ², σ = radius / sigmas (M's eq. 4): apart from the
+/// weight so that a loop over one point's nodes works it out once.
+inline double gaussian_two_sigma_squared(double radius, double sigmas) {
+    const double sigma = radius / sigmas;
+    return 2.0 * sigma * sigma;
+}
+
+/// M's eq. 3, exp(−d²/2σ²), by splat_exp (std::exp within 1.5 ulp, inline).
+inline double gaussian_weight(double d2, double two_sigma_squared) { return splat_exp(-d2 / two_sigma_squared); }
+
 /// One point's filter: its radius and, for the Gaussian, the number of
 /// standard deviations the radius spans.
 struct FilterShape {
@@ -39,14 +55,8 @@ struct FilterShape {
     double weight(double d2) const {
         if (d2 > radius * radius) return 0.0;
         switch (filter) {
-            case SplatFilter::density: {
-                const double t = (radius - std::sqrt(d2)) / radius;
-                return t * t;
-            }
-            case SplatFilter::gaussian: {
-                const double sigma = radius / sigmas;
-                return splat_exp(-d2 / (2.0 * sigma * sigma));  // std::exp within 1.5 ulp, inline
-            }
+            case SplatFilter::density: return density_weight(d2, radius);
+            case SplatFilter::gaussian: return gaussian_weight(d2, gaussian_two_sigma_squared(radius, sigmas));
             case SplatFilter::zbuffer: break;
         }
         return 1.0;

@@ -342,13 +342,6 @@ Span for_nodes_within(const Axes& axes, std::size_t k, const glm::dvec3& q, doub
     return js;
 }
 
-// The Gaussian's 2σ² for radius r, FilterShape::weight's arithmetic (so the
-// weights are its bits).
-double two_sigma_squared(double radius, double sigmas) {
-    const double sigma = radius / sigmas;
-    return 2.0 * sigma * sigma;
-}
-
 template <class Point>
 void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& s, const Axes& axes, std::size_t k,
                          std::span<const std::uint32_t> members, Accumulator& acc) {
@@ -356,13 +349,13 @@ void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& 
     if (s.filter == SplatFilter::gaussian) {
         // One radius for every point (no --adaptive-radius): its 2σ² once,
         // not a division a point.
-        const double shared = two_sigma_squared(points.radius, s.sigmas);
+        const double shared = gaussian_two_sigma_squared(points.radius, s.sigmas);
         for (const std::uint32_t p : members) {
             const Point& point = points.packed[p];
             const double v = point.value, r = points.radius_of(p);
-            const double two_sigma2 = points.radii.empty() ? shared : two_sigma_squared(r, s.sigmas);
+            const double two_sigma2 = points.radii.empty() ? shared : gaussian_two_sigma_squared(r, s.sigmas);
             acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
-                const double w = splat_exp(-d2 / two_sigma2);  // FilterShape::weight's
+                const double w = gaussian_weight(d2, two_sigma2);
                 sums[node].sum += w * v;
                 sums[node].weight += w;
             }));
@@ -373,8 +366,7 @@ void splat_plane_abuffer(const FiledPoints<Point>& points, const SplatSettings& 
         const Point& point = points.packed[p];
         const double v = point.value, r = points.radius_of(p);
         acc.touch(for_nodes_within(axes, k, point.position(), r, [&](std::size_t node, double d2) {
-            const double t = (r - std::sqrt(d2)) / r;  // FilterShape::weight's arithmetic
-            const double w = t * t;
+            const double w = density_weight(d2, r);
             sums[node].sum += w * v;
             sums[node].weight += w;
         }));
