@@ -57,12 +57,6 @@ std::array<Value, 2> on_piece(const std::vector<Point>& points, double a, double
 }
 
 template <typename Point>
-void values_between(const std::vector<Point>& points, double lo, double hi, std::vector<double>& out) {
-    auto it = std::upper_bound(points.begin(), points.end(), lo, [](double x, const Point& p) { return x < p.value; });
-    for (; it != points.end() && it->value < hi; ++it) out.push_back(it->value);
-}
-
-template <typename Point>
 void sort_and_check(std::vector<Point>& points, const char* what) {
     if (points.empty()) throw std::invalid_argument(std::string(what) + " has no control points");
     for (const Point& p : points)
@@ -193,9 +187,8 @@ std::array<double, 2> TransferFunction::opacity_on_piece(double a, double b, dou
 
 void TransferFunction::control_values_between(double lo, double hi, std::vector<double>& out) const {
     out.clear();
-    if (!colors_a_second_field_) values_between(color_points_, lo, hi, out);
-    values_between(opacity_points_, lo, hi, out);
-    std::sort(out.begin(), out.end());
+    for (auto it = std::upper_bound(breaks_.begin(), breaks_.end(), lo); it != breaks_.end() && *it < hi; ++it)
+        out.push_back(*it);
 }
 
 bool TransferFunction::has_control_value_between(double lo, double hi) const {
